@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Plain data types of the jitter-correction core. Nothing here depends on VTK, so the
+// algorithm can be tested, benchmarked and embedded without a pipeline.
+#ifndef JitterTypes_h
+#define JitterTypes_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace jitter
+{
+
+enum class WindowUnit
+{
+  Poses = 0,
+  Seconds = 1,
+  Milliseconds = 2
+};
+
+enum class Method
+{
+  Default = 0
+};
+
+// Values of the ArtifactType point array; they are part of the file and pipeline
+// contract, so they are fixed numbers rather than an implementation detail.
+enum class Label : std::uint8_t
+{
+  None = 0,
+  Twitch = 1,
+  Jump = 2,
+  Held = 3,
+  Detected = 4
+};
+
+struct Parameters
+{
+  double VelocityThreshold = 1.0; // m/s, > 0
+  double Window = 5.0;            // in WindowUnit; whole number when unit is Poses
+  WindowUnit Unit = WindowUnit::Poses;
+  Method InterpolationMethod = Method::Default;
+  bool CorrectTwitches = true;
+  bool CorrectJumps = true;
+  double MetresPerUnit = 1.0; // scale of the position data: 1 m, 0.01 cm, 0.001 mm
+};
+
+// Read-only view of a recording. Positions are pose-major, the layout of one VTK points
+// array per time step laid end to end: positions[(p * joints + j) * 3 + axis].
+struct RecordingView
+{
+  const double* Times = nullptr;
+  const double* Positions = nullptr;
+  std::size_t Poses = 0;
+  std::size_t Joints = 0;
+};
+
+struct Counts
+{
+  std::size_t Twitches = 0;
+  std::size_t Jumps = 0;
+  std::size_t CorrectedPoints = 0;
+};
+
+struct Result
+{
+  std::vector<double> Positions;    // same layout as RecordingView::Positions
+  std::vector<std::uint8_t> Labels; // one Label per (pose, joint), pose-major
+  std::vector<double> Speeds;       // m/s along the corrected trajectory, 0 at pose 0
+  Counts Totals;
+};
+
+} // namespace jitter
+
+#endif

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef JointTable_h
+#define JointTable_h
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace jitter
+{
+
+// A whole recording as a table: one row per pose, three columns per joint. This is the
+// in-memory form of the joint-table text files, independent of any pipeline.
+struct JointTable
+{
+  std::vector<std::string> JointNames;
+  std::vector<double> Times;     // seconds, one per pose
+  std::vector<double> Positions; // pose-major: [(pose * joints + joint) * 3 + axis]
+  std::string LengthUnit = "m";  // "m", "cm" or "mm"
+  // Metadata lines found before the header, in file order (the length unit among them).
+  std::vector<std::pair<std::string, std::string>> Metadata;
+  char Delimiter = '\t';
+
+  std::size_t Poses() const { return Times.size(); }
+  std::size_t Joints() const { return JointNames.size(); }
+};
+
+// Metres per unit for "m", "cm", "mm" (and their spelled-out names, any case);
+// 0 when the text names no known length unit.
+double MetresPerUnit(const std::string& unit);
+
+// True for the metadata keys that carry the length unit ("LengthUnit", "Length unit", "Units").
+bool IsLengthUnitKey(const std::string& key);
+
+// The canonical short name ("m", "cm", "mm") of a unit MetresPerUnit() knows; empty otherwise.
+std::string CanonicalLengthUnit(const std::string& unit);
+
+} // namespace jitter
+
+#endif

@@ -1,0 +1,482 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkJitterCorrectionFilter.h"
+
+#include "JitterCorrector.h"
+#include "JitterError.h"
+#include "JointTable.h"
+
+#include "vtkAbstractArray.h"
+#include "vtkCellData.h"
+#include "vtkDemandDrivenPipeline.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkJitterCorrectionFilter);
+
+namespace
+{
+const char* const ArtifactTypeName = "ArtifactType";
+const char* const SpeedName = "Speed";
+
+// Arrays this filter computes; an input array of the same name (from an earlier run of the
+// filter) is replaced, not passed through.
+bool IsComputedArray(const char* name)
+{
+  return name && (std::strcmp(name, ArtifactTypeName) == 0 || std::strcmp(name, SpeedName) == 0);
+}
+
+std::string TimeText(double t)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << t;
+  return s.str();
+}
+
+vtkSmartPointer<vtkIdTypeArray> CountArray(const char* name, std::size_t value)
+{
+  auto array = vtkSmartPointer<vtkIdTypeArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(static_cast<vtkIdType>(value));
+  return array;
+}
+} // namespace
+
+struct vtkJitterCorrectionFilter::Internals
+{
+  // What upstream announced.
+  bool Temporal = false;
+  std::vector<double> Times;
+  std::string TimesError;
+  vtkExecutive* Upstream = nullptr;
+  vtkMTimeType UpstreamMTime = 0;
+
+  // The whole input, gathered one time step per upstream execution.
+  bool Pulling = false;
+  bool InputReady = false;
+  std::size_t NextStep = 0;
+  double LastPulledTime = 0.0;
+  std::string InputError;
+  vtkIdType Joints = 0;
+  std::vector<double> Positions;
+  vtkSmartPointer<vtkPolyData> Structure; // first step: cells, cell and field data
+  std::string UnitFromData;               // the input's LengthUnit field array, if any
+  struct PointArray
+  {
+    vtkSmartPointer<vtkAbstractArray> FirstStep;
+    vtkSmartPointer<vtkAbstractArray> Stacked; // every step's tuples, once they differ
+  };
+  std::vector<PointArray> PointArrays;
+
+  // The correction of the whole recording.
+  bool ResultReady = false;
+  vtkMTimeType ResultMTime = 0;
+  std::string ResultError;
+  jitter::Result Result;
+
+  void ForgetInput()
+  {
+    this->Pulling = false;
+    this->InputReady = false;
+    this->NextStep = 0;
+    this->InputError.clear();
+    this->Positions.clear();
+    this->Positions.shrink_to_fit();
+    this->PointArrays.clear();
+    this->Structure = nullptr;
+    this->UnitFromData.clear();
+    this->ResultReady = false;
+  }
+
+  void FailInput(const std::string& why)
+  {
+    this->ForgetInput();
+    this->InputError = why;
+  }
+
+  std::string StepText(std::size_t step) const
+  {
+    return "time step " + std::to_string(step) + " (t = " + TimeText(this->Times[step]) + " s)";
+  }
+
+  // Copies one time step of the input into the gathered recording; false on bad input.
+  bool Gather(vtkPolyData* input, std::size_t step)
+  {
+    const std::size_t poses = this->Times.size();
+    const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
+    if (step == 0)
+    {
+      if (points == 0)
+      {
+        this->FailInput("the input has no points (joints) at " + this->StepText(0));
+        return false;
+      }
+      this->Joints = points;
+      this->Positions.assign(poses * static_cast<std::size_t>(points) * 3, 0.0);
+      this->Structure = vtkSmartPointer<vtkPolyData>::New();
+      this->Structure->CopyStructure(input);
+      this->Structure->GetCellData()->ShallowCopy(input->GetCellData());
+      this->Structure->GetFieldData()->ShallowCopy(input->GetFieldData());
+      if (auto* unit =
+            vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("LengthUnit")))
+      {
+        this->UnitFromData = unit->GetNumberOfValues() > 0 ? unit->GetValue(0) : "";
+      }
+      vtkPointData* pd = input->GetPointData();
+      for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+      {
+        vtkAbstractArray* array = pd->GetAbstractArray(a);
+        if (array && array->GetName() && !IsComputedArray(array->GetName()))
+        {
+          this->PointArrays.push_back({ array, nullptr });
+        }
+      }
+    }
+    else if (points != this->Joints)
+    {
+      this->FailInput("the number of points changes from " + std::to_string(this->Joints) +
+        " at " + this->StepText(0) + " to " + std::to_string(points) + " at " +
+        this->StepText(step) + "; every time step must hold the same joints");
+      return false;
+    }
+
+    double* target = this->Positions.data() + step * static_cast<std::size_t>(points) * 3;
+    vtkDataArray* coordinates = input->GetPoints()->GetData();
+    if (auto* doubles = vtkDoubleArray::SafeDownCast(coordinates))
+    {
+      std::copy_n(doubles->GetPointer(0), points * 3, target);
+    }
+    else
+    {
+      for (vtkIdType p = 0; p < points; ++p)
+      {
+        coordinates->GetTuple(p, target + 3 * p);
+      }
+    }
+
+    if (step > 0)
+    {
+      for (auto& entry : this->PointArrays)
+      {
+        vtkAbstractArray* array = input->GetPointData()->GetAbstractArray(entry.FirstStep->GetName());
+        if (array == entry.FirstStep.GetPointer())
+        {
+          continue; // the same array object at every step: kept once
+        }
+        if (!array || array->GetNumberOfComponents() != entry.FirstStep->GetNumberOfComponents() ||
+          array->GetDataType() != entry.FirstStep->GetDataType())
+        {
+          this->FailInput(std::string("the point array '") + entry.FirstStep->GetName() +
+            "' is missing or changes type at " + this->StepText(step));
+          return false;
+        }
+        if (!entry.Stacked)
+        {
+          entry.Stacked.TakeReference(entry.FirstStep->NewInstance());
+          entry.Stacked->SetName(entry.FirstStep->GetName());
+          entry.Stacked->SetNumberOfComponents(entry.FirstStep->GetNumberOfComponents());
+          entry.Stacked->SetNumberOfTuples(static_cast<vtkIdType>(poses) * points);
+          for (std::size_t s = 0; s < step; ++s)
+          {
+            entry.Stacked->InsertTuples(static_cast<vtkIdType>(s) * points, points, 0, entry.FirstStep);
+          }
+        }
+        entry.Stacked->InsertTuples(static_cast<vtkIdType>(step) * points, points, 0, array);
+      }
+    }
+    return true;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkJitterCorrectionFilter::vtkJitterCorrectionFilter()
+  : Internal(new Internals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkJitterCorrectionFilter::~vtkJitterCorrectionFilter() = default;
+
+//------------------------------------------------------------------------------
+int vtkJitterCorrectionFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  Internals& internal = *this->Internal;
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformationDoubleVectorKey* stepsKey = vtkStreamingDemandDrivenPipeline::TIME_STEPS();
+  std::vector<double> times;
+  if (inInfo->Has(stepsKey))
+  {
+    const double* steps = inInfo->Get(stepsKey);
+    times.assign(steps, steps + inInfo->Length(stepsKey));
+  }
+
+  // Called whenever this filter or anything upstream changed: find out which, so that a
+  // property change recomputes from the kept input and an upstream change pulls it again.
+  vtkExecutive* upstream = this->GetInputExecutive(0, 0);
+  auto* pipeline = vtkDemandDrivenPipeline::SafeDownCast(upstream);
+  const vtkMTimeType upstreamMTime = pipeline ? pipeline->GetPipelineMTime() : 0;
+  if (upstream != internal.Upstream || upstreamMTime != internal.UpstreamMTime ||
+    times != internal.Times)
+  {
+    internal.ForgetInput();
+    internal.Upstream = upstream;
+    internal.UpstreamMTime = upstreamMTime;
+  }
+  internal.Times = std::move(times);
+  internal.Temporal = internal.Times.size() >= 2;
+  internal.TimesError = internal.Temporal
+    ? jitter::ValidateTimes(internal.Times.data(), internal.Times.size())
+    : std::string();
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkJitterCorrectionFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  Internals& internal = *this->Internal;
+  if (!internal.Temporal || !internal.TimesError.empty())
+  {
+    return 1; // the request goes upstream as it came
+  }
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (!internal.InputReady && internal.InputError.empty())
+  {
+    internal.Pulling = true;
+    internal.LastPulledTime = internal.Times[internal.NextStep];
+  }
+  // Once the whole input is kept, ask upstream for the step it already holds, so that it
+  // does not execute again.
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), internal.LastPulledTime);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkJitterCorrectionFilter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& internal = *this->Internal;
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+
+  if (!internal.Temporal)
+  {
+    vtkWarningMacro("The input has a single time step: there is no motion to correct, so it "
+                    "passes through unchanged.");
+    output->ShallowCopy(input);
+    return 1;
+  }
+  if (!internal.TimesError.empty())
+  {
+    vtkErrorMacro("Invalid input time steps: " << internal.TimesError);
+    output->Initialize();
+    return 1;
+  }
+
+  if (internal.Pulling)
+  {
+    const std::size_t step = internal.NextStep;
+    if (internal.Gather(input, step) && ++internal.NextStep < internal.Times.size())
+    {
+      request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+      return 1;
+    }
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    internal.Pulling = false;
+    internal.InputReady = internal.InputError.empty();
+    internal.ResultReady = false;
+  }
+  if (!internal.InputError.empty())
+  {
+    vtkErrorMacro("Invalid input: " << internal.InputError);
+    output->Initialize();
+    return 1;
+  }
+
+  if (!internal.ResultReady || this->GetMTime() > internal.ResultMTime)
+  {
+    this->Correct();
+  }
+  if (!internal.ResultError.empty())
+  {
+    vtkErrorMacro(<< internal.ResultError);
+    output->Initialize();
+    return 1;
+  }
+
+  double requested = internal.Times.front();
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  // The step shown at time t is the last one that started at or before t.
+  const auto after = std::upper_bound(internal.Times.begin(), internal.Times.end(), requested);
+  const std::size_t step =
+    after == internal.Times.begin() ? 0 : static_cast<std::size_t>(after - internal.Times.begin()) - 1;
+  this->FillOutput(step, output);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requested);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::Correct()
+{
+  Internals& internal = *this->Internal;
+  internal.ResultReady = false;
+  internal.ResultError.clear();
+  internal.ResultMTime = this->GetMTime();
+
+  jitter::Parameters parameters;
+  parameters.VelocityThreshold = this->VelocityThreshold;
+  parameters.Window = this->Window;
+  parameters.CorrectTwitches = this->CorrectTwitches != 0;
+  parameters.CorrectJumps = this->CorrectJumps != 0;
+  if (this->WindowUnit < POSES || this->WindowUnit > MILLISECONDS)
+  {
+    internal.ResultError = "WindowUnit must be 0 (Poses), 1 (Seconds) or 2 (Milliseconds), got " +
+      std::to_string(this->WindowUnit);
+    return;
+  }
+  parameters.Unit = static_cast<jitter::WindowUnit>(this->WindowUnit);
+  if (this->InterpolationMethod != DEFAULT)
+  {
+    internal.ResultError =
+      "InterpolationMethod must be 0 (Default), got " + std::to_string(this->InterpolationMethod);
+    return;
+  }
+  parameters.InterpolationMethod = jitter::Method::Default;
+  switch (this->LengthUnit)
+  {
+    case AUTO:
+      if (internal.UnitFromData.empty())
+      {
+        parameters.MetresPerUnit = 1.0;
+      }
+      else if ((parameters.MetresPerUnit = jitter::MetresPerUnit(internal.UnitFromData)) == 0.0)
+      {
+        internal.ResultError = "the input's LengthUnit field data is '" + internal.UnitFromData +
+          "', not one of m, cm or mm; set LengthUnit explicitly";
+        return;
+      }
+      break;
+    case METERS:
+      parameters.MetresPerUnit = 1.0;
+      break;
+    case CENTIMETERS:
+      parameters.MetresPerUnit = 0.01;
+      break;
+    case MILLIMETERS:
+      parameters.MetresPerUnit = 0.001;
+      break;
+    default:
+      internal.ResultError =
+        "LengthUnit must be 0 (Auto), 1 (Meters), 2 (Centimeters) or 3 (Millimeters), got " +
+        std::to_string(this->LengthUnit);
+      return;
+  }
+
+  jitter::RecordingView recording;
+  recording.Times = internal.Times.data();
+  recording.Positions = internal.Positions.data();
+  recording.Poses = internal.Times.size();
+  recording.Joints = static_cast<std::size_t>(internal.Joints);
+  try
+  {
+    internal.Result = jitter::Correct(recording, parameters);
+    internal.ResultReady = true;
+    ++this->NumberOfCorrections;
+  }
+  catch (const jitter::Error& error)
+  {
+    internal.ResultError = error.what();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output)
+{
+  Internals& internal = *this->Internal;
+  const vtkIdType joints = internal.Joints;
+  const std::size_t first = step * static_cast<std::size_t>(joints);
+
+  output->Initialize();
+  output->CopyStructure(internal.Structure);
+  auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(joints);
+  std::copy_n(internal.Result.Positions.data() + first * 3, joints * 3, coordinates->GetPointer(0));
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
+  output->SetPoints(points);
+
+  vtkPointData* pd = output->GetPointData();
+  for (const auto& entry : internal.PointArrays)
+  {
+    if (!entry.Stacked)
+    {
+      pd->AddArray(entry.FirstStep);
+      continue;
+    }
+    vtkSmartPointer<vtkAbstractArray> slice;
+    slice.TakeReference(entry.Stacked->NewInstance());
+    slice->SetName(entry.Stacked->GetName());
+    slice->SetNumberOfComponents(entry.Stacked->GetNumberOfComponents());
+    slice->SetNumberOfTuples(joints);
+    slice->InsertTuples(0, joints, static_cast<vtkIdType>(first), entry.Stacked);
+    pd->AddArray(slice);
+  }
+
+  auto labels = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  labels->SetName(ArtifactTypeName);
+  labels->SetNumberOfTuples(joints);
+  std::copy_n(internal.Result.Labels.data() + first, joints, labels->GetPointer(0));
+  pd->AddArray(labels);
+  auto speeds = vtkSmartPointer<vtkDoubleArray>::New();
+  speeds->SetName(SpeedName);
+  speeds->SetNumberOfTuples(joints);
+  std::copy_n(internal.Result.Speeds.data() + first, joints, speeds->GetPointer(0));
+  pd->AddArray(speeds);
+
+  output->GetCellData()->ShallowCopy(internal.Structure->GetCellData());
+  vtkFieldData* fd = output->GetFieldData();
+  fd->ShallowCopy(internal.Structure->GetFieldData());
+  const jitter::Counts& totals = internal.Result.Totals;
+  fd->AddArray(CountArray("NumberOfTwitches", totals.Twitches));
+  fd->AddArray(CountArray("NumberOfJumps", totals.Jumps));
+  fd->AddArray(CountArray("NumberOfCorrectedPoints", totals.CorrectedPoints));
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "VelocityThreshold: " << this->VelocityThreshold << " m/s\n";
+  os << indent << "Window: " << this->Window << "\n";
+  os << indent << "WindowUnit: " << this->WindowUnit << "\n";
+  os << indent << "InterpolationMethod: " << this->InterpolationMethod << "\n";
+  os << indent << "CorrectTwitches: " << this->CorrectTwitches << "\n";
+  os << indent << "CorrectJumps: " << this->CorrectJumps << "\n";
+  os << indent << "LengthUnit: " << this->LengthUnit << "\n";
+  os << indent << "NumberOfCorrections: " << this->NumberOfCorrections << "\n";
+}

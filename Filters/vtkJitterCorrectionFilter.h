@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkJitterCorrectionFilter
+ * @brief   Removes twitches and jumps from temporal joint positions.
+ *
+ * The input is a temporal vtkPolyData: one time step per pose (TIME_STEPS holds the
+ * timestamps, in seconds) and the same points at every step, point j being joint j.
+ * On its first request the filter pulls every time step from upstream once, corrects the
+ * whole recording, and keeps the result; any later time request is answered from that
+ * result without executing upstream again. A property change recomputes from the kept
+ * input; a change upstream pulls the input again.
+ *
+ * Each output step is the input step's structure (cells, point, cell and field arrays)
+ * with corrected point coordinates, plus the point arrays `ArtifactType` (unsigned char:
+ * 0 none, 1 twitch, 2 jump, 3 held, 4 detected but left) and `Speed` (m/s along the
+ * corrected trajectory, 0 at the first pose), and the field arrays `NumberOfTwitches`,
+ * `NumberOfJumps` and `NumberOfCorrectedPoints` (totals over the whole recording).
+ *
+ * Cells and cell data come from the first time step; point arrays that differ between
+ * steps are kept per step.
+ */
+#ifndef vtkJitterCorrectionFilter_h
+#define vtkJitterCorrectionFilter_h
+
+#include "JitterCorrectionFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <cstddef>
+#include <memory>
+
+class JITTERCORRECTIONFILTERS_EXPORT vtkJitterCorrectionFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkJitterCorrectionFilter* New();
+  vtkTypeMacro(vtkJitterCorrectionFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum WindowUnits
+  {
+    POSES = 0,
+    SECONDS = 1,
+    MILLISECONDS = 2
+  };
+
+  enum InterpolationMethods
+  {
+    DEFAULT = 0
+  };
+
+  enum LengthUnits
+  {
+    AUTO = 0,
+    METERS = 1,
+    CENTIMETERS = 2,
+    MILLIMETERS = 3
+  };
+
+  ///@{
+  /**
+   * Speed above which a movement between two poses is an artifact, in m/s (> 0).
+   * Default 1.0.
+   */
+  vtkSetMacro(VelocityThreshold, double);
+  vtkGetMacro(VelocityThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * How far after a fast movement the filter looks for the joint to come back, in
+   * WindowUnit (a whole number of poses, or a duration). Default 5.
+   */
+  vtkSetMacro(Window, double);
+  vtkGetMacro(Window, double);
+  ///@}
+
+  ///@{
+  /**
+   * Unit of Window: POSES (default), SECONDS or MILLISECONDS.
+   */
+  vtkSetMacro(WindowUnit, int);
+  vtkGetMacro(WindowUnit, int);
+  void SetWindowUnitToPoses() { this->SetWindowUnit(POSES); }
+  void SetWindowUnitToSeconds() { this->SetWindowUnit(SECONDS); }
+  void SetWindowUnitToMilliseconds() { this->SetWindowUnit(MILLISECONDS); }
+  ///@}
+
+  ///@{
+  /**
+   * How corrected samples are estimated. DEFAULT: straight line between the two poses
+   * that bound the artifact.
+   */
+  vtkSetMacro(InterpolationMethod, int);
+  vtkGetMacro(InterpolationMethod, int);
+  ///@}
+
+  ///@{
+  /**
+   * Whether twitches (short false detections that come back) and jumps (a joint that
+   * moves to a new place too fast) are corrected. When off, the event is left as it is
+   * and labelled "detected". Both on by default.
+   */
+  vtkSetMacro(CorrectTwitches, vtkTypeBool);
+  vtkGetMacro(CorrectTwitches, vtkTypeBool);
+  vtkBooleanMacro(CorrectTwitches, vtkTypeBool);
+  vtkSetMacro(CorrectJumps, vtkTypeBool);
+  vtkGetMacro(CorrectJumps, vtkTypeBool);
+  vtkBooleanMacro(CorrectJumps, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Unit of the input coordinates. AUTO (default) takes the string field-data array
+   * `LengthUnit` of the input ("m", "cm" or "mm") when there is one, else metres.
+   */
+  vtkSetMacro(LengthUnit, int);
+  vtkGetMacro(LengthUnit, int);
+  ///@}
+
+  /**
+   * How many times the whole recording has been corrected since this filter was made.
+   * Lets callers and tests see that a time request was served from the kept result.
+   */
+  vtkGetMacro(NumberOfCorrections, int);
+
+protected:
+  vtkJitterCorrectionFilter();
+  ~vtkJitterCorrectionFilter() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double VelocityThreshold = 1.0;
+  double Window = 5.0;
+  int WindowUnit = POSES;
+  int InterpolationMethod = DEFAULT;
+  vtkTypeBool CorrectTwitches = 1;
+  vtkTypeBool CorrectJumps = 1;
+  int LengthUnit = AUTO;
+  int NumberOfCorrections = 0;
+
+private:
+  void Correct();
+  void FillOutput(std::size_t step, vtkPolyData* output);
+
+  vtkJitterCorrectionFilter(const vtkJitterCorrectionFilter&) = delete;
+  void operator=(const vtkJitterCorrectionFilter&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkJointSequenceReader
+ * @brief   Reads a joint table (one row per pose) as a temporal vtkPolyData.
+ *
+ * The file has a header row `Timestamp <Joint>_X <Joint>_Y <Joint>_Z ...`, tab or comma
+ * separated (detected), optionally preceded by `key<TAB>value` metadata lines, then one row
+ * per pose with the timestamp in seconds. The output holds one point (double precision)
+ * and one vertex per joint, the string point array `JointName`, the string field array
+ * `LengthUnit` ("m" unless the file says otherwise), and announces the timestamps as
+ * TIME_STEPS. A malformed file is an error naming the file and the line; nothing is output.
+ */
+#ifndef vtkJointSequenceReader_h
+#define vtkJointSequenceReader_h
+
+#include "JitterCorrectionFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory>
+
+class JITTERCORRECTIONFILTERS_EXPORT vtkJointSequenceReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkJointSequenceReader* New();
+  vtkTypeMacro(vtkJointSequenceReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The file to read.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /**
+   * Whether the file looks like a joint table (used by ParaView to pick the reader).
+   */
+  int CanReadFile(const char* fileName);
+
+  ///@{
+  /**
+   * Figures of the last file read (0 before a successful read).
+   */
+  vtkIdType GetNumberOfPoses() const;
+  vtkIdType GetNumberOfJoints() const;
+  ///@}
+
+protected:
+  vtkJointSequenceReader();
+  ~vtkJointSequenceReader() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+
+private:
+  vtkJointSequenceReader(const vtkJointSequenceReader&) = delete;
+  void operator=(const vtkJointSequenceReader&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The reference cases of ../shared/golden (cases.json), shared by the tests of every layer.
+#ifndef GoldenCases_h
+#define GoldenCases_h
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace jitter_testing
+{
+
+struct GoldenCase
+{
+  std::string Name; // e.g. steady30_1_5_poses_default, from the expected file's name
+  std::string Input;    // absolute path
+  std::string Expected; // absolute path
+  double VelocityThreshold = 0.0;
+  double Window = 0.0;
+  std::string WindowUnit; // poses, s, ms
+  std::string Method;     // default, linear, cubic, pchip, akima
+  std::size_t Jumps = 0;
+  std::size_t Twitches = 0;
+  std::size_t CorrectedPoints = 0;
+  std::size_t Poses = 0;
+  std::size_t Joints = 0;
+};
+
+// The folder of the golden files (compiled in; JITTER_GOLDEN_DIR in the environment wins).
+std::string GoldenDirectory();
+
+// Every case of cases.json, or only those whose method is `method` when it is not empty.
+// Throws std::runtime_error when the file is missing or malformed.
+std::vector<GoldenCase> LoadGoldenCases(const std::string& method = std::string());
+
+} // namespace jitter_testing
+
+#endif
