@@ -1,0 +1,269 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkJointSequenceReader and vtkJointSequenceWriter: what the reader outputs, how it
+// reports a bad file, and that a write then read gives back the same recording bit for bit
+// without ever leaving a half-written file.
+#include "GoldenCases.h"
+#include "PipelineTestUtilities.h"
+#include "vtkJitterCorrectionFilter.h"
+#include "vtkJointSequenceReader.h"
+#include "vtkJointSequenceWriter.h"
+
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace
+{
+
+std::string GoldenInput()
+{
+  return jitter_testing::GoldenDirectory() + "/steady30.tsv";
+}
+
+class TemporaryFolder
+{
+public:
+  TemporaryFolder()
+  {
+    char pattern[] = "/tmp/jitter-io-XXXXXX";
+    Path = ::mkdtemp(pattern);
+  }
+  ~TemporaryFolder() { std::system(("rm -rf '" + Path + "'").c_str()); }
+  std::string File(const std::string& name) const { return Path + "/" + name; }
+  std::string Path;
+};
+
+void WriteText(const std::string& path, const std::string& text)
+{
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string ReadText(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+bool Exists(const std::string& path)
+{
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+TEST(JointSequenceReader, OutputsOneTemporalPointPerJoint)
+{
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(GoldenInput().c_str());
+  reader->UpdateInformation();
+  vtkInformation* info = reader->GetOutputInformation(0);
+  ASSERT_TRUE(info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  EXPECT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 400);
+  EXPECT_EQ(reader->GetNumberOfPoses(), 400);
+  EXPECT_EQ(reader->GetNumberOfJoints(), 5);
+  const double* range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  EXPECT_DOUBLE_EQ(range[0], 0.0);
+
+  const double t1 = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[1];
+  reader->UpdateTimeStep(t1);
+  vtkPolyData* output = reader->GetOutput();
+  ASSERT_EQ(output->GetNumberOfPoints(), 5);
+  EXPECT_EQ(output->GetNumberOfVerts(), 5);
+  EXPECT_EQ(output->GetPoints()->GetDataType(), VTK_DOUBLE);
+  double xyz[3];
+  output->GetPoint(0, xyz);
+  EXPECT_EQ(xyz[0], -0.5904124165621811); // second row, Head_X, exactly
+  auto* names = vtkStringArray::SafeDownCast(output->GetPointData()->GetAbstractArray("JointName"));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetValue(0), "Head");
+  EXPECT_EQ(names->GetValue(4), "FootLeft");
+  auto* unit = vtkStringArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("LengthUnit"));
+  ASSERT_NE(unit, nullptr);
+  EXPECT_EQ(unit->GetValue(0), "m");
+  EXPECT_EQ(output->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), t1);
+}
+
+TEST(JointSequenceReader, CanReadFileRecognisesJointTables)
+{
+  TemporaryFolder folder;
+  vtkNew<vtkJointSequenceReader> reader;
+  EXPECT_EQ(reader->CanReadFile(GoldenInput().c_str()), 1);
+  WriteText(folder.File("meta.tsv"), "Subject\tS1\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n");
+  EXPECT_EQ(reader->CanReadFile(folder.File("meta.tsv").c_str()), 1);
+  WriteText(folder.File("other.csv"), "a,b,c\n1,2,3\n");
+  EXPECT_EQ(reader->CanReadFile(folder.File("other.csv").c_str()), 0);
+  EXPECT_EQ(reader->CanReadFile(folder.File("missing.tsv").c_str()), 0);
+}
+
+TEST(JointSequenceReader, MalformedFileIsAnErrorNamingFileAndLine)
+{
+  TemporaryFolder folder;
+  const std::string path = folder.File("ragged.tsv");
+  WriteText(path, "Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\t2\n");
+  vtkNew<vtkJointSequenceReader> reader;
+  vtkNew<jitter_testing::MessageObserver> messages;
+  reader->AddObserver(vtkCommand::ErrorEvent, messages);
+  reader->SetFileName(path.c_str());
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, messages);
+  reader->Update();
+  ASSERT_FALSE(messages->Errors.empty());
+  EXPECT_NE(messages->Errors[0].find(path + ": line 3: expected 4 cells"), std::string::npos)
+    << messages->Errors[0];
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(reader->GetNumberOfPoses(), 0);
+  EXPECT_EQ(ReadText(path), "Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\t2\n"); // untouched
+}
+
+TEST(JointSequenceReader, MissingFileNameAndDirectoryAreErrors)
+{
+  vtkNew<vtkJointSequenceReader> reader;
+  vtkNew<jitter_testing::MessageObserver> messages;
+  reader->AddObserver(vtkCommand::ErrorEvent, messages);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, messages);
+  reader->Update();
+  ASSERT_FALSE(messages->Errors.empty());
+  EXPECT_NE(messages->Errors[0].find("No FileName set"), std::string::npos);
+  messages->Errors.clear();
+  reader->SetFileName("/tmp");
+  reader->Update();
+  ASSERT_FALSE(messages->Errors.empty());
+  EXPECT_NE(messages->Errors[0].find("/tmp: is a directory"), std::string::npos);
+}
+
+// Reads every time step of a file through the reader.
+struct Recording
+{
+  std::vector<double> Times;
+  std::vector<double> Positions;
+  std::vector<std::string> Names;
+  std::string Unit;
+};
+
+Recording ReadAll(const std::string& path)
+{
+  Recording r;
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->UpdateInformation();
+  vtkInformation* info = reader->GetOutputInformation(0);
+  const int n = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  const double* steps = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  for (int i = 0; i < n; ++i)
+  {
+    reader->UpdateTimeStep(steps[i]);
+    vtkPolyData* output = reader->GetOutput();
+    r.Times.push_back(steps[i]);
+    for (vtkIdType j = 0; j < output->GetNumberOfPoints(); ++j)
+    {
+      double xyz[3];
+      output->GetPoint(j, xyz);
+      r.Positions.insert(r.Positions.end(), xyz, xyz + 3);
+      if (i == 0)
+      {
+        r.Names.push_back(
+          vtkStringArray::SafeDownCast(output->GetPointData()->GetAbstractArray("JointName"))->GetValue(j));
+      }
+    }
+    r.Unit =
+      vtkStringArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("LengthUnit"))->GetValue(0);
+  }
+  return r;
+}
+
+void ExpectIdentical(const Recording& a, const Recording& b)
+{
+  EXPECT_EQ(a.Names, b.Names);
+  EXPECT_EQ(a.Unit, b.Unit);
+  ASSERT_EQ(a.Times.size(), b.Times.size());
+  ASSERT_EQ(a.Positions.size(), b.Positions.size());
+  EXPECT_EQ(0, std::memcmp(a.Times.data(), b.Times.data(), a.Times.size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(a.Positions.data(), b.Positions.data(), a.Positions.size() * sizeof(double)));
+}
+
+TEST(JointSequenceWriter, RoundTripIsBitForBit)
+{
+  TemporaryFolder folder;
+  const Recording original = ReadAll(GoldenInput());
+  for (const char* name : { "copy.tsv", "copy.csv" })
+  {
+    vtkNew<vtkJointSequenceReader> reader;
+    reader->SetFileName(GoldenInput().c_str());
+    vtkNew<vtkJointSequenceWriter> writer;
+    writer->SetInputConnection(reader->GetOutputPort());
+    writer->SetFileName(folder.File(name).c_str());
+    ASSERT_EQ(writer->Write(), 1);
+    ExpectIdentical(ReadAll(folder.File(name)), original);
+  }
+  EXPECT_NE(ReadText(folder.File("copy.csv")).find("Timestamp,Head_X,"), std::string::npos);
+}
+
+TEST(JointSequenceWriter, WritesTheCorrectedRecordingAndKeepsTheUnit)
+{
+  TemporaryFolder folder;
+  const std::string input = folder.File("cm.tsv");
+  WriteText(input, "LengthUnit\tcm\nTimestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t500\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n");
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(input.c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkJointSequenceWriter> writer;
+  writer->SetInputConnection(filter->GetOutputPort());
+  writer->SetFileName(folder.File("out.tsv").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  // 5 m in 1 s is a twitch: pose 1 is interpolated back to 0. The unit line is kept.
+  EXPECT_EQ(ReadText(folder.File("out.tsv")),
+    "LengthUnit\tcm\nTimestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t0\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n");
+}
+
+TEST(JointSequenceWriter, FailureLeavesNoFileAndKeepsAnExistingOne)
+{
+  TemporaryFolder folder;
+  vtkNew<jitter_testing::CountingJointSource> source;
+  source->Joints = 2;
+  source->Times = { 0, 1, 2 };
+  source->Positions.assign(3 * 2 * 3, 0.5);
+  source->DropPointAtStep = 2; // the writer cannot make a table of this
+
+  const std::string existing = folder.File("precious.tsv");
+  WriteText(existing, "the only copy\n");
+  vtkNew<vtkJointSequenceWriter> writer;
+  vtkNew<jitter_testing::MessageObserver> messages;
+  writer->AddObserver(vtkCommand::ErrorEvent, messages);
+  writer->SetInputConnection(source->GetOutputPort());
+  writer->SetFileName(existing.c_str());
+  EXPECT_EQ(writer->Write(), 0);
+  ASSERT_FALSE(messages->Errors.empty());
+  EXPECT_NE(messages->Errors[0].find("the number of points changes from 2 to 1 at time step 2"),
+    std::string::npos)
+    << messages->Errors[0];
+  EXPECT_EQ(ReadText(existing), "the only copy\n");
+
+  messages->Errors.clear();
+  source->DropPointAtStep = static_cast<std::size_t>(-1);
+  const std::string unwritable = folder.File("missing-folder/out.tsv");
+  writer->SetFileName(unwritable.c_str());
+  EXPECT_EQ(writer->Write(), 0);
+  ASSERT_FALSE(messages->Errors.empty());
+  EXPECT_NE(messages->Errors[0].find(unwritable + ": cannot create"), std::string::npos)
+    << messages->Errors[0];
+  EXPECT_FALSE(Exists(unwritable));
+
+  // And it works once the input is good and the folder exists: nothing else is left there.
+  writer->SetFileName(existing.c_str());
+  EXPECT_EQ(writer->Write(), 1);
+  EXPECT_EQ(ReadText(existing).rfind("Timestamp\tJoint0_X", 0), 0u);
+}
+
+} // namespace

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A temporal source that counts its executions, and an observer that keeps the messages
+// an algorithm reports: what the pipeline tests need to see how often upstream runs and
+// what the user is told.
+#ifndef PipelineTestUtilities_h
+#define PipelineTestUtilities_h
+
+#include "vtkCommand.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string>
+#include <vector>
+
+namespace jitter_testing
+{
+
+// One point per joint, one time step per pose; point j of step p at Positions[p][j].
+class CountingJointSource : public vtkPolyDataAlgorithm
+{
+public:
+  static CountingJointSource* New();
+  vtkTypeMacro(CountingJointSource, vtkPolyDataAlgorithm);
+
+  std::vector<double> Times;
+  std::vector<double> Positions; // pose-major, 3 per joint
+  std::size_t Joints = 0;
+  int Executions = 0;
+  // Test knobs for bad or unusual input.
+  std::size_t DropPointAtStep = static_cast<std::size_t>(-1);
+  bool FloatPoints = false;
+  bool VaryingPointArray = false;
+  std::string LengthUnit; // adds the LengthUnit field array when not empty
+
+protected:
+  CountingJointSource();
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+};
+
+class MessageObserver : public vtkCommand
+{
+public:
+  static MessageObserver* New() { return new MessageObserver; }
+  void Execute(vtkObject*, unsigned long event, void* data) override;
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+  std::string AllErrors() const;
+};
+
+} // namespace jitter_testing
+
+#endif
