@@ -6,6 +6,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -97,10 +98,15 @@ int vtkJointSequenceReader::RequestInformation(
   Internals& internal = *this->Internal;
   internal.Loaded = false;
   internal.Table = jitter::JointTable();
+  this->SetErrorCode(vtkErrorCode::NoError);
+  // A bad file is reported once, clearly, and gives an empty output; the pipeline itself
+  // carries on (returning failure would add the executive's own, much less readable,
+  // report). ErrorCode tells programs what happened.
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro("No FileName set: give the joint table (.tsv, .csv or .txt) to read.");
-    return 0;
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return 1;
   }
   try
   {
@@ -109,12 +115,14 @@ int vtkJointSequenceReader::RequestInformation(
   catch (const jitter::Error& error)
   {
     vtkErrorMacro(<< error.what());
-    return 0;
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
   }
   catch (const std::bad_alloc&)
   {
     vtkErrorMacro(<< this->FileName << ": not enough memory to read the file");
-    return 0;
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+    return 1;
   }
   const jitter::JointTable& table = internal.Table;
 
@@ -148,12 +156,13 @@ int vtkJointSequenceReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
-  if (!internal.Loaded)
-  {
-    return 0; // RequestInformation has reported why
-  }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  if (!internal.Loaded)
+  {
+    output->Initialize(); // RequestInformation has reported why
+    return 1;
+  }
   const jitter::JointTable& table = internal.Table;
 
   std::size_t step = 0;

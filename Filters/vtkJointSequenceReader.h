@@ -8,7 +8,8 @@
  * per pose with the timestamp in seconds. The output holds one point (double precision)
  * and one vertex per joint, the string point array `JointName`, the string field array
  * `LengthUnit` ("m" unless the file says otherwise), and announces the timestamps as
- * TIME_STEPS. A malformed file is an error naming the file and the line; nothing is output.
+ * TIME_STEPS. A malformed file is an error naming the file and the line; the output is then
+ * empty and GetErrorCode() is not vtkErrorCode::NoError.
  */
 #ifndef vtkJointSequenceReader_h
 #define vtkJointSequenceReader_h

@@ -36,7 +36,7 @@
                             default_values="1.0">
         <DoubleRangeDomain name="range" min="0.001" max="20"/>
         <Documentation>
-          Speed in metres per second above which the movement of a joint between two
+          Speed (m/s) above which the movement of a joint between two
           consecutive poses starts an artifact. Must be greater than 0.
         </Documentation>
       </DoubleVectorProperty>

@@ -8,6 +8,7 @@
 #include "vtkJointSequenceReader.h"
 #include "vtkJointSequenceWriter.h"
 
+#include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
@@ -123,6 +124,8 @@ TEST(JointSequenceReader, MalformedFileIsAnErrorNamingFileAndLine)
     << messages->Errors[0];
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
   EXPECT_EQ(reader->GetNumberOfPoses(), 0);
+  EXPECT_EQ(reader->GetErrorCode(), vtkErrorCode::FileFormatError);
+  EXPECT_EQ(messages->Errors.size(), 1u) << messages->AllErrors(); // one clear message
   EXPECT_EQ(ReadText(path), "Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\t2\n"); // untouched
 }
 

@@ -1,0 +1,29 @@
+# The plugin as ParaView users drive it: pvpython scripts, and pvbatch under MPI.
+find_program(JITTER_PVPYTHON pvpython REQUIRED)
+find_program(JITTER_PVBATCH pvbatch REQUIRED)
+find_program(JITTER_MPIRUN NAMES mpirun mpiexec REQUIRED)
+
+set(plugin "$<TARGET_FILE:JitterCorrection>")
+set(environment "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
+
+foreach (name IN ITEMS golden_cases writer_round_trip plugin_proxies)
+  add_test(NAME pvpython.${name}
+    COMMAND "${JITTER_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py"
+      "${plugin}" "${JITTER_GOLDEN_DIR}")
+  set_tests_properties(pvpython.${name} PROPERTIES ENVIRONMENT "${environment}" TIMEOUT 600)
+endforeach ()
+
+# Found through PV_PLUGIN_PATH, with no LoadPlugin call.
+add_test(NAME pvpython.plugin_path
+  COMMAND "${JITTER_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_proxies.py"
+    "${plugin}" "${JITTER_GOLDEN_DIR}" --from-plugin-path)
+set_tests_properties(pvpython.plugin_path PROPERTIES
+  ENVIRONMENT "${environment};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:JitterCorrection>" TIMEOUT 600)
+
+# Open MPI refuses to start as root unless told; CI runs as root. Two ranks on two cores
+# may still need --oversubscribe where fewer slots are detected.
+add_test(NAME pvbatch.mpi2
+  COMMAND "${JITTER_MPIRUN}" --allow-run-as-root --oversubscribe -np 2
+    "${JITTER_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_pvbatch_mpi.py"
+    "${plugin}" "${JITTER_GOLDEN_DIR}")
+set_tests_properties(pvbatch.mpi2 PROPERTIES ENVIRONMENT "${environment}" TIMEOUT 600)

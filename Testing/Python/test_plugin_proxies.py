@@ -1,0 +1,97 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The plugin's proxies as pvpython users see them: names, properties, defaults,
+enumerations, documentation, menu category, and how bad input is reported."""
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+from jitter_test_support import arguments, fetch_step, field_value, load_plugin
+
+PLUGIN, GOLDEN, EXTRA = arguments()
+if "--from-plugin-path" in EXTRA:
+    # Found through PV_PLUGIN_PATH, not LoadPlugin: the proxies must exist already.
+    from paraview import simple
+else:
+    simple = load_plugin(PLUGIN)
+from paraview import servermanager
+
+
+class Proxies(unittest.TestCase):
+    def setUp(self):
+        self.reader = simple.JointSequenceReader(FileName=os.path.join(GOLDEN, "steady30.tsv"))
+        self.corrector = simple.JitterCorrection(Input=self.reader)
+
+    def tearDown(self):
+        simple.Delete(self.corrector)
+        simple.Delete(self.reader)
+
+    def test_properties_and_defaults(self):
+        c = self.corrector
+        self.assertEqual(c.VelocityThreshold, 1.0)
+        self.assertEqual(c.Window, 5.0)
+        self.assertEqual(c.WindowUnit, "Poses")
+        self.assertEqual(c.InterpolationMethod, "Default")
+        self.assertEqual(c.CorrectTwitches, 1)
+        self.assertEqual(c.CorrectJumps, 1)
+        self.assertEqual(c.LengthUnit, "Auto")
+        self.assertEqual(c.GetProperty("WindowUnit").Available,
+                         ["Poses", "Seconds", "Milliseconds"])
+        self.assertEqual(c.GetProperty("LengthUnit").Available,
+                         ["Auto", "Meters", "Centimeters", "Millimeters"])
+        self.assertEqual(len(c.TimestepValues), 400)
+
+    def test_every_property_is_documented(self):
+        proxy = self.corrector.SMProxy
+        names = ["VelocityThreshold", "Window", "WindowUnit", "InterpolationMethod",
+                 "CorrectTwitches", "CorrectJumps", "LengthUnit"]
+        for name in names:
+            documentation = proxy.GetProperty(name).GetDocumentation()
+            self.assertIsNotNone(documentation, name)
+            self.assertGreater(len(documentation.GetDescription().strip()), 20, name)
+        self.assertIn("m/s", proxy.GetProperty("VelocityThreshold").GetDocumentation().GetDescription())
+
+    def test_shown_in_the_temporal_menu(self):
+        prototype = servermanager.ProxyManager().SMProxyManager.GetPrototypeProxy(
+            "filters", "JitterCorrection")
+        hints = prototype.GetHints()
+        menu = hints.FindNestedElementByName("ShowInMenu")
+        self.assertIsNotNone(menu)
+        self.assertEqual(menu.GetAttribute("category"), "Temporal")
+        self.assertEqual(prototype.GetXMLLabel(), "Jitter Correction")
+
+    def test_properties_drive_the_filter(self):
+        self.corrector.VelocityThreshold = 1.0
+        self.corrector.Window = 5
+        data = fetch_step(self.corrector, 0.0)
+        self.assertEqual(field_value(data, "NumberOfJumps"), 46)
+        self.corrector.CorrectJumps = 0
+        data = fetch_step(self.corrector, 0.0)
+        self.assertEqual(field_value(data, "NumberOfJumps"), 0)
+        labels = data.GetPointData().GetArray("ArtifactType")
+        self.assertIsNotNone(labels)
+        self.assertIsNotNone(data.GetPointData().GetArray("Speed"))
+        self.assertEqual(data.GetPointData().GetAbstractArray("JointName").GetValue(0), "Head")
+
+    def test_invalid_threshold_gives_an_empty_output(self):
+        self.corrector.VelocityThreshold = 0.0
+        data = fetch_step(self.corrector, 0.0)
+        self.assertEqual(data.GetNumberOfPoints(), 0)
+
+    def test_reader_reports_a_malformed_file(self):
+        folder = tempfile.mkdtemp(prefix="jitter-pv-")
+        try:
+            path = os.path.join(folder, "bad.tsv")
+            with open(path, "w") as handle:
+                handle.write("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\tx\t3\n")
+            reader = simple.JointSequenceReader(FileName=path)
+            data = fetch_step(reader, 0.0)
+            self.assertEqual(data.GetNumberOfPoints(), 0)
+            simple.Delete(reader)
+        finally:
+            shutil.rmtree(folder)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0]], verbosity=2)
