@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// jitter-correct INPUT OUTPUT [options]: reader -> filter -> writer, the same classes the
+// ParaView plugin uses, in a plain VTK pipeline.
+#include "JitterCorrectOptions.h"
+
+#include "vtkCommand.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkJitterCorrectionFilter.h"
+#include "vtkJointSequenceReader.h"
+#include "vtkJointSequenceWriter.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+
+#include <climits>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace
+{
+
+// Collects what the pipeline reports instead of letting VTK print it with its own
+// decorations: the user sees "error: <message>" and nothing else.
+class Messages : public vtkCommand
+{
+public:
+  static Messages* New() { return new Messages; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    std::string text = data ? static_cast<const char*>(data) : "";
+    // vtkErrorMacro text starts with "ERROR: In <file>, line N\n<class> (<address>): ".
+    const std::size_t separator = text.find("): ");
+    if (separator != std::string::npos)
+    {
+      text = text.substr(separator + 3);
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    {
+      text.pop_back();
+    }
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings).push_back(text);
+  }
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+};
+
+long long Total(vtkPolyData* data, const char* name)
+{
+  auto* array = vtkIdTypeArray::SafeDownCast(data->GetFieldData()->GetArray(name));
+  return array ? static_cast<long long>(array->GetValue(0)) : -1;
+}
+
+// The same file under two names (or a link) would be replaced by its own correction.
+bool SameFile(const std::string& a, const std::string& b)
+{
+  struct stat first;
+  struct stat second;
+  return ::stat(a.c_str(), &first) == 0 && ::stat(b.c_str(), &second) == 0 &&
+    first.st_dev == second.st_dev && first.st_ino == second.st_ino;
+}
+
+int Fail(const std::vector<std::string>& errors)
+{
+  for (const auto& error : errors)
+  {
+    std::cerr << "error: " << error << "\n";
+  }
+  return 1;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  JitterCorrectOptions options;
+  const std::string why =
+    ParseJitterCorrectOptions(std::vector<std::string>(argv + 1, argv + argc), options);
+  if (!why.empty())
+  {
+    std::cerr << "error: " << why << "\n";
+    return 2;
+  }
+  if (options.Help)
+  {
+    std::cout << JitterCorrectUsage();
+    return 0;
+  }
+  if (options.Version)
+  {
+    std::cout << "jitter-correct " << JITTER_VERSION << "\n";
+    return 0;
+  }
+  if (SameFile(options.Input, options.Output))
+  {
+    return Fail({ options.Output + ": is the input file; write the correction to another file" });
+  }
+
+  vtkNew<Messages> messages;
+  vtkNew<vtkJointSequenceReader> reader;
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  vtkNew<vtkJointSequenceWriter> writer;
+  for (vtkObject* object : { static_cast<vtkObject*>(reader), static_cast<vtkObject*>(filter),
+         static_cast<vtkObject*>(writer) })
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, messages);
+    object->AddObserver(vtkCommand::WarningEvent, messages);
+  }
+
+  reader->SetFileName(options.Input.c_str());
+  reader->UpdateInformation();
+  if (!messages->Errors.empty())
+  {
+    return Fail(messages->Errors);
+  }
+
+  filter->SetInputConnection(reader->GetOutputPort());
+  filter->SetVelocityThreshold(options.Threshold);
+  filter->SetWindow(options.Window);
+  filter->SetWindowUnit(options.WindowUnit);
+  filter->SetInterpolationMethod(options.Method);
+  filter->SetCorrectTwitches(options.CorrectTwitches);
+  filter->SetCorrectJumps(options.CorrectJumps);
+  filter->SetLengthUnit(options.LengthUnit);
+  // Correct once up front: a bad parameter stops here, before any file is touched.
+  filter->Update();
+  if (!messages->Errors.empty())
+  {
+    return Fail(messages->Errors);
+  }
+
+  writer->SetInputConnection(filter->GetOutputPort());
+  writer->SetFileName(options.Output.c_str());
+  if (!writer->Write() || !messages->Errors.empty())
+  {
+    if (messages->Errors.empty())
+    {
+      messages->Errors.push_back(options.Output + ": the table could not be written");
+    }
+    return Fail(messages->Errors);
+  }
+
+  if (!options.Quiet)
+  {
+    for (const auto& warning : messages->Warnings)
+    {
+      std::cerr << "warning: " << warning << "\n";
+    }
+    vtkPolyData* output = filter->GetOutput();
+    std::cout << "jumps=" << Total(output, "NumberOfJumps")
+              << " twitches=" << Total(output, "NumberOfTwitches")
+              << " corrected_points=" << Total(output, "NumberOfCorrectedPoints")
+              << " poses=" << reader->GetNumberOfPoses() << " joints=" << reader->GetNumberOfJoints()
+              << "\n";
+  }
+  return 0;
+}

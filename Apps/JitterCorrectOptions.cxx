@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "JitterCorrectOptions.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace
+{
+
+bool ParseDouble(const std::string& text, double& value)
+{
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+')
+  {
+    ++begin;
+  }
+  const auto result = std::from_chars(begin, end, value);
+  return begin != end && result.ec == std::errc() && result.ptr == end;
+}
+
+// Index of `text` in `choices`, or -1.
+int Choose(const std::string& text, const std::vector<std::string>& choices)
+{
+  for (std::size_t i = 0; i < choices.size(); ++i)
+  {
+    if (choices[i] == text)
+    {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+std::string Join(const std::vector<std::string>& choices)
+{
+  std::string all;
+  for (const auto& choice : choices)
+  {
+    all += (all.empty() ? "" : "|") + choice;
+  }
+  return all;
+}
+
+} // namespace
+
+std::string JitterCorrectUsage()
+{
+  return "usage: jitter-correct INPUT OUTPUT [options]\n"
+         "\n"
+         "Corrects twitches and jumps in a joint table (one row per pose: Timestamp, then\n"
+         "<Joint>_X <Joint>_Y <Joint>_Z per joint; tab or comma separated) and writes the\n"
+         "corrected table to OUTPUT (comma separated if it ends in .csv, tab otherwise).\n"
+         "OUTPUT is replaced only once it is completely written.\n"
+         "\n"
+         "options:\n"
+         "  --threshold V          velocity threshold in m/s, > 0 (default 1)\n"
+         "  --window W             window, in the window unit (default 5)\n"
+         "  --window-unit U        poses|s|ms (default poses)\n"
+         "  --method M             default: straight line across the artifact\n"
+         "  --no-twitches          leave twitches as they are (labelled, not corrected)\n"
+         "  --no-jumps             leave jumps as they are (labelled, not corrected)\n"
+         "  --length-unit U        auto|m|cm|mm: unit of the coordinates (default auto: the\n"
+         "                         file's LengthUnit metadata line, else m)\n"
+         "  --quiet                print nothing on success\n"
+         "  --help                 print this help\n"
+         "  --version              print the version\n"
+         "\n"
+         "On success prints one line:\n"
+         "  jumps=N twitches=N corrected_points=N poses=T joints=J\n"
+         "and exits 0. On error prints 'error: ...' on stderr, exits 1 (2 for a bad command\n"
+         "line) and leaves no OUTPUT file behind.\n";
+}
+
+std::string ParseJitterCorrectOptions(
+  const std::vector<std::string>& arguments, JitterCorrectOptions& options)
+{
+  static const std::vector<std::string> windowUnits = { "poses", "s", "ms" };
+  static const std::vector<std::string> methods = { "default" };
+  static const std::vector<std::string> lengthUnits = { "auto", "m", "cm", "mm" };
+  std::vector<std::string> positional;
+  for (std::size_t i = 0; i < arguments.size(); ++i)
+  {
+    const std::string& argument = arguments[i];
+    auto value = [&](std::string& out) -> std::string {
+      if (i + 1 >= arguments.size())
+      {
+        return argument + " needs a value";
+      }
+      out = arguments[++i];
+      return "";
+    };
+    std::string text;
+    std::string why;
+    if (argument == "--help" || argument == "-h")
+    {
+      options.Help = true;
+    }
+    else if (argument == "--version")
+    {
+      options.Version = true;
+    }
+    else if (argument == "--quiet" || argument == "-q")
+    {
+      options.Quiet = true;
+    }
+    else if (argument == "--no-twitches")
+    {
+      options.CorrectTwitches = false;
+    }
+    else if (argument == "--no-jumps")
+    {
+      options.CorrectJumps = false;
+    }
+    else if (argument == "--threshold" || argument == "--window")
+    {
+      if (!(why = value(text)).empty())
+      {
+        return why;
+      }
+      double number = 0.0;
+      if (!ParseDouble(text, number) || !std::isfinite(number))
+      {
+        return argument + " expects a number, got '" + text + "'";
+      }
+      (argument == "--threshold" ? options.Threshold : options.Window) = number;
+    }
+    else if (argument == "--window-unit" || argument == "--method" || argument == "--length-unit")
+    {
+      if (!(why = value(text)).empty())
+      {
+        return why;
+      }
+      const auto& choices = argument == "--window-unit" ? windowUnits
+        : argument == "--method"                      ? methods
+                                                      : lengthUnits;
+      const int index = Choose(text, choices);
+      if (index < 0)
+      {
+        return argument + " expects " + Join(choices) + ", got '" + text + "'";
+      }
+      (argument == "--window-unit" ? options.WindowUnit
+          : argument == "--method" ? options.Method
+                                   : options.LengthUnit) = index;
+    }
+    else if (argument.size() > 1 && argument[0] == '-')
+    {
+      return "unknown option '" + argument + "' (see --help)";
+    }
+    else
+    {
+      positional.push_back(argument);
+    }
+  }
+  if (options.Help || options.Version)
+  {
+    return "";
+  }
+  if (positional.size() != 2)
+  {
+    return "expected INPUT and OUTPUT, got " + std::to_string(positional.size()) +
+      " file argument" + (positional.size() == 1 ? "" : "s") + " (see --help)";
+  }
+  options.Input = positional[0];
+  options.Output = positional[1];
+  return "";
+}

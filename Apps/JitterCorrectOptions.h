@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The command line of jitter-correct, parsed without any VTK so it can be tested alone.
+#ifndef JitterCorrectOptions_h
+#define JitterCorrectOptions_h
+
+#include <string>
+#include <vector>
+
+struct JitterCorrectOptions
+{
+  std::string Input;
+  std::string Output;
+  double Threshold = 1.0;
+  double Window = 5.0;
+  int WindowUnit = 0;   // vtkJitterCorrectionFilter::WindowUnits
+  int Method = 0;       // vtkJitterCorrectionFilter::InterpolationMethods
+  int LengthUnit = 0;   // vtkJitterCorrectionFilter::LengthUnits
+  bool CorrectTwitches = true;
+  bool CorrectJumps = true;
+  bool Quiet = false;
+  bool Help = false;
+  bool Version = false;
+};
+
+// Fills `options` from the arguments (without the program name). Returns an empty string
+// on success, otherwise what is wrong with the command line.
+std::string ParseJitterCorrectOptions(const std::vector<std::string>& arguments,
+  JitterCorrectOptions& options);
+
+// The --help text.
+std::string JitterCorrectUsage();
+
+#endif

@@ -1,0 +1,165 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""jitter-correct as a shell user runs it: the golden cases through the tool (output table
+within 1e-9 m, summary line with the reference counts), and every failure an 'error:'
+line, a non-zero exit and no output file left behind.
+
+    python3 test_jitter_correct.py TOOL GOLDEN_DIR
+"""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+TOOL, GOLDEN = sys.argv[1], sys.argv[2]
+UNITS = {"poses": "poses", "s": "s", "ms": "ms"}
+
+
+def read_table(path):
+    with open(path, newline="") as handle:
+        text = handle.read()
+    delimiter = "\t" if "\t" in text else ","
+    rows = [r for r in csv.reader(text.splitlines(), delimiter=delimiter) if r]
+    start = next(i for i, r in enumerate(rows) if r[0] == "Timestamp")
+    return rows[start], [[float(v) for v in r] for r in rows[start + 1:]]
+
+
+def run(*arguments):
+    return subprocess.run([TOOL, *arguments], capture_output=True, text=True, timeout=300)
+
+
+class GoldenThroughTheTool(unittest.TestCase):
+    def test_default_cases(self):
+        with open(os.path.join(GOLDEN, "cases.json")) as handle:
+            cases = [c for c in json.load(handle) if c["method"] == "default"]
+        self.assertGreaterEqual(len(cases), 10)
+        folder = tempfile.mkdtemp(prefix="jitter-cli-")
+        try:
+            for case in cases:
+                with self.subTest(case=case["expected"]):
+                    output = os.path.join(folder, "out.tsv")
+                    result = run(os.path.join(GOLDEN, case["input"]), output,
+                                 "--threshold", repr(case["velocity_threshold"]),
+                                 "--window", repr(case["window"]),
+                                 "--window-unit", UNITS[case["window_unit"]],
+                                 "--method", case["method"])
+                    self.assertEqual(result.returncode, 0, result.stderr)
+                    self.assertEqual(result.stdout,
+                                     "jumps=%d twitches=%d corrected_points=%d poses=%d joints=%d\n"
+                                     % (case["jumps"], case["twitches"], case["corrected_points"],
+                                        case["poses"], case["joints"]))
+                    header, got = read_table(output)
+                    e_header, expected = read_table(os.path.join(GOLDEN, case["expected"]))
+                    self.assertEqual(header, e_header)
+                    self.assertEqual(len(got), len(expected))
+                    worst = max(abs(a - b) for r, e in zip(got, expected) for a, b in zip(r, e))
+                    self.assertLessEqual(worst, 1e-9)
+        finally:
+            shutil.rmtree(folder)
+
+
+class Failures(unittest.TestCase):
+    def setUp(self):
+        self.folder = tempfile.mkdtemp(prefix="jitter-cli-")
+        self.input = os.path.join(GOLDEN, "steady30.tsv")
+        self.output = os.path.join(self.folder, "out.tsv")
+
+    def tearDown(self):
+        shutil.rmtree(self.folder)
+
+    def assertFailed(self, result, code, message):
+        self.assertEqual(result.returncode, code, result.stdout + result.stderr)
+        self.assertEqual(result.stdout, "")
+        self.assertTrue(result.stderr.startswith("error: "), result.stderr)
+        self.assertIn(message, result.stderr)
+
+    def test_malformed_input_names_file_and_line(self):
+        bad = os.path.join(self.folder, "bad.tsv")
+        with open(bad, "w") as handle:
+            handle.write("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.5\t1\tnope\t3\n")
+        self.assertFailed(run(bad, self.output), 1, bad + ": line 3: column 3 (A_Y): 'nope' is not a number")
+        self.assertFalse(os.path.exists(self.output))
+
+    def test_missing_input(self):
+        self.assertFailed(run(os.path.join(self.folder, "none.tsv"), self.output), 1,
+                          "none.tsv: cannot open: No such file or directory")
+        self.assertFalse(os.path.exists(self.output))
+
+    def test_invalid_parameters_leave_an_existing_output_alone(self):
+        with open(self.output, "w") as handle:
+            handle.write("keep me\n")
+        self.assertFailed(run(self.input, self.output, "--threshold", "0"), 1, "VelocityThreshold")
+        self.assertFailed(run(self.input, self.output, "--window", "-3"), 1, "Window")
+        self.assertFailed(run(self.input, self.output, "--window", "2.5"), 1, "whole number of poses")
+        with open(self.output) as handle:
+            self.assertEqual(handle.read(), "keep me\n")
+        self.assertEqual(sorted(os.listdir(self.folder)), ["out.tsv"])
+
+    def test_unwritable_output(self):
+        target = os.path.join(self.folder, "missing", "out.tsv")
+        self.assertFailed(run(self.input, target), 1, target + ": cannot create")
+        self.assertFalse(os.path.exists(os.path.dirname(target)))
+
+    def test_output_equal_to_input_is_refused(self):
+        copy = os.path.join(self.folder, "take.tsv")
+        shutil.copy(self.input, copy)
+        with open(copy, "rb") as handle:
+            before = handle.read()
+        self.assertFailed(run(copy, copy), 1, "is the input file")
+        with open(copy, "rb") as handle:
+            self.assertEqual(handle.read(), before)
+
+    def test_command_line_errors_exit_2(self):
+        self.assertFailed(run(self.input), 2, "expected INPUT and OUTPUT")
+        self.assertFailed(run(self.input, self.output, "--threshold"), 2, "--threshold needs a value")
+        self.assertFailed(run(self.input, self.output, "--threshold", "fast"), 2,
+                          "--threshold expects a number, got 'fast'")
+        self.assertFailed(run(self.input, self.output, "--window-unit", "hours"), 2,
+                          "--window-unit expects poses|s|ms, got 'hours'")
+        self.assertFailed(run(self.input, self.output, "--frobnicate"), 2, "unknown option '--frobnicate'")
+        self.assertFalse(os.path.exists(self.output))
+
+
+class Usage(unittest.TestCase):
+    def test_help(self):
+        result = run("--help")
+        self.assertEqual(result.returncode, 0)
+        for option in ("--threshold", "--window", "--window-unit", "--method", "--no-twitches",
+                       "--no-jumps", "--length-unit", "--quiet"):
+            self.assertIn(option, result.stdout)
+
+    def test_quiet_and_csv(self):
+        folder = tempfile.mkdtemp(prefix="jitter-cli-")
+        try:
+            output = os.path.join(folder, "out.csv")
+            result = run(os.path.join(GOLDEN, "steady30.tsv"), output, "--quiet")
+            self.assertEqual((result.returncode, result.stdout, result.stderr), (0, "", ""))
+            with open(output) as handle:
+                self.assertTrue(handle.readline().startswith("Timestamp,Head_X,Head_Y,Head_Z,"))
+        finally:
+            shutil.rmtree(folder)
+
+    def test_disabled_corrections_and_length_unit(self):
+        folder = tempfile.mkdtemp(prefix="jitter-cli-")
+        try:
+            output = os.path.join(folder, "out.tsv")
+            source = os.path.join(GOLDEN, "steady30.tsv")
+            result = run(source, output, "--no-jumps", "--no-twitches")
+            self.assertEqual(result.stdout,
+                             "jumps=0 twitches=0 corrected_points=0 poses=400 joints=5\n")
+            # Unchanged apart from formatting: the same doubles as the input.
+            self.assertEqual(read_table(output), read_table(source))
+            # Read as centimetres, every movement is 100 times slower: nothing to correct.
+            result = run(source, output, "--length-unit", "cm")
+            self.assertEqual(result.stdout,
+                             "jumps=0 twitches=0 corrected_points=0 poses=400 joints=5\n")
+        finally:
+            shutil.rmtree(folder)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0]], verbosity=2)
