@@ -59,7 +59,7 @@ bool SameFile(const std::string& a, const std::string& b)
   struct stat first;
   struct stat second;
   return ::stat(a.c_str(), &first) == 0 && ::stat(b.c_str(), &second) == 0 &&
-    first.st_dev == second.st_dev && first.st_ino == second.st_ino;
+         first.st_dev == second.st_dev && first.st_ino == second.st_ino;
 }
 
 int Fail(const std::vector<std::string>& errors)
@@ -102,7 +102,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkJointSequenceReader> reader;
   vtkNew<vtkJitterCorrectionFilter> filter;
   vtkNew<vtkJointSequenceWriter> writer;
-  for (vtkObject* object : { static_cast<vtkObject*>(reader), static_cast<vtkObject*>(filter),
+  for (vtkObject* object : { static_cast<vtkObject*>(reader),
+         static_cast<vtkObject*>(filter),
          static_cast<vtkObject*>(writer) })
   {
     object->AddObserver(vtkCommand::ErrorEvent, messages);
@@ -152,8 +153,8 @@ int main(int argc, char* argv[])
     std::cout << "jumps=" << Total(output, "NumberOfJumps")
               << " twitches=" << Total(output, "NumberOfTwitches")
               << " corrected_points=" << Total(output, "NumberOfCorrectedPoints")
-              << " poses=" << reader->GetNumberOfPoses() << " joints=" << reader->GetNumberOfJoints()
-              << "\n";
+              << " poses=" << reader->GetNumberOfPoses()
+              << " joints=" << reader->GetNumberOfJoints() << "\n";
   }
   return 0;
 }

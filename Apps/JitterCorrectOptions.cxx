@@ -72,8 +72,8 @@ std::string JitterCorrectUsage()
          "line) and leaves no OUTPUT file behind.\n";
 }
 
-std::string ParseJitterCorrectOptions(
-  const std::vector<std::string>& arguments, JitterCorrectOptions& options)
+std::string ParseJitterCorrectOptions(const std::vector<std::string>& arguments,
+  JitterCorrectOptions& options)
 {
   static const std::vector<std::string> windowUnits = { "poses", "s", "ms" };
   static const std::vector<std::string> methods = { "default" };
@@ -82,7 +82,8 @@ std::string ParseJitterCorrectOptions(
   for (std::size_t i = 0; i < arguments.size(); ++i)
   {
     const std::string& argument = arguments[i];
-    auto value = [&](std::string& out) -> std::string {
+    auto value = [&](std::string& out) -> std::string
+    {
       if (i + 1 >= arguments.size())
       {
         return argument + " needs a value";
@@ -132,15 +133,15 @@ std::string ParseJitterCorrectOptions(
         return why;
       }
       const auto& choices = argument == "--window-unit" ? windowUnits
-        : argument == "--method"                      ? methods
-                                                      : lengthUnits;
+                            : argument == "--method"    ? methods
+                                                        : lengthUnits;
       const int index = Choose(text, choices);
       if (index < 0)
       {
         return argument + " expects " + Join(choices) + ", got '" + text + "'";
       }
       (argument == "--window-unit" ? options.WindowUnit
-          : argument == "--method" ? options.Method
+        : argument == "--method"   ? options.Method
                                    : options.LengthUnit) = index;
     }
     else if (argument.size() > 1 && argument[0] == '-')
@@ -159,7 +160,7 @@ std::string ParseJitterCorrectOptions(
   if (positional.size() != 2)
   {
     return "expected INPUT and OUTPUT, got " + std::to_string(positional.size()) +
-      " file argument" + (positional.size() == 1 ? "" : "s") + " (see --help)";
+           " file argument" + (positional.size() == 1 ? "" : "s") + " (see --help)";
   }
   options.Input = positional[0];
   options.Output = positional[1];

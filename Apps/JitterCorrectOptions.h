@@ -12,9 +12,9 @@ struct JitterCorrectOptions
   std::string Output;
   double Threshold = 1.0;
   double Window = 5.0;
-  int WindowUnit = 0;   // vtkJitterCorrectionFilter::WindowUnits
-  int Method = 0;       // vtkJitterCorrectionFilter::InterpolationMethods
-  int LengthUnit = 0;   // vtkJitterCorrectionFilter::LengthUnits
+  int WindowUnit = 0; // vtkJitterCorrectionFilter::WindowUnits
+  int Method = 0;     // vtkJitterCorrectionFilter::InterpolationMethods
+  int LengthUnit = 0; // vtkJitterCorrectionFilter::LengthUnits
   bool CorrectTwitches = true;
   bool CorrectJumps = true;
   bool Quiet = false;

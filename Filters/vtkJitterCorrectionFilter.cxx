@@ -153,9 +153,9 @@ struct vtkJitterCorrectionFilter::Internals
     }
     else if (points != this->Joints)
     {
-      this->FailInput("the number of points changes from " + std::to_string(this->Joints) +
-        " at " + this->StepText(0) + " to " + std::to_string(points) + " at " +
-        this->StepText(step) + "; every time step must hold the same joints");
+      this->FailInput("the number of points changes from " + std::to_string(this->Joints) + " at " +
+                      this->StepText(0) + " to " + std::to_string(points) + " at " +
+                      this->StepText(step) + "; every time step must hold the same joints");
       return false;
     }
 
@@ -177,16 +177,17 @@ struct vtkJitterCorrectionFilter::Internals
     {
       for (auto& entry : this->PointArrays)
       {
-        vtkAbstractArray* array = input->GetPointData()->GetAbstractArray(entry.FirstStep->GetName());
+        vtkAbstractArray* array =
+          input->GetPointData()->GetAbstractArray(entry.FirstStep->GetName());
         if (array == entry.FirstStep.GetPointer())
         {
           continue; // the same array object at every step: kept once
         }
         if (!array || array->GetNumberOfComponents() != entry.FirstStep->GetNumberOfComponents() ||
-          array->GetDataType() != entry.FirstStep->GetDataType())
+            array->GetDataType() != entry.FirstStep->GetDataType())
         {
           this->FailInput(std::string("the point array '") + entry.FirstStep->GetName() +
-            "' is missing or changes type at " + this->StepText(step));
+                          "' is missing or changes type at " + this->StepText(step));
           return false;
         }
         if (!entry.Stacked)
@@ -197,7 +198,8 @@ struct vtkJitterCorrectionFilter::Internals
           entry.Stacked->SetNumberOfTuples(static_cast<vtkIdType>(poses) * points);
           for (std::size_t s = 0; s < step; ++s)
           {
-            entry.Stacked->InsertTuples(static_cast<vtkIdType>(s) * points, points, 0, entry.FirstStep);
+            entry.Stacked->InsertTuples(
+              static_cast<vtkIdType>(s) * points, points, 0, entry.FirstStep);
           }
         }
         entry.Stacked->InsertTuples(static_cast<vtkIdType>(step) * points, points, 0, array);
@@ -217,8 +219,9 @@ vtkJitterCorrectionFilter::vtkJitterCorrectionFilter()
 vtkJitterCorrectionFilter::~vtkJitterCorrectionFilter() = default;
 
 //------------------------------------------------------------------------------
-int vtkJitterCorrectionFilter::RequestInformation(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkJitterCorrectionFilter::RequestInformation(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector*)
 {
   Internals& internal = *this->Internal;
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
@@ -236,7 +239,7 @@ int vtkJitterCorrectionFilter::RequestInformation(
   auto* pipeline = vtkDemandDrivenPipeline::SafeDownCast(upstream);
   const vtkMTimeType upstreamMTime = pipeline ? pipeline->GetPipelineMTime() : 0;
   if (upstream != internal.Upstream || upstreamMTime != internal.UpstreamMTime ||
-    times != internal.Times)
+      times != internal.Times)
   {
     internal.ForgetInput();
     internal.Upstream = upstream;
@@ -245,14 +248,15 @@ int vtkJitterCorrectionFilter::RequestInformation(
   internal.Times = std::move(times);
   internal.Temporal = internal.Times.size() >= 2;
   internal.TimesError = internal.Temporal
-    ? jitter::ValidateTimes(internal.Times.data(), internal.Times.size())
-    : std::string();
+                          ? jitter::ValidateTimes(internal.Times.data(), internal.Times.size())
+                          : std::string();
   return 1;
 }
 
 //------------------------------------------------------------------------------
-int vtkJitterCorrectionFilter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkJitterCorrectionFilter::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector*)
 {
   Internals& internal = *this->Internal;
   if (!internal.Temporal || !internal.TimesError.empty())
@@ -272,8 +276,9 @@ int vtkJitterCorrectionFilter::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
-int vtkJitterCorrectionFilter::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkJitterCorrectionFilter::RequestData(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
@@ -332,8 +337,9 @@ int vtkJitterCorrectionFilter::RequestData(
   }
   // The step shown at time t is the last one that started at or before t.
   const auto after = std::upper_bound(internal.Times.begin(), internal.Times.end(), requested);
-  const std::size_t step =
-    after == internal.Times.begin() ? 0 : static_cast<std::size_t>(after - internal.Times.begin()) - 1;
+  const std::size_t step = after == internal.Times.begin()
+                             ? 0
+                             : static_cast<std::size_t>(after - internal.Times.begin()) - 1;
   this->FillOutput(step, output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requested);
   return 1;
@@ -355,7 +361,7 @@ void vtkJitterCorrectionFilter::Correct()
   if (this->WindowUnit < POSES || this->WindowUnit > MILLISECONDS)
   {
     internal.ResultError = "WindowUnit must be 0 (Poses), 1 (Seconds) or 2 (Milliseconds), got " +
-      std::to_string(this->WindowUnit);
+                           std::to_string(this->WindowUnit);
     return;
   }
   parameters.Unit = static_cast<jitter::WindowUnit>(this->WindowUnit);
@@ -376,7 +382,7 @@ void vtkJitterCorrectionFilter::Correct()
       else if ((parameters.MetresPerUnit = jitter::MetresPerUnit(internal.UnitFromData)) == 0.0)
       {
         internal.ResultError = "the input's LengthUnit field data is '" + internal.UnitFromData +
-          "', not one of m, cm or mm; set LengthUnit explicitly";
+                               "', not one of m, cm or mm; set LengthUnit explicitly";
         return;
       }
       break;

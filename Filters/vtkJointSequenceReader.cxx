@@ -92,8 +92,9 @@ int vtkJointSequenceReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
-int vtkJointSequenceReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkJointSequenceReader::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
   internal.Loaded = false;
@@ -144,7 +145,8 @@ int vtkJointSequenceReader::RequestInformation(
   internal.Loaded = true;
 
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), table.Times.data(),
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
+    table.Times.data(),
     static_cast<int>(table.Times.size()));
   const double range[2] = { table.Times.front(), table.Times.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
@@ -152,8 +154,9 @@ int vtkJointSequenceReader::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
-int vtkJointSequenceReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkJointSequenceReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -170,15 +173,16 @@ int vtkJointSequenceReader::RequestData(
   {
     const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
     const auto after = std::upper_bound(table.Times.begin(), table.Times.end(), t);
-    step = after == table.Times.begin() ? 0 : static_cast<std::size_t>(after - table.Times.begin()) - 1;
+    step =
+      after == table.Times.begin() ? 0 : static_cast<std::size_t>(after - table.Times.begin()) - 1;
   }
 
   const vtkIdType joints = static_cast<vtkIdType>(table.Joints());
   auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(joints);
-  std::copy_n(table.Positions.data() + step * table.Joints() * 3, joints * 3,
-    coordinates->GetPointer(0));
+  std::copy_n(
+    table.Positions.data() + step * table.Joints() * 3, joints * 3, coordinates->GetPointer(0));
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coordinates);
 

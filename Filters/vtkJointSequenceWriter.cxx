@@ -55,8 +55,9 @@ int vtkJointSequenceWriter::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-vtkTypeBool vtkJointSequenceWriter::ProcessRequest(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+vtkTypeBool vtkJointSequenceWriter::ProcessRequest(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
@@ -76,8 +77,8 @@ vtkTypeBool vtkJointSequenceWriter::ProcessRequest(
     // One time step per execution: the table is gathered over as many passes as steps.
     if (inInfo && internal.NextStep < internal.Times.size())
     {
-      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(),
-        internal.Times[internal.NextStep]);
+      inInfo->Set(
+        vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), internal.Times[internal.NextStep]);
     }
     return 1;
   }
@@ -85,12 +86,14 @@ vtkTypeBool vtkJointSequenceWriter::ProcessRequest(
 }
 
 //------------------------------------------------------------------------------
-int vtkJointSequenceWriter::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkJointSequenceWriter::RequestData(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector*)
 {
   Internals& internal = *this->Internal;
   this->SetErrorCode(vtkErrorCode::NoError);
-  auto fail = [&](const std::string& why, unsigned long code) {
+  auto fail = [&](const std::string& why, unsigned long code)
+  {
     vtkErrorMacro(<< why);
     this->SetErrorCode(code);
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
@@ -99,7 +102,8 @@ int vtkJointSequenceWriter::RequestData(
   };
   if (!this->FileName || !*this->FileName)
   {
-    return fail("No FileName set: give the table (.tsv or .csv) to write.", vtkErrorCode::NoFileNameError);
+    return fail(
+      "No FileName set: give the table (.tsv or .csv) to write.", vtkErrorCode::NoFileNameError);
   }
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   const std::size_t step = internal.NextStep;
@@ -116,11 +120,12 @@ int vtkJointSequenceWriter::RequestData(
       return fail(std::string(this->FileName) + ": nothing to write, the input has no points",
         vtkErrorCode::UnknownError);
     }
-    auto* names = vtkStringArray::SafeDownCast(input->GetPointData()->GetAbstractArray("JointName"));
+    auto* names =
+      vtkStringArray::SafeDownCast(input->GetPointData()->GetAbstractArray("JointName"));
     for (vtkIdType j = 0; j < points; ++j)
     {
-      table.JointNames.push_back(names && j < names->GetNumberOfValues() ? names->GetValue(j)
-                                                                      : "Joint" + std::to_string(j));
+      table.JointNames.push_back(
+        names && j < names->GetNumberOfValues() ? names->GetValue(j) : "Joint" + std::to_string(j));
     }
     if (auto* unit =
           vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("LengthUnit")))
@@ -136,7 +141,8 @@ int vtkJointSequenceWriter::RequestData(
   else if (static_cast<std::size_t>(points) != table.Joints())
   {
     return fail(std::string(this->FileName) + ": the number of points changes from " +
-        std::to_string(table.Joints()) + " to " + std::to_string(points) + " at " + where.str(),
+                  std::to_string(table.Joints()) + " to " + std::to_string(points) + " at " +
+                  where.str(),
       vtkErrorCode::UnknownError);
   }
 

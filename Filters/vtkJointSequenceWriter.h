@@ -33,7 +33,9 @@ public:
   vtkGetStringMacro(FileName);
   ///@}
 
-  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vtkTypeBool ProcessRequest(vtkInformation*,
+    vtkInformationVector**,
+    vtkInformationVector*) override;
 
 protected:
   vtkJointSequenceWriter();

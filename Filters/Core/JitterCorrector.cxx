@@ -26,7 +26,7 @@ inline double Distance(const double* a, const double* b)
 inline bool IsCorrected(std::uint8_t label)
 {
   return label == static_cast<std::uint8_t>(Label::Twitch) ||
-    label == static_cast<std::uint8_t>(Label::Jump);
+         label == static_cast<std::uint8_t>(Label::Jump);
 }
 
 class Corrector
@@ -109,7 +109,10 @@ private:
   {
     return In.Positions + p * Stride + j * 3;
   }
-  double* CorrectedAt(std::size_t p, std::size_t j) { return Out.Positions.data() + p * Stride + j * 3; }
+  double* CorrectedAt(std::size_t p, std::size_t j)
+  {
+    return Out.Positions.data() + p * Stride + j * 3;
+  }
   void SetLabel(std::size_t p, std::size_t j, Label label)
   {
     Out.Labels[p * In.Joints + j] = static_cast<std::uint8_t>(label);
@@ -117,7 +120,11 @@ private:
 
   // An artifact starting at pose p ends at pose b: interpolate it, or leave the event as
   // it is (labelled) when that kind of correction is off.
-  void Resolve(std::size_t p, std::size_t j, std::size_t b, Label kind, bool enabled,
+  void Resolve(std::size_t p,
+    std::size_t j,
+    std::size_t b,
+    Label kind,
+    bool enabled,
     std::size_t& counter)
   {
     if (!enabled)
@@ -183,12 +190,12 @@ std::string ValidateParameters(const Parameters& parameters)
     why << "Window must be a finite number greater than or equal to 0, got " << parameters.Window;
   }
   else if (parameters.Unit == WindowUnit::Poses &&
-    (parameters.Window != std::floor(parameters.Window) || parameters.Window > 1e9))
+           (parameters.Window != std::floor(parameters.Window) || parameters.Window > 1e9))
   {
     why << "Window in poses must be a whole number of poses, got " << parameters.Window;
   }
   else if (parameters.Unit != WindowUnit::Poses && parameters.Unit != WindowUnit::Seconds &&
-    parameters.Unit != WindowUnit::Milliseconds)
+           parameters.Unit != WindowUnit::Milliseconds)
   {
     why << "WindowUnit must be Poses (0), Seconds (1) or Milliseconds (2), got "
         << static_cast<int>(parameters.Unit);

@@ -22,12 +22,12 @@ std::string CanonicalLengthUnit(const std::string& unit)
     return "m";
   }
   if (key == "cm" || key == "centimeter" || key == "centimeters" || key == "centimetre" ||
-    key == "centimetres")
+      key == "centimetres")
   {
     return "cm";
   }
   if (key == "mm" || key == "millimeter" || key == "millimeters" || key == "millimetre" ||
-    key == "millimetres")
+      key == "millimetres")
   {
     return "mm";
   }

@@ -274,8 +274,7 @@ private:
       digits.remove_prefix(1);
     }
     double value = 0.0;
-    const auto [end, error] =
-      std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (digits.empty() || error != std::errc() || end != digits.data() + digits.size())
     {
       if (error == std::errc::result_out_of_range)
@@ -313,7 +312,8 @@ private:
     const char delimiter = Table.Delimiter;
     const std::size_t expected = 1 + 3 * Table.Joints();
     // A rough row count from the size of the header keeps reallocation rare.
-    const std::size_t guess = std::min<std::size_t>((Text.size() - Position) / (expected * 8 + 1), 1u << 24);
+    const std::size_t guess =
+      std::min<std::size_t>((Text.size() - Position) / (expected * 8 + 1), 1u << 24);
     Table.Times.reserve(guess);
     Table.Positions.reserve(guess * (expected - 1));
     std::string_view line;
@@ -328,13 +328,15 @@ private:
       while (true)
       {
         const std::size_t next = line.find(delimiter, start);
-        const std::string_view cell = Trim(
-          line.substr(start, next == std::string_view::npos ? std::string_view::npos : next - start),
-          delimiter);
+        const std::string_view cell =
+          Trim(line.substr(
+                 start, next == std::string_view::npos ? std::string_view::npos : next - start),
+            delimiter);
         if (column >= expected)
         {
           Fail(LineNumber,
-            "expected " + std::to_string(expected) + " cells (Timestamp and 3 per joint), found more");
+            "expected " + std::to_string(expected) +
+              " cells (Timestamp and 3 per joint), found more");
         }
         const double value = ParseNumber(cell, column, column == 0);
         if (column == 0)
@@ -399,7 +401,8 @@ std::string ReadWholeFile(const std::string& path)
   {
     throw Error(path + ": is a directory, not a file");
   }
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(
+    std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file)
   {
     throw Error(path + ": cannot open: " + std::strerror(errno));

@@ -33,8 +33,11 @@ bool EndsWith(const std::string& text, const std::string& suffix)
   {
     return false;
   }
-  return std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(),
-    [](char wanted, char actual) { return std::tolower(static_cast<unsigned char>(actual)) == wanted; });
+  return std::equal(suffix.rbegin(),
+    suffix.rend(),
+    text.rbegin(),
+    [](char wanted, char actual)
+    { return std::tolower(static_cast<unsigned char>(actual)) == wanted; });
 }
 
 std::string SystemError(const std::string& path, const char* what)
@@ -110,7 +113,8 @@ void WriteFileAtomically(const std::string& path, const std::string& content)
   {
     throw Error(SystemError(path, "cannot create a file in its directory"));
   }
-  auto fail = [&](const char* what) {
+  auto fail = [&](const char* what)
+  {
     const std::string message = SystemError(path, what);
     ::close(fd);
     ::unlink(temporary.c_str());

@@ -4,6 +4,7 @@
 #define GoldenCases_h
 
 #include <cstddef>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,7 @@ namespace jitter_testing
 
 struct GoldenCase
 {
-  std::string Name; // e.g. steady30_1_5_poses_default, from the expected file's name
+  std::string Name;     // e.g. steady30_1_5_poses_default, from the expected file's name
   std::string Input;    // absolute path
   std::string Expected; // absolute path
   double VelocityThreshold = 0.0;
@@ -25,6 +26,12 @@ struct GoldenCase
   std::size_t Poses = 0;
   std::size_t Joints = 0;
 };
+
+// GoogleTest prints a parameter into the test's name: the case name, not its bytes.
+inline void PrintTo(const GoldenCase& c, std::ostream* os)
+{
+  *os << c.Name;
+}
 
 // The folder of the golden files (compiled in; JITTER_GOLDEN_DIR in the environment wins).
 std::string GoldenDirectory();

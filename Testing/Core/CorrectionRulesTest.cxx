@@ -213,7 +213,8 @@ TEST(CorrectionRules, BothDisabledLeaveTheInputAndLabelTheEvents)
   parameters.CorrectJumps = false;
   const auto result = Line({ 0, 5, 0, 0, 0, 0 }).Correct(parameters);
   EXPECT_EQ(Xs(result), (std::vector<double>{ 0, 5, 0, 0, 0, 0 }));
-  EXPECT_EQ(result.Labels, (std::vector<std::uint8_t>{ None, Detected, Detected, None, None, None }));
+  EXPECT_EQ(
+    result.Labels, (std::vector<std::uint8_t>{ None, Detected, Detected, None, None, None }));
   EXPECT_EQ(result.Totals.Twitches + result.Totals.Jumps + result.Totals.CorrectedPoints, 0u);
 }
 
@@ -266,7 +267,7 @@ TEST(CorrectionRules, JointsAreIndependentAndCountedSeparately)
   // Joint 0 twitches at pose 1, joint 1 at pose 2; joint 2 is still.
   const std::vector<double> t = { 0, 1, 2, 3, 4 };
   std::vector<double> p(5 * 3 * 3, 0.0);
-  p[(1 * 3 + 0) * 3 + 1] = 4.0; // pose 1, joint 0, y
+  p[(1 * 3 + 0) * 3 + 1] = 4.0;  // pose 1, joint 0, y
   p[(2 * 3 + 1) * 3 + 2] = -4.0; // pose 2, joint 1, z
   const auto result = jitter::Correct({ t.data(), p.data(), 5, 3 }, WithWindow(5));
   EXPECT_EQ(result.Totals.Twitches, 2u);
@@ -334,7 +335,8 @@ TEST(CorrectionRules, TimestampsMustIncreaseStrictly)
     EXPECT_NE(std::string(error.what()).find("pose 2"), std::string::npos) << error.what();
   }
   EXPECT_THROW(Line({ 0, 1, 2 }, { 0, 2, 1 }).Correct(WithWindow(5)), jitter::Error);
-  EXPECT_THROW(Line({ 0, 1 }, { 0, std::numeric_limits<double>::quiet_NaN() }).Correct(WithWindow(5)),
+  EXPECT_THROW(
+    Line({ 0, 1 }, { 0, std::numeric_limits<double>::quiet_NaN() }).Correct(WithWindow(5)),
     jitter::Error);
 }
 

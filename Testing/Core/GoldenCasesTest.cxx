@@ -49,8 +49,9 @@ TEST_P(GoldenCaseTest, MatchesReferenceOutput)
   parameters.VelocityThreshold = c.VelocityThreshold;
   parameters.Window = c.Window;
   parameters.Unit = UnitOf(c.WindowUnit);
-  jitter::RecordingView recording{ input.Times.data(), input.Positions.data(), input.Poses(),
-    input.Joints() };
+  jitter::RecordingView recording{
+    input.Times.data(), input.Positions.data(), input.Poses(), input.Joints()
+  };
   const jitter::Result result = jitter::Correct(recording, parameters);
 
   EXPECT_EQ(result.Totals.Jumps, c.Jumps);
@@ -68,9 +69,8 @@ TEST_P(GoldenCaseTest, MatchesReferenceOutput)
     {
       const std::size_t pose = i / (3 * input.Joints());
       const std::size_t joint = (i / 3) % input.Joints();
-      ADD_FAILURE() << "pose " << pose << " joint " << input.JointNames[joint] << " axis "
-                    << i % 3 << ": got " << result.Positions[i] << ", expected "
-                    << expected.Positions[i];
+      ADD_FAILURE() << "pose " << pose << " joint " << input.JointNames[joint] << " axis " << i % 3
+                    << ": got " << result.Positions[i] << ", expected " << expected.Positions[i];
     }
   }
   EXPECT_EQ(mismatches, 0u) << "largest difference " << worst << " m";
@@ -89,7 +89,9 @@ std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
   return info.param.Name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Default, GoldenCaseTest,
-  ::testing::ValuesIn(jitter_testing::LoadGoldenCases("default")), CaseName);
+INSTANTIATE_TEST_SUITE_P(Default,
+  GoldenCaseTest,
+  ::testing::ValuesIn(jitter_testing::LoadGoldenCases("default")),
+  CaseName);
 
 } // namespace

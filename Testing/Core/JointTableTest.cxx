@@ -43,15 +43,16 @@ TEST(JointTable, ReadsATabSeparatedTable)
   const auto table = ParseJointTable(TwoJoints, "take.tsv");
   EXPECT_EQ(table.JointNames, (std::vector<std::string>{ "Head", "Hand" }));
   EXPECT_EQ(table.Times, (std::vector<double>{ 0, 0.5 }));
-  EXPECT_EQ(table.Positions,
-    (std::vector<double>{ 1, 2, 3, 4, 5, 6, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5 }));
+  EXPECT_EQ(
+    table.Positions, (std::vector<double>{ 1, 2, 3, 4, 5, 6, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5 }));
   EXPECT_EQ(table.LengthUnit, "m");
   EXPECT_EQ(table.Delimiter, '\t');
 }
 
 TEST(JointTable, ReadsCommasCrlfAndAByteOrderMark)
 {
-  const auto table = ParseJointTable("\xEF\xBB\xBFTimestamp,A_X,A_Y,A_Z\r\n0,1,2,3\r\n1,4,5,6\r\n", "a.csv");
+  const auto table =
+    ParseJointTable("\xEF\xBB\xBFTimestamp,A_X,A_Y,A_Z\r\n0,1,2,3\r\n1,4,5,6\r\n", "a.csv");
   EXPECT_EQ(table.JointNames, (std::vector<std::string>{ "A" }));
   EXPECT_EQ(table.Delimiter, ',');
   EXPECT_EQ(table.Positions, (std::vector<double>{ 1, 2, 3, 4, 5, 6 }));
@@ -106,10 +107,15 @@ TEST(JointTable, ErrorsNameTheFileAndTheLine)
     "take.tsv: line 1: the header has a Timestamp column but no joint columns");
   EXPECT_EQ(ErrorOf("LengthUnit\tfurlong\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n"),
     "take.tsv: line 1: unknown length unit 'furlong' (expected m, cm or mm)");
-  EXPECT_EQ(ErrorOf("Time\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n").rfind("take.tsv: line 1: expected the header row", 0), 0u);
-  EXPECT_EQ(ErrorOf("key\tvalue\n"),
-    "take.tsv: line 1: no header row starting with 'Timestamp' was found");
-  EXPECT_EQ(ErrorOf(std::string("\x7f" "ELF\x01\x02\x00\x00", 8)).rfind("take.tsv: line 1: expected the header row", 0),
+  EXPECT_EQ(ErrorOf("Time\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n")
+              .rfind("take.tsv: line 1: expected the header row", 0),
+    0u);
+  EXPECT_EQ(
+    ErrorOf("key\tvalue\n"), "take.tsv: line 1: no header row starting with 'Timestamp' was found");
+  EXPECT_EQ(ErrorOf(std::string("\x7f"
+                                "ELF\x01\x02\x00\x00",
+                      8))
+              .rfind("take.tsv: line 1: expected the header row", 0),
     0u);
 }
 
@@ -121,9 +127,24 @@ TEST(JointTable, WritingThenReadingGivesBackEveryBit)
   table.Metadata = { { "Subject", "S01" } };
   table.Times = { 0.0, 0.1 + 0.2, 1.0 / 3.0 };
   const double tiny = std::numeric_limits<double>::denorm_min();
-  table.Positions = { -0.0, 1e-300, tiny, 123456789.123456789, -1.0 / 7.0, 5e-324, 0.1, 0.2,
-    0.30000000000000004, 1e300, -2.5, 3.141592653589793, std::nextafter(1.0, 2.0), 7, 8, -9,
-    1e-9, 2.0 / 3.0 };
+  table.Positions = { -0.0,
+    1e-300,
+    tiny,
+    123456789.123456789,
+    -1.0 / 7.0,
+    5e-324,
+    0.1,
+    0.2,
+    0.30000000000000004,
+    1e300,
+    -2.5,
+    3.141592653589793,
+    std::nextafter(1.0, 2.0),
+    7,
+    8,
+    -9,
+    1e-9,
+    2.0 / 3.0 };
   for (const char delimiter : { '\t', ',' })
   {
     const std::string text = jitter::FormatJointTable(table, delimiter);
@@ -132,10 +153,12 @@ TEST(JointTable, WritingThenReadingGivesBackEveryBit)
     EXPECT_EQ(back.LengthUnit, "mm");
     EXPECT_EQ(back.Metadata, table.Metadata);
     ASSERT_EQ(back.Times.size(), table.Times.size());
-    EXPECT_EQ(0, std::memcmp(back.Times.data(), table.Times.data(), sizeof(double) * table.Times.size()));
+    EXPECT_EQ(
+      0, std::memcmp(back.Times.data(), table.Times.data(), sizeof(double) * table.Times.size()));
     ASSERT_EQ(back.Positions.size(), table.Positions.size());
     EXPECT_EQ(0,
-      std::memcmp(back.Positions.data(), table.Positions.data(), sizeof(double) * table.Positions.size()));
+      std::memcmp(
+        back.Positions.data(), table.Positions.data(), sizeof(double) * table.Positions.size()));
   }
 }
 
@@ -145,7 +168,8 @@ TEST(JointTable, ShortestTextIsWritten)
   table.JointNames = { "A" };
   table.Times = { 0.1 };
   table.Positions = { 0.5, 1e-05, 2 };
-  EXPECT_EQ(jitter::FormatJointTable(table, '\t'), "Timestamp\tA_X\tA_Y\tA_Z\n0.1\t0.5\t1e-05\t2\n");
+  EXPECT_EQ(
+    jitter::FormatJointTable(table, '\t'), "Timestamp\tA_X\tA_Y\tA_Z\n0.1\t0.5\t1e-05\t2\n");
 }
 
 class AtomicWrite : public ::testing::Test

@@ -37,7 +37,7 @@ TEST_P(FilterGoldenTest, EveryTimeStepMatchesTheReference)
   filter->SetVelocityThreshold(c.VelocityThreshold);
   filter->SetWindow(c.Window);
   filter->SetWindowUnit(c.WindowUnit == "poses" ? vtkJitterCorrectionFilter::POSES
-      : c.WindowUnit == "s"                     ? vtkJitterCorrectionFilter::SECONDS
+                        : c.WindowUnit == "s"   ? vtkJitterCorrectionFilter::SECONDS
                                                 : vtkJitterCorrectionFilter::MILLISECONDS);
   vtkNew<jitter_testing::MessageObserver> messages;
   filter->AddObserver(vtkCommand::ErrorEvent, messages);
@@ -47,14 +47,16 @@ TEST_P(FilterGoldenTest, EveryTimeStepMatchesTheReference)
   {
     ASSERT_TRUE(filter->UpdateTimeStep(expected.Times[p])) << messages->AllErrors();
     vtkPolyData* output = filter->GetOutput();
-    ASSERT_EQ(output->GetNumberOfPoints(), static_cast<vtkIdType>(c.Joints)) << messages->AllErrors();
+    ASSERT_EQ(output->GetNumberOfPoints(), static_cast<vtkIdType>(c.Joints))
+      << messages->AllErrors();
     for (vtkIdType j = 0; j < output->GetNumberOfPoints(); ++j)
     {
       double xyz[3];
       output->GetPoint(j, xyz);
       for (int a = 0; a < 3; ++a)
       {
-        const double want = expected.Positions[(p * c.Joints + static_cast<std::size_t>(j)) * 3 + a];
+        const double want =
+          expected.Positions[(p * c.Joints + static_cast<std::size_t>(j)) * 3 + a];
         if (!(std::fabs(xyz[a] - want) <= 1e-9) && mismatches++ < 5)
         {
           ADD_FAILURE() << "pose " << p << " joint " << j << " axis " << a << ": got " << xyz[a]
@@ -82,7 +84,9 @@ std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
   return info.param.Name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Default, FilterGoldenTest,
-  ::testing::ValuesIn(jitter_testing::LoadGoldenCases("default")), CaseName);
+INSTANTIATE_TEST_SUITE_P(Default,
+  FilterGoldenTest,
+  ::testing::ValuesIn(jitter_testing::LoadGoldenCases("default")),
+  CaseName);
 
 } // namespace

@@ -92,11 +92,12 @@ TEST(FilterPipeline, FirstUpdatePullsEveryTimeStepOnceAndLaterRequestsNone)
     output->GetPoint(1, xyz);
     EXPECT_NEAR(xyz[0], 1.0 + 0.001 * static_cast<double>(step), 1e-12) << "step " << step;
     EXPECT_NEAR(xyz[1], 0.0, 1e-12) << "step " << step; // the twitch at step 5 is gone
-    auto* labels = vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("ArtifactType"));
+    auto* labels =
+      vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("ArtifactType"));
     ASSERT_NE(labels, nullptr);
     EXPECT_EQ(labels->GetValue(1), step == 5 ? 1 : 0) << "step " << step;
-    EXPECT_DOUBLE_EQ(output->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()),
-      pipeline.Source->Times[step]);
+    EXPECT_DOUBLE_EQ(
+      output->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), pipeline.Source->Times[step]);
   }
   EXPECT_EQ(pipeline.Source->Executions, static_cast<int>(Poses));
   EXPECT_EQ(pipeline.Filter->GetNumberOfCorrections(), 1);
@@ -164,7 +165,8 @@ TEST(FilterPipeline, OutputKeepsTheStructureAndAddsTheResultArrays)
   auto* names = vtkStringArray::SafeDownCast(output->GetPointData()->GetAbstractArray("JointName"));
   ASSERT_NE(names, nullptr);
   EXPECT_EQ(names->GetValue(2), "Joint2");
-  EXPECT_NE(vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("ArtifactType")), nullptr);
+  EXPECT_NE(
+    vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("ArtifactType")), nullptr);
   auto* speed = vtkDoubleArray::SafeDownCast(output->GetPointData()->GetArray("Speed"));
   ASSERT_NE(speed, nullptr);
   EXPECT_NEAR(speed->GetValue(0), 0.01, 1e-12); // 1 mm in 0.1 s
@@ -219,8 +221,9 @@ TEST(FilterPipeline, PointCountChangeIsAnErrorNamingTheStep)
   vtkPolyData* output = pipeline.At(0);
   EXPECT_EQ(output->GetNumberOfPoints(), 0);
   ASSERT_EQ(pipeline.Messages->Errors.size(), 1u);
-  EXPECT_NE(pipeline.Messages->Errors[0].find(
-              "the number of points changes from 3 at time step 0 (t = 0 s) to 2 at time step 4 (t = 0.40000000000000002 s)"),
+  EXPECT_NE(
+    pipeline.Messages->Errors[0].find("the number of points changes from 3 at time step 0 (t = 0 "
+                                      "s) to 2 at time step 4 (t = 0.40000000000000002 s)"),
     std::string::npos)
     << pipeline.Messages->Errors[0];
   // Later requests report it again and do not pull the bad input over and over.
@@ -258,12 +261,17 @@ TEST(FilterPipeline, InvalidPropertiesAreErrorsAndTheOutputIsEmpty)
     { "VelocityThreshold", [](vtkJitterCorrectionFilter* f) { f->SetVelocityThreshold(0.0); } },
     { "VelocityThreshold", [](vtkJitterCorrectionFilter* f) { f->SetVelocityThreshold(-2.0); } },
     { "VelocityThreshold",
-      [](vtkJitterCorrectionFilter* f) { f->SetVelocityThreshold(std::numeric_limits<double>::quiet_NaN()); } },
+      [](vtkJitterCorrectionFilter* f)
+      { f->SetVelocityThreshold(std::numeric_limits<double>::quiet_NaN()); } },
     { "VelocityThreshold",
-      [](vtkJitterCorrectionFilter* f) { f->SetVelocityThreshold(std::numeric_limits<double>::infinity()); } },
+      [](vtkJitterCorrectionFilter* f)
+      { f->SetVelocityThreshold(std::numeric_limits<double>::infinity()); } },
     { "Window", [](vtkJitterCorrectionFilter* f) { f->SetWindow(-1.0); } },
-    { "Window", [](vtkJitterCorrectionFilter* f) { f->SetWindow(std::numeric_limits<double>::quiet_NaN()); } },
-    { "Window in poses must be a whole number", [](vtkJitterCorrectionFilter* f) { f->SetWindow(2.5); } },
+    { "Window",
+      [](vtkJitterCorrectionFilter* f)
+      { f->SetWindow(std::numeric_limits<double>::quiet_NaN()); } },
+    { "Window in poses must be a whole number",
+      [](vtkJitterCorrectionFilter* f) { f->SetWindow(2.5); } },
     { "WindowUnit", [](vtkJitterCorrectionFilter* f) { f->SetWindowUnit(7); } },
     { "InterpolationMethod", [](vtkJitterCorrectionFilter* f) { f->SetInterpolationMethod(9); } },
     { "LengthUnit", [](vtkJitterCorrectionFilter* f) { f->SetLengthUnit(-1); } },

@@ -176,11 +176,12 @@ Recording ReadAll(const std::string& path)
       if (i == 0)
       {
         r.Names.push_back(
-          vtkStringArray::SafeDownCast(output->GetPointData()->GetAbstractArray("JointName"))->GetValue(j));
+          vtkStringArray::SafeDownCast(output->GetPointData()->GetAbstractArray("JointName"))
+            ->GetValue(j));
       }
     }
-    r.Unit =
-      vtkStringArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("LengthUnit"))->GetValue(0);
+    r.Unit = vtkStringArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("LengthUnit"))
+               ->GetValue(0);
   }
   return r;
 }
@@ -192,7 +193,8 @@ void ExpectIdentical(const Recording& a, const Recording& b)
   ASSERT_EQ(a.Times.size(), b.Times.size());
   ASSERT_EQ(a.Positions.size(), b.Positions.size());
   EXPECT_EQ(0, std::memcmp(a.Times.data(), b.Times.data(), a.Times.size() * sizeof(double)));
-  EXPECT_EQ(0, std::memcmp(a.Positions.data(), b.Positions.data(), a.Positions.size() * sizeof(double)));
+  EXPECT_EQ(
+    0, std::memcmp(a.Positions.data(), b.Positions.data(), a.Positions.size() * sizeof(double)));
 }
 
 TEST(JointSequenceWriter, RoundTripIsBitForBit)
@@ -216,7 +218,8 @@ TEST(JointSequenceWriter, WritesTheCorrectedRecordingAndKeepsTheUnit)
 {
   TemporaryFolder folder;
   const std::string input = folder.File("cm.tsv");
-  WriteText(input, "LengthUnit\tcm\nTimestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t500\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n");
+  WriteText(input,
+    "LengthUnit\tcm\nTimestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t500\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n");
   vtkNew<vtkJointSequenceReader> reader;
   reader->SetFileName(input.c_str());
   vtkNew<vtkJitterCorrectionFilter> filter;

@@ -26,13 +26,15 @@ CountingJointSource::CountingJointSource()
   this->SetNumberOfInputPorts(0);
 }
 
-int CountingJointSource::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int CountingJointSource::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (!this->Times.empty())
   {
-    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), this->Times.data(),
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
+      this->Times.data(),
       static_cast<int>(this->Times.size()));
     const double range[2] = { this->Times.front(), this->Times.back() };
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
@@ -40,8 +42,9 @@ int CountingJointSource::RequestInformation(
   return 1;
 }
 
-int CountingJointSource::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int CountingJointSource::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   ++this->Executions;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -51,7 +54,8 @@ int CountingJointSource::RequestData(
   {
     const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
     const auto after = std::upper_bound(this->Times.begin(), this->Times.end(), t);
-    step = after == this->Times.begin() ? 0 : static_cast<std::size_t>(after - this->Times.begin()) - 1;
+    step =
+      after == this->Times.begin() ? 0 : static_cast<std::size_t>(after - this->Times.begin()) - 1;
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Times[step]);
   }
   const vtkIdType joints =
@@ -65,7 +69,8 @@ int CountingJointSource::RequestData(
   stepValues->SetName("StepValue");
   for (vtkIdType j = 0; j < joints; ++j)
   {
-    const double* xyz = this->Positions.data() + (step * this->Joints + static_cast<std::size_t>(j)) * 3;
+    const double* xyz =
+      this->Positions.data() + (step * this->Joints + static_cast<std::size_t>(j)) * 3;
     points->InsertNextPoint(xyz);
     verts->InsertNextCell(1, &j);
     names->InsertNextValue("Joint" + std::to_string(j));
