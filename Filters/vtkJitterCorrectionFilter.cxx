@@ -4,6 +4,7 @@
 #include "JitterCorrector.h"
 #include "JitterError.h"
 #include "JointTable.h"
+#include "TimeSteps.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkCellData.h"
@@ -335,12 +336,7 @@ int vtkJitterCorrectionFilter::RequestData(vtkInformation* request,
   {
     requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
-  // The step shown at time t is the last one that started at or before t.
-  const auto after = std::upper_bound(internal.Times.begin(), internal.Times.end(), requested);
-  const std::size_t step = after == internal.Times.begin()
-                             ? 0
-                             : static_cast<std::size_t>(after - internal.Times.begin()) - 1;
-  this->FillOutput(step, output);
+  this->FillOutput(jitter::StepAtTime(internal.Times, requested), output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requested);
   return 1;
 }

@@ -3,6 +3,7 @@
 
 #include "JitterError.h"
 #include "JointTableParser.h"
+#include "TimeSteps.h"
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
@@ -171,10 +172,8 @@ int vtkJointSequenceReader::RequestData(vtkInformation*,
   std::size_t step = 0;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
-    const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-    const auto after = std::upper_bound(table.Times.begin(), table.Times.end(), t);
-    step =
-      after == table.Times.begin() ? 0 : static_cast<std::size_t>(after - table.Times.begin()) - 1;
+    step = jitter::StepAtTime(
+      table.Times, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
   }
 
   const vtkIdType joints = static_cast<vtkIdType>(table.Joints());

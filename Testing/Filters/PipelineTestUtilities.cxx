@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PipelineTestUtilities.h"
 
+#include "TimeSteps.h"
+
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -52,10 +54,8 @@ int CountingJointSource::RequestData(vtkInformation*,
   std::size_t step = 0;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()) && !this->Times.empty())
   {
-    const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-    const auto after = std::upper_bound(this->Times.begin(), this->Times.end(), t);
-    step =
-      after == this->Times.begin() ? 0 : static_cast<std::size_t>(after - this->Times.begin()) - 1;
+    step = jitter::StepAtTime(
+      this->Times, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Times[step]);
   }
   const vtkIdType joints =
