@@ -125,6 +125,7 @@ int main(int argc, char* argv[])
   filter->SetCorrectTwitches(options.CorrectTwitches);
   filter->SetCorrectJumps(options.CorrectJumps);
   filter->SetLengthUnit(options.LengthUnit);
+  filter->SetTreatZerosAsMissing(options.ZerosMissing);
   // Correct once up front: a bad parameter stops here, before any file is touched.
   filter->Update();
   if (!messages->Errors.empty())

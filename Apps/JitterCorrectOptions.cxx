@@ -57,11 +57,14 @@ std::string JitterCorrectUsage()
          "  --threshold V          velocity threshold in m/s, > 0 (default 1)\n"
          "  --window W             window, in the window unit (default 5)\n"
          "  --window-unit U        poses|s|ms (default poses)\n"
-         "  --method M             default: straight line across the artifact\n"
+         "  --method M             default|linear|cubic|pchip|akima (default: the straight\n"
+         "                         line across the artifact; the others re-estimate every\n"
+         "                         corrected pose from all the joint's remaining poses)\n"
          "  --no-twitches          leave twitches as they are (labelled, not corrected)\n"
          "  --no-jumps             leave jumps as they are (labelled, not corrected)\n"
          "  --length-unit U        auto|m|cm|mm: unit of the coordinates (default auto: the\n"
          "                         file's LengthUnit metadata line, else m)\n"
+         "  --zeros-missing        a joint at (0, 0, 0) is missing, like a NaN coordinate\n"
          "  --quiet                print nothing on success\n"
          "  --help                 print this help\n"
          "  --version              print the version\n"
@@ -76,7 +79,8 @@ std::string ParseJitterCorrectOptions(const std::vector<std::string>& arguments,
   JitterCorrectOptions& options)
 {
   static const std::vector<std::string> windowUnits = { "poses", "s", "ms" };
-  static const std::vector<std::string> methods = { "default" };
+  static const std::vector<std::string> methods = { "default", "linear", "cubic", "pchip",
+    "akima" };
   static const std::vector<std::string> lengthUnits = { "auto", "m", "cm", "mm" };
   std::vector<std::string> positional;
   for (std::size_t i = 0; i < arguments.size(); ++i)
@@ -112,6 +116,10 @@ std::string ParseJitterCorrectOptions(const std::vector<std::string>& arguments,
     else if (argument == "--no-jumps")
     {
       options.CorrectJumps = false;
+    }
+    else if (argument == "--zeros-missing")
+    {
+      options.ZerosMissing = true;
     }
     else if (argument == "--threshold" || argument == "--window")
     {

@@ -17,6 +17,7 @@ struct JitterCorrectOptions
   int LengthUnit = 0; // vtkJitterCorrectionFilter::LengthUnits
   bool CorrectTwitches = true;
   bool CorrectJumps = true;
+  bool ZerosMissing = false;
   bool Quiet = false;
   bool Help = false;
   bool Version = false;

@@ -37,12 +37,15 @@ namespace
 {
 const char* const ArtifactTypeName = "ArtifactType";
 const char* const SpeedName = "Speed";
+const char* const MissingName = "Missing";
 
 // Arrays this filter computes; an input array of the same name (from an earlier run of the
 // filter) is replaced, not passed through.
 bool IsComputedArray(const char* name)
 {
-  return name && (std::strcmp(name, ArtifactTypeName) == 0 || std::strcmp(name, SpeedName) == 0);
+  return name &&
+    (std::strcmp(name, ArtifactTypeName) == 0 || std::strcmp(name, SpeedName) == 0 ||
+      std::strcmp(name, MissingName) == 0);
 }
 
 std::string TimeText(double t)
@@ -361,13 +364,15 @@ void vtkJitterCorrectionFilter::Correct()
     return;
   }
   parameters.Unit = static_cast<jitter::WindowUnit>(this->WindowUnit);
-  if (this->InterpolationMethod != DEFAULT)
+  if (this->InterpolationMethod < DEFAULT || this->InterpolationMethod > AKIMA)
   {
-    internal.ResultError =
-      "InterpolationMethod must be 0 (Default), got " + std::to_string(this->InterpolationMethod);
+    internal.ResultError = "InterpolationMethod must be 0 (Default), 1 (Linear), 2 (Cubic), "
+                           "3 (PCHIP) or 4 (Akima), got " +
+      std::to_string(this->InterpolationMethod);
     return;
   }
-  parameters.InterpolationMethod = jitter::Method::Default;
+  parameters.InterpolationMethod = static_cast<jitter::Method>(this->InterpolationMethod);
+  parameters.TreatZerosAsMissing = this->TreatZerosAsMissing != 0;
   switch (this->LengthUnit)
   {
     case AUTO:
@@ -459,6 +464,11 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   speeds->SetNumberOfTuples(joints);
   std::copy_n(internal.Result.Speeds.data() + first, joints, speeds->GetPointer(0));
   pd->AddArray(speeds);
+  auto missing = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  missing->SetName(MissingName);
+  missing->SetNumberOfTuples(joints);
+  std::copy_n(internal.Result.Missing.data() + first, joints, missing->GetPointer(0));
+  pd->AddArray(missing);
 
   output->GetCellData()->ShallowCopy(internal.Structure->GetCellData());
   vtkFieldData* fd = output->GetFieldData();
@@ -480,5 +490,6 @@ void vtkJitterCorrectionFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CorrectTwitches: " << this->CorrectTwitches << "\n";
   os << indent << "CorrectJumps: " << this->CorrectJumps << "\n";
   os << indent << "LengthUnit: " << this->LengthUnit << "\n";
+  os << indent << "TreatZerosAsMissing: " << this->TreatZerosAsMissing << "\n";
   os << indent << "NumberOfCorrections: " << this->NumberOfCorrections << "\n";
 }

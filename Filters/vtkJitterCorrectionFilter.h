@@ -12,8 +12,9 @@
  *
  * Each output step is the input step's structure (cells, point, cell and field arrays)
  * with corrected point coordinates, plus the point arrays `ArtifactType` (unsigned char:
- * 0 none, 1 twitch, 2 jump, 3 held, 4 detected but left) and `Speed` (m/s along the
- * corrected trajectory, 0 at the first pose), and the field arrays `NumberOfTwitches`,
+ * 0 none, 1 twitch, 2 jump, 3 held, 4 detected but left), `Speed` (m/s along the
+ * corrected trajectory, 0 at the first pose) and `Missing` (unsigned char, 1 where the
+ * input sample is missing), and the field arrays `NumberOfTwitches`,
  * `NumberOfJumps` and `NumberOfCorrectedPoints` (totals over the whole recording).
  *
  * Cells and cell data come from the first time step; point arrays that differ between
@@ -44,7 +45,11 @@ public:
 
   enum InterpolationMethods
   {
-    DEFAULT = 0
+    DEFAULT = 0,
+    LINEAR = 1,
+    CUBIC = 2,
+    PCHIP = 3,
+    AKIMA = 4
   };
 
   enum LengthUnits
@@ -86,8 +91,9 @@ public:
 
   ///@{
   /**
-   * How corrected samples are estimated. DEFAULT: straight line between the two poses
-   * that bound the artifact.
+   * How corrected samples are estimated. DEFAULT: the straight line between the two poses
+   * that bound the artifact. LINEAR, CUBIC (not-a-knot spline), PCHIP (monotone cubic) and
+   * AKIMA re-estimate every corrected sample from all the joint's remaining samples.
    */
   vtkSetMacro(InterpolationMethod, int);
   vtkGetMacro(InterpolationMethod, int);
@@ -105,6 +111,18 @@ public:
   vtkSetMacro(CorrectJumps, vtkTypeBool);
   vtkGetMacro(CorrectJumps, vtkTypeBool);
   vtkBooleanMacro(CorrectJumps, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Whether a joint at exactly (0, 0, 0) is a missing sample, as some systems write an
+   * untracked marker. A joint with a NaN coordinate is always missing. Missing samples
+   * pass through unchanged and are never used as a reference or interpolation knot.
+   * Off by default.
+   */
+  vtkSetMacro(TreatZerosAsMissing, vtkTypeBool);
+  vtkGetMacro(TreatZerosAsMissing, vtkTypeBool);
+  vtkBooleanMacro(TreatZerosAsMissing, vtkTypeBool);
   ///@}
 
   ///@{
@@ -137,6 +155,7 @@ protected:
   vtkTypeBool CorrectTwitches = 1;
   vtkTypeBool CorrectJumps = 1;
   int LengthUnit = AUTO;
+  vtkTypeBool TreatZerosAsMissing = 0;
   int NumberOfCorrections = 0;
 
 private:

@@ -12,8 +12,8 @@
         twitch (a false detection); otherwise it is a jump (a move that was not tracked).
         Either way the poses in between are re-estimated by interpolation. The whole
         recording is corrected once; scrubbing through time then costs nothing. Output point
-        arrays: ArtifactType (0 none, 1 twitch, 2 jump, 3 held, 4 detected but left) and
-        Speed (m/s); field data: NumberOfTwitches, NumberOfJumps, NumberOfCorrectedPoints.
+        arrays: ArtifactType (0 none, 1 twitch, 2 jump, 3 held, 4 detected but left),
+        Speed (m/s) and Missing (1 where the input pose is missing); field data: NumberOfTwitches, NumberOfJumps, NumberOfCorrectedPoints.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -74,10 +74,16 @@
                          default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Default"/>
+          <Entry value="1" text="Linear"/>
+          <Entry value="2" text="Cubic"/>
+          <Entry value="3" text="PCHIP"/>
+          <Entry value="4" text="Akima"/>
         </EnumerationDomain>
         <Documentation>
           How the poses of an artifact are re-estimated. Default: the straight line between
-          the pose before the artifact and the pose that ends it.
+          the pose before the artifact and the pose that ends it. Linear, Cubic (spline with
+          not-a-knot ends), PCHIP (monotone, never overshoots) and Akima: every corrected
+          pose is estimated again from all the joint's remaining poses.
         </Documentation>
       </IntVectorProperty>
 
@@ -119,6 +125,18 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="TreatZerosAsMissing"
+                         command="SetTreatZerosAsMissing"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Treat a joint at exactly (0, 0, 0) as missing, as some systems write an untracked
+          marker. A joint with a NaN coordinate is always missing. Missing poses are left
+          as they are and never used to detect or interpolate.
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="TimestepValues"
                             information_only="1"
                             repeatable="1">
@@ -138,6 +156,7 @@
       </PropertyGroup>
       <PropertyGroup label="Data">
         <Property name="LengthUnit"/>
+        <Property name="TreatZerosAsMissing"/>
       </PropertyGroup>
 
       <Hints>

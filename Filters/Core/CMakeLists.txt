@@ -6,7 +6,8 @@ add_library(JitterCorrectionCore STATIC
   JitterCorrector.cxx
   JointTable.cxx
   JointTableParser.cxx
-  JointTableWriter.cxx)
+  JointTableWriter.cxx
+  Interpolants.cxx)
 add_library(JitterCorrection::Core ALIAS JitterCorrectionCore)
 target_include_directories(JitterCorrectionCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

@@ -2,10 +2,12 @@
 #include "JitterCorrector.h"
 
 #include "EffectiveWindow.h"
+#include "Interpolants.h"
 #include "JitterError.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace jitter
@@ -48,8 +50,10 @@ public:
     Out.Labels.assign(poses * joints, static_cast<std::uint8_t>(Label::None));
     Out.Speeds.assign(poses * joints, 0.0);
     Out.Totals = Counts{};
+    FindMissing();
     if (poses < 2 || joints == 0)
     {
+      ComputeSpeeds();
       return;
     }
 
@@ -70,6 +74,10 @@ public:
         {
           continue; // corrected once: never detected or corrected again
         }
+        if (Out.Missing[p * joints + j] || Out.Missing[(p - 1) * joints + j])
+        {
+          continue; // nothing is detected against, or across, a missing sample
+        }
         const double* reference = CorrectedAt(p - 1, j);
         const double speed = scale * Distance(reference, InputAt(p, j)) / dt;
         if (!(speed > threshold) || p == poses - 1)
@@ -86,6 +94,12 @@ public:
         const std::size_t last = std::min(p + w, poses) - 1;
         for (std::size_t k = p + 1; k <= last; ++k)
         {
+          if (Out.Missing[k * joints + j])
+          {
+            // A gap cuts the window: the artifact cannot be bounded, so it is left.
+            SetLabel(p, j, Label::Detected);
+            break;
+          }
           // Divided by the single step dt, not by t[k] - t[p-1], as the reference does.
           const double back = scale * Distance(reference, InputAt(k, j)) / dt;
           if (back < threshold)
@@ -100,6 +114,10 @@ public:
           }
         }
       }
+    }
+    if (Params.InterpolationMethod != Method::Default)
+    {
+      Reinterpolate();
     }
     ComputeSpeeds();
   }
@@ -155,16 +173,121 @@ private:
     Out.Totals.CorrectedPoints += b - a - 1;
   }
 
+  void FindMissing()
+  {
+    const std::size_t samples = In.Poses * In.Joints;
+    Out.Missing.assign(samples, 0);
+    for (std::size_t i = 0; i < samples; ++i)
+    {
+      const double* xyz = In.Positions + 3 * i;
+      const bool finite = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+      const bool zero = xyz[0] == 0.0 && xyz[1] == 0.0 && xyz[2] == 0.0;
+      Out.Missing[i] = !finite || (Params.TreatZerosAsMissing && zero);
+    }
+  }
+
+  // NaN where the sample is missing; 0 at the first pose and where the previous sample is
+  // missing (a track starts there), so no NaN reaches a valid sample.
   void ComputeSpeeds()
   {
     const std::size_t joints = In.Joints;
+    for (std::size_t j = 0; j < joints && In.Poses > 0; ++j)
+    {
+      if (Out.Missing[j])
+      {
+        Out.Speeds[j] = std::numeric_limits<double>::quiet_NaN();
+      }
+    }
     for (std::size_t p = 1; p < In.Poses; ++p)
     {
       const double dt = In.Times[p] - In.Times[p - 1];
       for (std::size_t j = 0; j < joints; ++j)
       {
-        Out.Speeds[p * joints + j] =
-          Params.MetresPerUnit * Distance(CorrectedAt(p - 1, j), CorrectedAt(p, j)) / dt;
+        const std::size_t i = p * joints + j;
+        if (Out.Missing[i])
+        {
+          Out.Speeds[i] = std::numeric_limits<double>::quiet_NaN();
+        }
+        else if (!Out.Missing[i - joints])
+        {
+          Out.Speeds[i] =
+            Params.MetresPerUnit * Distance(CorrectedAt(p - 1, j), CorrectedAt(p, j)) / dt;
+        }
+      }
+    }
+  }
+
+  // Every twitch or jump sample of a joint is estimated again, per axis, from all the
+  // joint's remaining samples (untouched, held, detected; never missing ones).
+  void Reinterpolate()
+  {
+    const std::size_t joints = In.Joints;
+    Interpolant kind = Interpolant::Linear;
+    switch (Params.InterpolationMethod)
+    {
+      case Method::Cubic:
+        kind = Interpolant::CubicNotAKnot;
+        break;
+      case Method::Pchip:
+        kind = Interpolant::Pchip;
+        break;
+      case Method::Akima:
+        kind = Interpolant::Akima;
+        break;
+      default:
+        break;
+    }
+    std::vector<std::size_t> knotPoses;
+    std::vector<std::size_t> queryPoses;
+    std::vector<double> knotTimes, knotValues, queryTimes, queryValues;
+    InterpolationWorkspace workspace;
+    for (std::size_t j = 0; j < joints; ++j)
+    {
+      knotPoses.clear();
+      queryPoses.clear();
+      for (std::size_t p = 0; p < In.Poses; ++p)
+      {
+        const std::size_t i = p * joints + j;
+        if (IsCorrected(Out.Labels[i]))
+        {
+          queryPoses.push_back(p);
+        }
+        else if (!Out.Missing[i])
+        {
+          knotPoses.push_back(p);
+        }
+      }
+      // Detection only corrects between two valid samples it leaves alone, so the knots
+      // always bracket the queries; the check keeps a broken invariant from extrapolating.
+      if (queryPoses.empty() || knotPoses.size() < 2 || queryPoses.front() < knotPoses.front() ||
+        queryPoses.back() > knotPoses.back())
+      {
+        continue;
+      }
+      knotTimes.resize(knotPoses.size());
+      knotValues.resize(knotPoses.size());
+      queryTimes.resize(queryPoses.size());
+      queryValues.resize(queryPoses.size());
+      for (std::size_t k = 0; k < knotPoses.size(); ++k)
+      {
+        knotTimes[k] = In.Times[knotPoses[k]];
+      }
+      for (std::size_t q = 0; q < queryPoses.size(); ++q)
+      {
+        queryTimes[q] = In.Times[queryPoses[q]];
+      }
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        for (std::size_t k = 0; k < knotPoses.size(); ++k)
+        {
+          knotValues[k] = CorrectedAt(knotPoses[k], j)[axis];
+        }
+        jitter::Interpolate(kind, knotTimes.data(), knotValues.data(), knotTimes.size(), queryTimes.data(),
+          queryValues.data(), queryTimes.size(), workspace);
+        for (std::size_t q = 0; q < queryPoses.size(); ++q)
+        {
+          CorrectedAt(queryPoses[q], j)[axis] = queryValues[q];
+        }
       }
     }
   }
@@ -200,10 +323,12 @@ std::string ValidateParameters(const Parameters& parameters)
     why << "WindowUnit must be Poses (0), Seconds (1) or Milliseconds (2), got "
         << static_cast<int>(parameters.Unit);
   }
-  else if (parameters.InterpolationMethod != Method::Default)
+  else if (static_cast<int>(parameters.InterpolationMethod) < 0 ||
+    static_cast<int>(parameters.InterpolationMethod) > 4)
   {
-    why << "InterpolationMethod " << static_cast<int>(parameters.InterpolationMethod)
-        << " is not supported; use Default (0)";
+    why << "InterpolationMethod must be Default (0), Linear (1), Cubic (2), PCHIP (3) or "
+           "Akima (4), got "
+        << static_cast<int>(parameters.InterpolationMethod);
   }
   else if (!std::isfinite(parameters.MetresPerUnit) || parameters.MetresPerUnit <= 0.0)
   {

@@ -18,9 +18,16 @@ enum class WindowUnit
   Milliseconds = 2
 };
 
+// How the samples of an artifact are estimated. Default is the straight line of the
+// detection pass; the others re-estimate every corrected sample from all the joint's
+// remaining samples afterwards.
 enum class Method
 {
-  Default = 0
+  Default = 0,
+  Linear = 1,
+  Cubic = 2,
+  Pchip = 3,
+  Akima = 4
 };
 
 // Values of the ArtifactType point array; they are part of the file and pipeline
@@ -43,6 +50,9 @@ struct Parameters
   bool CorrectTwitches = true;
   bool CorrectJumps = true;
   double MetresPerUnit = 1.0; // scale of the position data: 1 m, 0.01 cm, 0.001 mm
+  // (0, 0, 0) is a missing sample too (how some systems write an untracked marker). A
+  // sample with any non-finite coordinate is always missing.
+  bool TreatZerosAsMissing = false;
 };
 
 // Read-only view of a recording. Positions are pose-major, the layout of one VTK points
@@ -67,6 +77,7 @@ struct Result
   std::vector<double> Positions;    // same layout as RecordingView::Positions
   std::vector<std::uint8_t> Labels; // one Label per (pose, joint), pose-major
   std::vector<double> Speeds;       // m/s along the corrected trajectory, 0 at pose 0
+  std::vector<std::uint8_t> Missing; // 1 where the input sample is missing, pose-major
   Counts Totals;
 };
 

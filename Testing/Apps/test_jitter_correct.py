@@ -33,10 +33,10 @@ def run(*arguments):
 
 
 class GoldenThroughTheTool(unittest.TestCase):
-    def test_default_cases(self):
+    def test_every_case(self):
         with open(os.path.join(GOLDEN, "cases.json")) as handle:
-            cases = [c for c in json.load(handle) if c["method"] == "default"]
-        self.assertGreaterEqual(len(cases), 10)
+            cases = json.load(handle)
+        self.assertGreaterEqual(len(cases), 18)
         folder = tempfile.mkdtemp(prefix="jitter-cli-")
         try:
             for case in cases:

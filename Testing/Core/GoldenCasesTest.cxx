@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The core against the reference toolbox's own outputs: every golden case whose method
-// this build implements, positions within 1e-9 m and the three counts equal.
+// whatever its method, positions within 1e-9 m and the three counts equal.
 #include "GoldenCases.h"
 #include "JitterCorrector.h"
 #include "JointTableParser.h"
@@ -31,6 +31,19 @@ jitter::WindowUnit UnitOf(const std::string& unit)
   throw std::runtime_error("unknown window unit " + unit);
 }
 
+jitter::Method MethodOf(const std::string& method)
+{
+  const char* const names[] = { "default", "linear", "cubic", "pchip", "akima" };
+  for (int m = 0; m < 5; ++m)
+  {
+    if (method == names[m])
+    {
+      return static_cast<jitter::Method>(m);
+    }
+  }
+  throw std::runtime_error("unknown method " + method);
+}
+
 class GoldenCaseTest : public ::testing::TestWithParam<GoldenCase>
 {
 };
@@ -49,6 +62,7 @@ TEST_P(GoldenCaseTest, MatchesReferenceOutput)
   parameters.VelocityThreshold = c.VelocityThreshold;
   parameters.Window = c.Window;
   parameters.Unit = UnitOf(c.WindowUnit);
+  parameters.InterpolationMethod = MethodOf(c.Method);
   jitter::RecordingView recording{
     input.Times.data(), input.Positions.data(), input.Poses(), input.Joints()
   };
@@ -89,9 +103,7 @@ std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
   return info.param.Name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Default,
-  GoldenCaseTest,
-  ::testing::ValuesIn(jitter_testing::LoadGoldenCases("default")),
-  CaseName);
+INSTANTIATE_TEST_SUITE_P(
+  AllMethods, GoldenCaseTest, ::testing::ValuesIn(jitter_testing::LoadGoldenCases()), CaseName);
 
 } // namespace

@@ -39,6 +39,14 @@ TEST_P(FilterGoldenTest, EveryTimeStepMatchesTheReference)
   filter->SetWindowUnit(c.WindowUnit == "poses" ? vtkJitterCorrectionFilter::POSES
                         : c.WindowUnit == "s"   ? vtkJitterCorrectionFilter::SECONDS
                                                 : vtkJitterCorrectionFilter::MILLISECONDS);
+  const char* const methods[] = { "default", "linear", "cubic", "pchip", "akima" };
+  for (int m = 0; m < 5; ++m)
+  {
+    if (c.Method == methods[m])
+    {
+      filter->SetInterpolationMethod(m);
+    }
+  }
   vtkNew<jitter_testing::MessageObserver> messages;
   filter->AddObserver(vtkCommand::ErrorEvent, messages);
 
@@ -84,9 +92,7 @@ std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
   return info.param.Name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Default,
-  FilterGoldenTest,
-  ::testing::ValuesIn(jitter_testing::LoadGoldenCases("default")),
-  CaseName);
+INSTANTIATE_TEST_SUITE_P(
+  AllMethods, FilterGoldenTest, ::testing::ValuesIn(jitter_testing::LoadGoldenCases()), CaseName);
 
 } // namespace

@@ -314,6 +314,64 @@ TEST(FilterPipeline, SingleStepInputPassesThroughWithAWarning)
   }
 }
 
+TEST(FilterPipeline, MissingSamplesAreMarkedAndPassThrough)
+{
+  Pipeline pipeline;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int a = 0; a < 3; ++a)
+  {
+    pipeline.Source->Positions[(10 * Joints + 2) * 3 + a] = nan;
+  }
+  vtkPolyData* output = pipeline.At(10);
+  auto* missing = vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("Missing"));
+  ASSERT_NE(missing, nullptr);
+  EXPECT_EQ(missing->GetValue(2), 1);
+  EXPECT_EQ(missing->GetValue(1), 0);
+  double xyz[3];
+  output->GetPoint(2, xyz);
+  EXPECT_TRUE(std::isnan(xyz[0]));
+  EXPECT_TRUE(std::isnan(output->GetPointData()->GetArray("Speed")->GetTuple1(2)));
+  output = pipeline.At(11);
+  output->GetPoint(2, xyz);
+  EXPECT_DOUBLE_EQ(xyz[0], 2.0 + 0.001 * 11); // the next pose is untouched and finite
+  EXPECT_EQ(output->GetPointData()->GetArray("Speed")->GetTuple1(2), 0.0);
+  EXPECT_EQ(Count(output, "NumberOfTwitches"), 1);
+}
+
+TEST(FilterPipeline, TreatZerosAsMissing)
+{
+  Pipeline pipeline;
+  // Joint 0 sits exactly at the origin at pose 0.
+  auto* missing = pipeline.At(0)->GetPointData()->GetArray("Missing");
+  EXPECT_EQ(missing->GetTuple1(0), 0.0);
+  pipeline.Filter->TreatZerosAsMissingOn();
+  vtkPolyData* output = pipeline.At(0);
+  EXPECT_EQ(output->GetPointData()->GetArray("Missing")->GetTuple1(0), 1.0);
+  double xyz[3];
+  output->GetPoint(0, xyz);
+  EXPECT_EQ(xyz[0], 0.0); // kept as it was
+  EXPECT_EQ(Count(output, "NumberOfTwitches"), 1);
+  EXPECT_EQ(pipeline.Source->Executions, static_cast<int>(Poses));
+}
+
+TEST(FilterPipeline, EveryInterpolationMethodCorrectsTheTwitch)
+{
+  for (int method = vtkJitterCorrectionFilter::DEFAULT; method <= vtkJitterCorrectionFilter::AKIMA;
+       ++method)
+  {
+    Pipeline pipeline;
+    pipeline.Filter->SetInterpolationMethod(method);
+    vtkPolyData* output = pipeline.At(5);
+    EXPECT_EQ(Count(output, "NumberOfTwitches"), 1) << method;
+    double xyz[3];
+    output->GetPoint(1, xyz);
+    // The joint drifts in a straight line: every method puts it back on that line.
+    EXPECT_NEAR(xyz[0], 1.005, 1e-12) << method;
+    EXPECT_NEAR(xyz[1], 0.0, 1e-12) << method;
+    EXPECT_TRUE(pipeline.Messages->Errors.empty()) << pipeline.Messages->AllErrors();
+  }
+}
+
 TEST(FilterPipeline, NoJointsIsAnError)
 {
   Pipeline pipeline;

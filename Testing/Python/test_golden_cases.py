@@ -12,7 +12,8 @@ from jitter_test_support import (arguments, field_value, fetch_step, golden_case
 PLUGIN, GOLDEN, _ = arguments()
 simple = load_plugin(PLUGIN)
 UNITS = {"poses": "Poses", "s": "Seconds", "ms": "Milliseconds"}
-METHODS = {"default": "Default"}
+METHODS = {"default": "Default", "linear": "Linear", "cubic": "Cubic", "pchip": "PCHIP",
+           "akima": "Akima"}
 
 
 class GoldenCases(unittest.TestCase):
@@ -45,7 +46,7 @@ class GoldenCases(unittest.TestCase):
 
     def test_every_implemented_case(self):
         cases = [c for c in golden_cases(GOLDEN) if c["method"] in METHODS]
-        self.assertGreaterEqual(len(cases), 10)
+        self.assertEqual(len(cases), len(golden_cases(GOLDEN)))
         for case in cases:
             with self.subTest(case=case["expected"]):
                 self.check_case(case)

@@ -36,6 +36,9 @@ class Proxies(unittest.TestCase):
         self.assertEqual(c.CorrectTwitches, 1)
         self.assertEqual(c.CorrectJumps, 1)
         self.assertEqual(c.LengthUnit, "Auto")
+        self.assertEqual(c.TreatZerosAsMissing, 0)
+        self.assertEqual(c.GetProperty("InterpolationMethod").Available,
+                         ["Default", "Linear", "Cubic", "PCHIP", "Akima"])
         self.assertEqual(c.GetProperty("WindowUnit").Available,
                          ["Poses", "Seconds", "Milliseconds"])
         self.assertEqual(c.GetProperty("LengthUnit").Available,
@@ -45,7 +48,7 @@ class Proxies(unittest.TestCase):
     def test_every_property_is_documented(self):
         proxy = self.corrector.SMProxy
         names = ["VelocityThreshold", "Window", "WindowUnit", "InterpolationMethod",
-                 "CorrectTwitches", "CorrectJumps", "LengthUnit"]
+                 "CorrectTwitches", "CorrectJumps", "LengthUnit", "TreatZerosAsMissing"]
         for name in names:
             documentation = proxy.GetProperty(name).GetDocumentation()
             self.assertIsNotNone(documentation, name)
@@ -72,6 +75,7 @@ class Proxies(unittest.TestCase):
         labels = data.GetPointData().GetArray("ArtifactType")
         self.assertIsNotNone(labels)
         self.assertIsNotNone(data.GetPointData().GetArray("Speed"))
+        self.assertIsNotNone(data.GetPointData().GetArray("Missing"))
         self.assertEqual(data.GetPointData().GetAbstractArray("JointName").GetValue(0), "Head")
 
     def test_invalid_threshold_gives_an_empty_output(self):

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// One-dimensional interpolants through knots (x[i], y[i]), x strictly increasing, each
+// evaluated at sorted query abscissas inside [x[0], x[n-1]]. They reproduce what SciPy's
+// interp1d('linear'), CubicSpline (not-a-knot), PchipInterpolator and Akima1DInterpolator
+// compute, in O(n + m), with no dense matrix.
+#ifndef Interpolants_h
+#define Interpolants_h
+
+#include <cstddef>
+#include <vector>
+
+namespace jitter
+{
+
+enum class Interpolant
+{
+  Linear,
+  CubicNotAKnot,
+  Pchip,
+  Akima
+};
+
+// Fewer knots than the interpolant needs fall back to the highest order the knots allow:
+// two knots give a straight line for every kind, three a parabola for the cubic spline.
+// Requires n >= 2 and every query within [x[0], x[n-1]].
+void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
+  const double* queries, double* values, std::size_t m);
+
+// Reusable working memory, so that interpolating many joint axes allocates once.
+struct InterpolationWorkspace
+{
+  std::vector<double> Slopes;      // (y[i+1] - y[i]) / (x[i+1] - x[i])
+  std::vector<double> Derivatives; // at the knots
+  std::vector<double> Sub, Diagonal, Super, Right; // tridiagonal system of the cubic spline
+  std::vector<double> Extended;    // Akima's slopes with two extra on each side
+};
+
+void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
+  const double* queries, double* values, std::size_t m, InterpolationWorkspace& workspace);
+
+} // namespace jitter
+
+#endif
