@@ -43,9 +43,8 @@ const char* const MissingName = "Missing";
 // filter) is replaced, not passed through.
 bool IsComputedArray(const char* name)
 {
-  return name &&
-    (std::strcmp(name, ArtifactTypeName) == 0 || std::strcmp(name, SpeedName) == 0 ||
-      std::strcmp(name, MissingName) == 0);
+  return name && (std::strcmp(name, ArtifactTypeName) == 0 || std::strcmp(name, SpeedName) == 0 ||
+                   std::strcmp(name, MissingName) == 0);
 }
 
 std::string TimeText(double t)
@@ -368,7 +367,7 @@ void vtkJitterCorrectionFilter::Correct()
   {
     internal.ResultError = "InterpolationMethod must be 0 (Default), 1 (Linear), 2 (Cubic), "
                            "3 (PCHIP) or 4 (Akima), got " +
-      std::to_string(this->InterpolationMethod);
+                           std::to_string(this->InterpolationMethod);
     return;
   }
   parameters.InterpolationMethod = static_cast<jitter::Method>(this->InterpolationMethod);

@@ -3,6 +3,7 @@
 
 #include "JitterError.h"
 #include "JointTableParser.h"
+#include "Skeleton.h"
 #include "TimeSteps.h"
 
 #include "vtkCellArray.h"
@@ -34,6 +35,7 @@ struct vtkJointSequenceReader::Internals
   vtkSmartPointer<vtkStringArray> JointNames;
   vtkSmartPointer<vtkStringArray> LengthUnit;
   vtkSmartPointer<vtkCellArray> Vertices;
+  vtkSmartPointer<vtkCellArray> Bones;
 };
 
 //------------------------------------------------------------------------------
@@ -73,18 +75,24 @@ int vtkJointSequenceReader::CanReadFile(const char* fileName)
   {
     return 0;
   }
-  // A header row starting with Timestamp within the first lines is enough to claim it.
+  // The signature of one of the formats within the first lines is enough to claim it.
   char buffer[4096];
   const std::size_t got = std::fread(buffer, 1, sizeof(buffer) - 1, file);
   std::fclose(file);
   buffer[got] = '\0';
-  for (const char* line = buffer; line && *line; line = std::strchr(line, '\n'))
+  const char* line = buffer;
+  if (std::strncmp(line, "\xEF\xBB\xBF", 3) == 0)
+  {
+    line += 3;
+  }
+  for (; line && *line; line = std::strchr(line, '\n'))
   {
     while (*line == '\n' || *line == '\r' || *line == ' ')
     {
       ++line;
     }
-    if (strncasecmp(line, "timestamp", 9) == 0 || strncmp(line, "\xEF\xBB\xBFTimestamp", 12) == 0)
+    if (strncasecmp(line, "timestamp", 9) == 0 || strncasecmp(line, "pathfiletype", 12) == 0 ||
+        strncasecmp(line, "no_of_frames", 12) == 0)
     {
       return 1;
     }
@@ -143,6 +151,21 @@ int vtkJointSequenceReader::RequestInformation(vtkInformation*,
   {
     internal.Vertices->InsertNextCell(1, &j);
   }
+  internal.Bones = nullptr;
+  const auto bones = jitter::SkeletonBones(table.JointNames);
+  if (this->ConnectSkeleton && !bones.empty())
+  {
+    internal.Bones = vtkSmartPointer<vtkCellArray>::New();
+    for (const auto& [from, to] : bones)
+    {
+      const vtkIdType ends[2] = { static_cast<vtkIdType>(from), static_cast<vtkIdType>(to) };
+      internal.Bones->InsertNextCell(2, ends);
+    }
+  }
+  for (const std::string& warning : table.Warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
   internal.Loaded = true;
 
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -187,6 +210,10 @@ int vtkJointSequenceReader::RequestData(vtkInformation*,
 
   output->SetPoints(points);
   output->SetVerts(internal.Vertices);
+  if (internal.Bones)
+  {
+    output->SetLines(internal.Bones);
+  }
   output->GetPointData()->AddArray(internal.JointNames);
   output->GetFieldData()->AddArray(internal.LengthUnit);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), table.Times[step]);
@@ -198,6 +225,7 @@ void vtkJointSequenceReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "ConnectSkeleton: " << this->ConnectSkeleton << "\n";
   os << indent << "NumberOfPoses: " << this->GetNumberOfPoses() << "\n";
   os << indent << "NumberOfJoints: " << this->GetNumberOfJoints() << "\n";
 }

@@ -3,9 +3,11 @@
  * @class   vtkJointSequenceReader
  * @brief   Reads a joint table (one row per pose) as a temporal vtkPolyData.
  *
- * The file has a header row `Timestamp <Joint>_X <Joint>_Y <Joint>_Z ...`, tab or comma
- * separated (detected), optionally preceded by `key<TAB>value` metadata lines, then one row
- * per pose with the timestamp in seconds. The output holds one point (double precision)
+ * Three formats, told apart by their content: wide tables (a header row
+ * `Timestamp <Joint>_X <Joint>_Y <Joint>_Z ...`, tab or comma separated, optionally after
+ * `key<TAB>value` metadata lines; `<Joint> X` and `<Joint>.X` also accepted), Qualisys
+ * Track Manager TSV exports (millimetres) and TRC files (OpenSim; empty cells are missing
+ * samples, NaN). The output holds one point (double precision)
  * and one vertex per joint, the string point array `JointName`, the string field array
  * `LengthUnit` ("m" unless the file says otherwise), and announces the timestamps as
  * TIME_STEPS. A malformed file is an error naming the file and the line; the output is then
@@ -34,6 +36,17 @@ public:
   vtkGetStringMacro(FileName);
   ///@}
 
+  ///@{
+  /**
+   * When the joint names are those of a known skeleton (Kinect v2, or a subset of it),
+   * add a line cell per bone so that the recording draws as a stick figure. Vertices only
+   * otherwise. On by default.
+   */
+  vtkSetMacro(ConnectSkeleton, vtkTypeBool);
+  vtkGetMacro(ConnectSkeleton, vtkTypeBool);
+  vtkBooleanMacro(ConnectSkeleton, vtkTypeBool);
+  ///@}
+
   /**
    * Whether the file looks like a joint table (used by ParaView to pick the reader).
    */
@@ -55,6 +68,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* FileName = nullptr;
+  vtkTypeBool ConnectSkeleton = 1;
 
 private:
   vtkJointSequenceReader(const vtkJointSequenceReader&) = delete;

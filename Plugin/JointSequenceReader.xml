@@ -6,11 +6,12 @@
       <Documentation
         short_help="Read a motion-capture joint table."
         long_help="Reads joint positions over time from a tab or comma separated table.">
-        The file has a header row "Timestamp Joint_X Joint_Y Joint_Z ..." (tab or comma
-        separated), optionally preceded by "key TAB value" metadata lines (a "LengthUnit"
-        line gives m, cm or mm), then one row per pose with its timestamp in seconds. The
-        output is one point and one vertex per joint at every time step, with the point
-        array JointName and the field data LengthUnit.
+        Reads wide joint tables (a header row "Timestamp Joint_X Joint_Y Joint_Z ...", tab
+        or comma separated, optionally preceded by "key TAB value" metadata lines; a
+        "LengthUnit" line gives m, cm or mm), Qualisys Track Manager TSV exports (mm) and
+        TRC files (empty cells are missing samples), told apart by their content. The output
+        is one point and one vertex per joint at every time step (and a line per bone for a
+        known skeleton), with the point array JointName and the field data LengthUnit.
       </Documentation>
       <StringVectorProperty name="FileName"
                             animateable="0"
@@ -20,6 +21,17 @@
         <FileListDomain name="files"/>
         <Documentation>The joint table to read.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="ConnectSkeleton"
+                         command="SetConnectSkeleton"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          When the joint names are those of a known skeleton (Kinect v2, or a subset of its
+          25 joints), add a line per bone so the recording draws as a stick figure.
+          Otherwise, and when off, each joint is a vertex only.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues"
                             information_only="1"
                             repeatable="1">
@@ -27,7 +39,7 @@
         <Documentation>The timestamps of the poses, in seconds.</Documentation>
       </DoubleVectorProperty>
       <Hints>
-        <ReaderFactory extensions="tsv csv txt"
+        <ReaderFactory extensions="tsv csv txt trc"
                        file_description="Joint Sequence Files"/>
       </Hints>
     </SourceProxy>

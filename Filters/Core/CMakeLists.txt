@@ -7,7 +7,12 @@ add_library(JitterCorrectionCore STATIC
   JointTable.cxx
   JointTableParser.cxx
   JointTableWriter.cxx
-  Interpolants.cxx)
+  Interpolants.cxx
+  QualisysTsvParser.cxx
+  Skeleton.cxx
+  TableText.cxx
+  TrcParser.cxx
+  WideTableParser.cxx)
 add_library(JitterCorrection::Core ALIAS JitterCorrectionCore)
 target_include_directories(JitterCorrectionCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

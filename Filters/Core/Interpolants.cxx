@@ -24,9 +24,14 @@ void ComputeSlopes(const double* x, const double* y, std::size_t n, std::vector<
 
 // Walks the sorted queries and the knot intervals together: each query is evaluated on the
 // interval [x[i], x[i+1]) that holds it. A query on a knot gets the knot's value exactly.
-template <typename Evaluate>
-void ForEachQuery(const double* x, const double* y, std::size_t n, const double* queries,
-  double* values, std::size_t m, Evaluate evaluate)
+template<typename Evaluate>
+void ForEachQuery(const double* x,
+  const double* y,
+  std::size_t n,
+  const double* queries,
+  double* values,
+  std::size_t m,
+  Evaluate evaluate)
 {
   std::size_t i = 0;
   for (std::size_t q = 0; q < m; ++q)
@@ -39,34 +44,60 @@ void ForEachQuery(const double* x, const double* y, std::size_t n, const double*
   }
 }
 
-void EvaluateLinear(const double* x, const double* y, std::size_t n, const double* queries,
-  double* values, std::size_t m)
+void EvaluateLinear(const double* x,
+  const double* y,
+  std::size_t n,
+  const double* queries,
+  double* values,
+  std::size_t m)
 {
-  ForEachQuery(x, y, n, queries, values, m, [&](std::size_t i, double dx) {
-    const double slope = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
-    return slope * dx + y[i];
-  });
+  ForEachQuery(x,
+    y,
+    n,
+    queries,
+    values,
+    m,
+    [&](std::size_t i, double dx)
+    {
+      const double slope = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+      return slope * dx + y[i];
+    });
 }
 
 // A cubic Hermite piece per interval from the derivatives at the knots, with the
 // coefficients SciPy's CubicHermiteSpline derives, evaluated by Horner's rule.
-void EvaluateHermite(const double* x, const double* y, std::size_t n, const double* d,
-  const std::vector<double>& slopes, const double* queries, double* values, std::size_t m)
+void EvaluateHermite(const double* x,
+  const double* y,
+  std::size_t n,
+  const double* d,
+  const std::vector<double>& slopes,
+  const double* queries,
+  double* values,
+  std::size_t m)
 {
-  ForEachQuery(x, y, n, queries, values, m, [&](std::size_t i, double dx) {
-    const double h = x[i + 1] - x[i];
-    const double t = (d[i] + d[i + 1] - 2.0 * slopes[i]) / h;
-    const double c0 = t / h;
-    const double c1 = (slopes[i] - d[i]) / h - t;
-    return ((c0 * dx + c1) * dx + d[i]) * dx + y[i];
-  });
+  ForEachQuery(x,
+    y,
+    n,
+    queries,
+    values,
+    m,
+    [&](std::size_t i, double dx)
+    {
+      const double h = x[i + 1] - x[i];
+      const double t = (d[i] + d[i + 1] - 2.0 * slopes[i]) / h;
+      const double c0 = t / h;
+      const double c1 = (slopes[i] - d[i]) / h - t;
+      return ((c0 * dx + c1) * dx + d[i]) * dx + y[i];
+    });
 }
 
 // Solves the tridiagonal system in place (Thomas algorithm); the solution is left in
 // `right`. The spline systems are well conditioned enough for it: after the first
 // elimination step every pivot is positive.
-void SolveTridiagonal(std::vector<double>& sub, std::vector<double>& diagonal,
-  std::vector<double>& super, std::vector<double>& right)
+void SolveTridiagonal(std::vector<double>& sub,
+  std::vector<double>& diagonal,
+  std::vector<double>& super,
+  std::vector<double>& right)
 {
   const std::size_t n = diagonal.size();
   for (std::size_t i = 1; i < n; ++i)
@@ -155,7 +186,8 @@ void PchipDerivatives(const double* x, std::size_t n, InterpolationWorkspace& w)
     const double w2 = hAfter + 2.0 * hBefore;
     d[k] = 1.0 / ((w1 / before + w2 / after) / (w1 + w2));
   }
-  auto edge = [](double h0, double h1, double m0, double m1) {
+  auto edge = [](double h0, double h1, double m0, double m1)
+  {
     const double estimate = ((2.0 * h0 + h1) * m0 - h0 * m1) / (h0 + h1);
     if (Sign(estimate) != Sign(m0))
     {
@@ -204,8 +236,14 @@ void AkimaDerivatives(std::size_t n, InterpolationWorkspace& w)
 
 } // namespace
 
-void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
-  const double* queries, double* values, std::size_t m, InterpolationWorkspace& workspace)
+void Interpolate(Interpolant kind,
+  const double* x,
+  const double* y,
+  std::size_t n,
+  const double* queries,
+  double* values,
+  std::size_t m,
+  InterpolationWorkspace& workspace)
 {
   if (kind == Interpolant::Linear || n < 3)
   {
@@ -230,8 +268,13 @@ void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t
   EvaluateHermite(x, y, n, workspace.Derivatives.data(), workspace.Slopes, queries, values, m);
 }
 
-void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
-  const double* queries, double* values, std::size_t m)
+void Interpolate(Interpolant kind,
+  const double* x,
+  const double* y,
+  std::size_t n,
+  const double* queries,
+  double* values,
+  std::size_t m)
 {
   InterpolationWorkspace workspace;
   Interpolate(kind, x, y, n, queries, values, m, workspace);

@@ -23,20 +23,31 @@ enum class Interpolant
 // Fewer knots than the interpolant needs fall back to the highest order the knots allow:
 // two knots give a straight line for every kind, three a parabola for the cubic spline.
 // Requires n >= 2 and every query within [x[0], x[n-1]].
-void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
-  const double* queries, double* values, std::size_t m);
+void Interpolate(Interpolant kind,
+  const double* x,
+  const double* y,
+  std::size_t n,
+  const double* queries,
+  double* values,
+  std::size_t m);
 
 // Reusable working memory, so that interpolating many joint axes allocates once.
 struct InterpolationWorkspace
 {
-  std::vector<double> Slopes;      // (y[i+1] - y[i]) / (x[i+1] - x[i])
-  std::vector<double> Derivatives; // at the knots
+  std::vector<double> Slopes;                      // (y[i+1] - y[i]) / (x[i+1] - x[i])
+  std::vector<double> Derivatives;                 // at the knots
   std::vector<double> Sub, Diagonal, Super, Right; // tridiagonal system of the cubic spline
-  std::vector<double> Extended;    // Akima's slopes with two extra on each side
+  std::vector<double> Extended;                    // Akima's slopes with two extra on each side
 };
 
-void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
-  const double* queries, double* values, std::size_t m, InterpolationWorkspace& workspace);
+void Interpolate(Interpolant kind,
+  const double* x,
+  const double* y,
+  std::size_t n,
+  const double* queries,
+  double* values,
+  std::size_t m,
+  InterpolationWorkspace& workspace);
 
 } // namespace jitter
 

@@ -260,7 +260,7 @@ private:
       // Detection only corrects between two valid samples it leaves alone, so the knots
       // always bracket the queries; the check keeps a broken invariant from extrapolating.
       if (queryPoses.empty() || knotPoses.size() < 2 || queryPoses.front() < knotPoses.front() ||
-        queryPoses.back() > knotPoses.back())
+          queryPoses.back() > knotPoses.back())
       {
         continue;
       }
@@ -282,8 +282,14 @@ private:
         {
           knotValues[k] = CorrectedAt(knotPoses[k], j)[axis];
         }
-        jitter::Interpolate(kind, knotTimes.data(), knotValues.data(), knotTimes.size(), queryTimes.data(),
-          queryValues.data(), queryTimes.size(), workspace);
+        jitter::Interpolate(kind,
+          knotTimes.data(),
+          knotValues.data(),
+          knotTimes.size(),
+          queryTimes.data(),
+          queryValues.data(),
+          queryTimes.size(),
+          workspace);
         for (std::size_t q = 0; q < queryPoses.size(); ++q)
         {
           CorrectedAt(queryPoses[q], j)[axis] = queryValues[q];
@@ -324,7 +330,7 @@ std::string ValidateParameters(const Parameters& parameters)
         << static_cast<int>(parameters.Unit);
   }
   else if (static_cast<int>(parameters.InterpolationMethod) < 0 ||
-    static_cast<int>(parameters.InterpolationMethod) > 4)
+           static_cast<int>(parameters.InterpolationMethod) > 4)
   {
     why << "InterpolationMethod must be Default (0), Linear (1), Cubic (2), PCHIP (3) or "
            "Akima (4), got "

@@ -74,9 +74,9 @@ struct Counts
 
 struct Result
 {
-  std::vector<double> Positions;    // same layout as RecordingView::Positions
-  std::vector<std::uint8_t> Labels; // one Label per (pose, joint), pose-major
-  std::vector<double> Speeds;       // m/s along the corrected trajectory, 0 at pose 0
+  std::vector<double> Positions;     // same layout as RecordingView::Positions
+  std::vector<std::uint8_t> Labels;  // one Label per (pose, joint), pose-major
+  std::vector<double> Speeds;        // m/s along the corrected trajectory, 0 at pose 0
   std::vector<std::uint8_t> Missing; // 1 where the input sample is missing, pose-major
   Counts Totals;
 };

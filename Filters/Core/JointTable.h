@@ -21,6 +21,10 @@ struct JointTable
   // Metadata lines found before the header, in file order (the length unit among them).
   std::vector<std::pair<std::string, std::string>> Metadata;
   char Delimiter = '\t';
+  std::string Format = "table"; // what the file was: "table", "qtm" (Qualisys TSV) or "trc"
+  // Things worth telling the user that did not stop the reading, e.g. a header whose frame
+  // count disagrees with the rows present.
+  std::vector<std::string> Warnings;
 
   std::size_t Poses() const { return Times.size(); }
   std::size_t Joints() const { return JointNames.size(); }

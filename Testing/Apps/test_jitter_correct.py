@@ -16,6 +16,7 @@ import tempfile
 import unittest
 
 TOOL, GOLDEN = sys.argv[1], sys.argv[2]
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data")
 UNITS = {"poses": "poses", "s": "s", "ms": "ms"}
 
 
@@ -122,6 +123,51 @@ class Failures(unittest.TestCase):
                           "--window-unit expects poses|s|ms, got 'hours'")
         self.assertFailed(run(self.input, self.output, "--frobnicate"), 2, "unknown option '--frobnicate'")
         self.assertFalse(os.path.exists(self.output))
+
+
+class Formats(unittest.TestCase):
+    """The project's sample take in its three formats: a wide table in metres (dropout as
+    nan), a Qualisys export in mm (dropout as zeros) and a TRC file in mm (dropout as empty
+    cells) give the same corrections."""
+
+    def setUp(self):
+        self.folder = tempfile.mkdtemp(prefix="jitter-cli-")
+
+    def tearDown(self):
+        shutil.rmtree(self.folder)
+
+    def correct(self, name, *options):
+        output = os.path.join(self.folder, name + ".out.tsv")
+        result = run(os.path.join(DATA, name), output, *options)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        return result.stdout, read_table(output), output
+
+    def test_same_corrections_in_every_format(self):
+        wide_summary, (wide_header, wide_rows), _ = self.correct("sample_recording.tsv")
+        self.assertRegex(wide_summary, r"^jumps=\d+ twitches=\d+ corrected_points=\d+ poses=300 joints=6\n$")
+        for name, options in (("sample_recording_qtm.tsv", ["--zeros-missing"]),
+                              ("sample_recording.trc", [])):
+            with self.subTest(name=name):
+                summary, (header, rows), output = self.correct(name, *options)
+                self.assertEqual(summary, wide_summary)
+                self.assertEqual(header, wide_header)
+                with open(output) as handle:
+                    self.assertIn("LengthUnit\tmm\n", handle.read())
+                worst = 0.0
+                for row, wide in zip(rows, wide_rows):
+                    self.assertAlmostEqual(row[0], wide[0], places=4)
+                    for mm, m in zip(row[1:], wide[1:]):
+                        if m != m:  # the dropout: nan in the table, zeros or nan here
+                            self.assertTrue(mm != mm or mm == 0.0)
+                            continue
+                        worst = max(worst, abs(mm - 1000.0 * m))
+                # The exports round to 1 micrometre; the corrections agree to that.
+                self.assertLess(worst, 2e-3)
+
+    def test_qualisys_zeros_are_data_unless_asked(self):
+        with_zeros, _, _ = self.correct("sample_recording_qtm.tsv")
+        as_missing, _, _ = self.correct("sample_recording_qtm.tsv", "--zeros-missing")
+        self.assertNotEqual(with_zeros, as_missing)
 
 
 class Usage(unittest.TestCase):

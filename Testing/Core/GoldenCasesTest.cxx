@@ -103,7 +103,9 @@ std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
   return info.param.Name;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-  AllMethods, GoldenCaseTest, ::testing::ValuesIn(jitter_testing::LoadGoldenCases()), CaseName);
+INSTANTIATE_TEST_SUITE_P(AllMethods,
+  GoldenCaseTest,
+  ::testing::ValuesIn(jitter_testing::LoadGoldenCases()),
+  CaseName);
 
 } // namespace

@@ -18,12 +18,17 @@ constexpr std::uint8_t Twitch = 1;
 constexpr std::uint8_t Jump = 2;
 constexpr std::uint8_t Detected = 4;
 
-const jitter::Method AllMethods[] = { jitter::Method::Default, jitter::Method::Linear,
-  jitter::Method::Cubic, jitter::Method::Pchip, jitter::Method::Akima };
+const jitter::Method AllMethods[] = { jitter::Method::Default,
+  jitter::Method::Linear,
+  jitter::Method::Cubic,
+  jitter::Method::Pchip,
+  jitter::Method::Akima };
 
 // One joint along x, one pose per second; NaN in x marks a missing sample.
-jitter::Result Correct(const std::vector<double>& x, jitter::Method method = jitter::Method::Default,
-  bool zerosMissing = false, std::vector<double>* positions = nullptr)
+jitter::Result Correct(const std::vector<double>& x,
+  jitter::Method method = jitter::Method::Default,
+  bool zerosMissing = false,
+  std::vector<double>* positions = nullptr)
 {
   static std::vector<double> times;
   static std::vector<double> storage;
@@ -33,7 +38,8 @@ jitter::Result Correct(const std::vector<double>& x, jitter::Method method = jit
   {
     times.push_back(static_cast<double>(p));
     // y = 1 so that a valid sample is never (0, 0, 0) unless x says so through NaN rules.
-    storage.insert(storage.end(), { x[p], std::isnan(x[p]) ? NaN : 1.0, std::isnan(x[p]) ? NaN : 0.0 });
+    storage.insert(
+      storage.end(), { x[p], std::isnan(x[p]) ? NaN : 1.0, std::isnan(x[p]) ? NaN : 0.0 });
   }
   if (positions)
   {
@@ -180,8 +186,9 @@ TEST(MissingData, ZerosAreMissingOnlyWhenAsked)
 {
   // An untracked marker written as (0, 0, 0) between two positions 2 m from the origin.
   std::vector<double> positions;
-  const std::vector<std::vector<double>> samples = { { 2, 0, 0 }, { 2, 0, 0 }, { 0, 0, 0 },
-    { 0, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 } };
+  const std::vector<std::vector<double>> samples = {
+    { 2, 0, 0 }, { 2, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 }
+  };
   for (const auto& s : samples)
   {
     positions.insert(positions.end(), s.begin(), s.end());

@@ -1,15 +1,22 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""Writes sample_recording.tsv: a small synthetic motion-capture take made by this project.
+"""Writes a small synthetic motion-capture take, made by this project, in three formats.
 
-Six joints of a person swaying and waving for 10 s at 30 Hz, in metres, with tracking
-artifacts put in on purpose: twitches (one or two poses thrown far away, then back) and
-jumps (a joint that moves somewhere new between two tracked poses). Deterministic: the
-same file every time it is run.
+Six joints (Kinect names) of a person swaying and waving for 10 s at 30 Hz, with tracking
+artifacts put in on purpose: twitches (one or two poses thrown far away, then back), jumps
+(a joint that moves somewhere new between two tracked poses) and a dropout (the left foot
+not tracked for five poses). Deterministic: the same files every time it is run.
 
-    python3 make_sample_recording.py [OUTPUT]
+- sample_recording.tsv: a wide joint table in metres; the dropout is written "nan";
+- sample_recording_qtm.tsv: the same take as a Qualisys TSV export, in millimetres; the
+  dropout is written 0.000 as QTM does for an untracked marker;
+- sample_recording.trc: the same take as a TRC file, in millimetres; the dropout is empty
+  cells.
+
+    python3 make_sample_recording.py [FOLDER]
 """
 import math
+import os
 import random
 import sys
 
@@ -35,8 +42,12 @@ JUMPS = [("HandLeft", 70, (0.25, 0.20, 0.00)),
          ("SpineBase", 260, (0.00, 0.00, -0.28))]
 
 
+# (joint, first pose, number of poses): not tracked.
+DROPOUTS = [("FootLeft", 120, 5)]
+
+
 def main():
-    output = sys.argv[1] if len(sys.argv) > 1 else "sample_recording.tsv"
+    folder = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     noise = random.Random(20261213)
     names = list(JOINTS)
     rows = []
@@ -55,16 +66,62 @@ def main():
             for joint, first, count, offset in TWITCHES:
                 if joint == name and first <= p < first + count:
                     position = [a + b for a, b in zip(position, offset)]
-            row.extend(a + noise.gauss(0.0, 0.002) for a in position)
+            position = [a + noise.gauss(0.0, 0.002) for a in position]
+            for joint, first, count in DROPOUTS:
+                if joint == name and first <= p < first + count:
+                    position = [None, None, None]
+            row.extend(position)
         rows.append(row)
+    write_table(os.path.join(folder, "sample_recording.tsv"), names, rows)
+    write_qtm(os.path.join(folder, "sample_recording_qtm.tsv"), names, rows)
+    write_trc(os.path.join(folder, "sample_recording.trc"), names, rows)
 
-    with open(output, "w", newline="\n") as handle:
+
+def millimetres(value, missing):
+    return missing if value is None else "%.3f" % (value * 1000.0)
+
+
+def write_table(path, names, rows):
+    with open(path, "w", newline="\n") as handle:
         handle.write("Subject\tsynthetic sample\n")
         handle.write("LengthUnit\tm\n")
         header = ["Timestamp"] + ["%s_%s" % (n, a) for n in names for a in "XYZ"]
         handle.write("\t".join(header) + "\n")
         for row in rows:
-            handle.write("\t".join(repr(v) for v in row) + "\n")
+            handle.write("\t".join("nan" if v is None else repr(v) for v in row) + "\n")
+
+
+def write_qtm(path, names, rows):
+    with open(path, "w", newline="\n") as handle:
+        for key, value in (("NO_OF_FRAMES", len(rows)), ("NO_OF_CAMERAS", 6),
+                           ("NO_OF_MARKERS", len(names)), ("FREQUENCY", int(RATE)),
+                           ("NO_OF_ANALOG", 0), ("ANALOG_FREQUENCY", 0),
+                           ("DESCRIPTION", "--"), ("TIME_STAMP", "2026-12-13, 10:00:00.000\t0.0"),
+                           ("DATA_INCLUDED", "3D")):
+            handle.write("%s\t%s\n" % (key, value))
+        handle.write("MARKER_NAMES\t" + "\t".join(names) + "\n")
+        handle.write("TRAJECTORY_TYPES\t" + "\t".join("Measured" for _ in names) + "\n")
+        handle.write("Frame\tTime\t" + "\t".join("%s %s" % (n, a) for n in names for a in "XYZ")
+                     + "\n")
+        for p, row in enumerate(rows):
+            cells = [str(p + 1), repr(row[0])] + [millimetres(v, "0.000") for v in row[1:]]
+            handle.write("\t".join(cells) + "\n")
+
+
+def write_trc(path, names, rows):
+    with open(path, "w", newline="\n") as handle:
+        handle.write("PathFileType\t4\t(X/Y/Z)\t%s\n" % os.path.basename(path))
+        handle.write("DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate"
+                     "\tOrigDataStartFrame\tOrigNumFrames\n")
+        handle.write("%.2f\t%.2f\t%d\t%d\tmm\t%.2f\t1\t%d\n"
+                     % (RATE, RATE, len(rows), len(names), RATE, len(rows)))
+        handle.write("Frame#\tTime\t" + "\t\t\t".join(names) + "\t\t\n")
+        handle.write("\t\t" + "\t".join("%s%d" % (a, i + 1) for i in range(len(names))
+                                          for a in "XYZ") + "\n")
+        handle.write("\n")
+        for p, row in enumerate(rows):
+            cells = [str(p + 1), repr(row[0])] + [millimetres(v, "") for v in row[1:]]
+            handle.write("\t".join(cells) + "\n")
 
 
 if __name__ == "__main__":

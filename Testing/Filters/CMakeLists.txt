@@ -12,4 +12,6 @@ target_link_libraries(JitterFilterTests PRIVATE
   VTK::CommonDataModel
   VTK::CommonExecutionModel
   GTest::gtest_main)
+target_compile_definitions(JitterFilterTests PRIVATE
+  JITTER_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
 gtest_discover_tests(JitterFilterTests DISCOVERY_TIMEOUT 60)

@@ -145,6 +145,87 @@ TEST(JointSequenceReader, MissingFileNameAndDirectoryAreErrors)
   EXPECT_NE(messages->Errors[0].find("/tmp: is a directory"), std::string::npos);
 }
 
+std::string SampleFile(const std::string& name)
+{
+  return std::string(JITTER_DATA_DIR) + "/" + name;
+}
+
+TEST(JointSequenceReader, KinectNamesGetSkeletonLinesThatPassThroughTheFilter)
+{
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(SampleFile("sample_recording.tsv").c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  filter->UpdateTimeStep(1.0);
+  vtkPolyData* read = reader->GetOutput();
+  // Head-Neck, Neck-SpineBase, and both hands and the foot to SpineBase (their own
+  // ancestors are not in the file).
+  EXPECT_EQ(read->GetNumberOfLines(), 5);
+  EXPECT_EQ(read->GetNumberOfVerts(), 6);
+  vtkPolyData* corrected = filter->GetOutput();
+  ASSERT_EQ(corrected->GetNumberOfLines(), 5);
+  vtkIdType n = 0;
+  const vtkIdType* ends = nullptr;
+  corrected->GetLines()->InitTraversal();
+  ASSERT_TRUE(corrected->GetLines()->GetNextCell(n, ends));
+  EXPECT_EQ(n, 2);
+  EXPECT_EQ(ends[0], 1); // Neck
+  EXPECT_EQ(ends[1], 0); // Head
+
+  reader->ConnectSkeletonOff();
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfLines(), 0);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfVerts(), 6);
+}
+
+TEST(JointSequenceReader, OtherNamesGetVerticesOnly)
+{
+  TemporaryFolder folder;
+  const std::string path = folder.File("markers.tsv");
+  WriteText(
+    path, "Timestamp\tLASI_X\tLASI_Y\tLASI_Z\tRASI_X\tRASI_Y\tRASI_Z\n0\t1\t2\t3\t4\t5\t6\n");
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfLines(), 0);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfVerts(), 2);
+}
+
+TEST(JointSequenceReader, ReadsQualisysAndTrcWithTheirUnits)
+{
+  for (const char* name : { "sample_recording_qtm.tsv", "sample_recording.trc" })
+  {
+    vtkNew<vtkJointSequenceReader> reader;
+    EXPECT_EQ(reader->CanReadFile(SampleFile(name).c_str()), 1) << name;
+    reader->SetFileName(SampleFile(name).c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetNumberOfPoses(), 300) << name;
+    EXPECT_EQ(reader->GetNumberOfJoints(), 6) << name;
+    auto* unit = vtkStringArray::SafeDownCast(
+      reader->GetOutput()->GetFieldData()->GetAbstractArray("LengthUnit"));
+    ASSERT_NE(unit, nullptr);
+    EXPECT_EQ(unit->GetValue(0), "mm") << name;
+  }
+}
+
+TEST(JointSequenceReader, HeaderCountsThatDisagreeAreAWarning)
+{
+  TemporaryFolder folder;
+  const std::string path = folder.File("short.tsv");
+  WriteText(path, "NO_OF_FRAMES\t5\nFREQUENCY\t100\nMARKER_NAMES\tA\n1\t2\t3\n4\t5\t6\n");
+  vtkNew<vtkJointSequenceReader> reader;
+  vtkNew<jitter_testing::MessageObserver> messages;
+  reader->AddObserver(vtkCommand::WarningEvent, messages);
+  reader->AddObserver(vtkCommand::ErrorEvent, messages);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+  ASSERT_EQ(messages->Warnings.size(), 1u);
+  EXPECT_NE(messages->Warnings[0].find("NO_OF_FRAMES says 5 but the file has 2 data rows"),
+    std::string::npos);
+  EXPECT_EQ(reader->GetNumberOfPoses(), 2);
+}
+
 // Reads every time step of a file through the reader.
 struct Recording
 {

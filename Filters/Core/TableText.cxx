@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "TableText.h"
+
+#include "JitterError.h"
+
+#include <cctype>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+namespace jitter
+{
+namespace detail
+{
+
+TableText::TableText(std::string_view text, const std::string& source)
+  : Text(text)
+  , Name(source)
+{
+  if (this->Text.size() >= 3 && std::memcmp(this->Text.data(), "\xEF\xBB\xBF", 3) == 0)
+  {
+    this->Text.remove_prefix(3); // written by some spreadsheet programs
+  }
+}
+
+bool TableText::NextLine(std::string_view& line)
+{
+  if (this->Position >= this->Text.size())
+  {
+    return false;
+  }
+  const std::size_t end = this->Text.find('\n', this->Position);
+  const std::size_t stop = end == std::string_view::npos ? this->Text.size() : end;
+  line = this->Text.substr(this->Position, stop - this->Position);
+  if (!line.empty() && line.back() == '\r')
+  {
+    line.remove_suffix(1);
+  }
+  this->Position = end == std::string_view::npos ? this->Text.size() : end + 1;
+  ++this->Line;
+  return true;
+}
+
+std::string_view TableText::PeekContentLine() const
+{
+  TableText copy = *this;
+  std::string_view line;
+  while (copy.NextLine(line))
+  {
+    if (!IsBlankLine(line))
+    {
+      return line;
+    }
+  }
+  return std::string_view();
+}
+
+bool TableText::Empty() const
+{
+  return this->Text.find_first_not_of(" \t\r\n", this->Position) == std::string_view::npos;
+}
+
+void TableText::Fail(std::size_t line, const std::string& what) const
+{
+  std::ostringstream message;
+  message << this->Name << ": ";
+  if (line > 0)
+  {
+    message << "line " << line << ": ";
+  }
+  message << what;
+  throw Error(message.str());
+}
+
+bool IsBlankLine(std::string_view line)
+{
+  return line.find_first_not_of(" \t\r") == std::string_view::npos;
+}
+
+std::string_view Trim(std::string_view s, char delimiter)
+{
+  auto pad = [delimiter](char c) { return c != delimiter && (c == ' ' || c == '\t' || c == '\r'); };
+  while (!s.empty() && pad(s.front()))
+  {
+    s.remove_prefix(1);
+  }
+  while (!s.empty() && pad(s.back()))
+  {
+    s.remove_suffix(1);
+  }
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"')
+  {
+    s = s.substr(1, s.size() - 2);
+  }
+  return s;
+}
+
+std::vector<std::string_view> Split(std::string_view line, char delimiter)
+{
+  std::vector<std::string_view> cells;
+  std::size_t start = 0;
+  while (true)
+  {
+    const std::size_t next = line.find(delimiter, start);
+    if (next == std::string_view::npos)
+    {
+      cells.push_back(Trim(line.substr(start), delimiter));
+      return cells;
+    }
+    cells.push_back(Trim(line.substr(start, next - start), delimiter));
+    start = next + 1;
+  }
+}
+
+std::string Lower(std::string_view s)
+{
+  std::string out(s);
+  for (char& c : out)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return out;
+}
+
+std::string Quote(std::string_view s)
+{
+  std::string out = "'";
+  const std::size_t limit = 40;
+  for (std::size_t i = 0; i < s.size() && i < limit; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (std::isprint(c))
+    {
+      out += static_cast<char>(c);
+    }
+    else
+    {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "\\x%02x", c);
+      out += hex;
+    }
+  }
+  if (s.size() > limit)
+  {
+    out += "...";
+  }
+  return out + "'";
+}
+
+std::pair<std::string_view, int> SplitAxisColumn(std::string_view name)
+{
+  if (name.size() >= 3)
+  {
+    const char separator = name[name.size() - 2];
+    const char axis = static_cast<char>(std::tolower(static_cast<unsigned char>(name.back())));
+    if ((separator == '_' || separator == ' ' || separator == '.') && axis >= 'x' && axis <= 'z')
+    {
+      return { name.substr(0, name.size() - 2), axis - 'x' };
+    }
+  }
+  return { name, -1 };
+}
+
+std::string Text(double value)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << value;
+  return s.str();
+}
+
+NumberText ParseDouble(std::string_view cell, double& value)
+{
+  if (!cell.empty() && cell.front() == '+')
+  {
+    cell.remove_prefix(1);
+  }
+  const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+  if (cell.empty() || end != cell.data() + cell.size())
+  {
+    return NumberText::NotANumber;
+  }
+  if (error == std::errc::result_out_of_range)
+  {
+    return NumberText::OutOfRange;
+  }
+  return error == std::errc() ? NumberText::Valid : NumberText::NotANumber;
+}
+
+} // namespace detail
+} // namespace jitter
