@@ -10,8 +10,13 @@ endif ()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
 include(JitterCorrectionWarnings)
+include(JitterCorrectionSanitizers)
 
+# What to build. The default is everything: core, VTK module, ParaView plugin, tool, tests.
+option(JITTER_WITH_PARAVIEW "Build the ParaView plugin (and the VTK module through it)" ON)
+option(JITTER_WITH_VTK "Build the VTK module and the command-line tool" ON)
 option(JITTER_BUILD_TESTING "Build the test suite" ON)
+option(JITTER_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 set(JITTER_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/golden"
   CACHE PATH "Folder of the reference outputs (cases.json and the tables it names)")
 
@@ -23,24 +28,31 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
-find_package(ParaView 5.11 REQUIRED)
-
 add_subdirectory(Filters/Core)
 
-paraview_plugin_scan(
-  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
-  PROVIDES_PLUGINS plugins
-  ENABLE_BY_DEFAULT ON)
-paraview_plugin_build(
-  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
-  PLUGINS ${plugins}
-  AUTOLOAD ${plugins})
+if (JITTER_WITH_PARAVIEW)
+  find_package(ParaView 5.11 REQUIRED)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    PLUGINS ${plugins})
+  set(JITTER_WITH_VTK ON)
+endif ()
 
-add_subdirectory(Apps)
+if (JITTER_WITH_VTK)
+  add_subdirectory(Apps)
+endif ()
 
 if (JITTER_BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
+endif ()
+
+if (JITTER_BUILD_FUZZERS)
+  add_subdirectory(Testing/Fuzz)
 endif ()

@@ -47,10 +47,12 @@ public:
   std::vector<std::string> Warnings;
 };
 
+// A recording of a single pose passes through the filter as it is, without totals: nothing
+// was corrected.
 long long Total(vtkPolyData* data, const char* name)
 {
   auto* array = vtkIdTypeArray::SafeDownCast(data->GetFieldData()->GetArray(name));
-  return array ? static_cast<long long>(array->GetValue(0)) : -1;
+  return array ? static_cast<long long>(array->GetValue(0)) : 0;
 }
 
 // The same file under two names (or a link) would be replaced by its own correction.

@@ -292,7 +292,12 @@ private:
           workspace);
         for (std::size_t q = 0; q < queryPoses.size(); ++q)
         {
-          CorrectedAt(queryPoses[q], j)[axis] = queryValues[q];
+          // Knots closer in time than double precision can resolve can make a spline
+          // overflow; such a sample keeps its straight-line estimate, which cannot.
+          if (std::isfinite(queryValues[q]))
+          {
+            CorrectedAt(queryPoses[q], j)[axis] = queryValues[q];
+          }
         }
       }
     }
@@ -362,6 +367,12 @@ std::string ValidateTimes(const double* times, std::size_t poses)
           << " s and pose " << p - 1 << " at " << times[p - 1] << " s";
       break;
     }
+  }
+  if (why.str().empty() && poses > 1 && !std::isfinite(times[poses - 1] - times[0]))
+  {
+    why.precision(17);
+    why << "the recording spans from " << times[0] << " s to " << times[poses - 1]
+        << " s, too long a time to compute with";
   }
   return why.str();
 }

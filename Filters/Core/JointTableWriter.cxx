@@ -63,15 +63,16 @@ std::string FormatJointTable(const JointTable& table, char delimiter)
     {
       continue; // Table.LengthUnit is authoritative
     }
+    // Metadata lines always use a tab: the reader accepts it in any table, and a value
+    // may hold commas.
     out += key;
-    out += delimiter;
+    out += '\t';
     out += value;
     out += '\n';
   }
   if (table.LengthUnit != "m")
   {
-    out += "LengthUnit";
-    out += delimiter;
+    out += "LengthUnit\t";
     out += table.LengthUnit;
     out += '\n';
   }

@@ -98,6 +98,7 @@ private:
     }
     else if (key == "marker_names")
     {
+      this->MarkerNames.clear(); // a repeated line replaces the names
       std::set<std::string, std::less<>> seen;
       for (std::size_t c = 1; c < cells.size(); ++c)
       {
@@ -175,9 +176,13 @@ private:
     {
       --count; // a trailing tab
     }
-    // Without a column row, a row holds either Frame and Time before the coordinates, or
-    // only the coordinates (the time then follows from FREQUENCY).
-    const bool withTime = this->HasFrameAndTime || count == 2 + 3 * joints;
+    // Without a column row, rows hold either Frame and Time before the coordinates, or
+    // only the coordinates (the time then follows from FREQUENCY): the first row decides.
+    if (this->Table.Times.empty() && !this->HasFrameAndTime)
+    {
+      this->HasFrameAndTime = count == 2 + 3 * joints;
+    }
+    const bool withTime = this->HasFrameAndTime;
     const std::size_t expected = (withTime ? 2 : 0) + 3 * joints;
     if (count != expected)
     {

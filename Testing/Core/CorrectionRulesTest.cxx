@@ -322,6 +322,26 @@ TEST(CorrectionRules, InvalidParametersAreErrorsNamingTheParameter)
   EXPECT_NO_THROW(line.Correct(seconds)); // a fraction of a second is fine
 }
 
+TEST(CorrectionRules, ARecordingTooLongToComputeWithIsRefused)
+{
+  // Found by fuzzing: differences of timestamps near the double range overflow.
+  EXPECT_THROW(Line({ 0, 1, 2 }, { -1e308, 0, 1e308 }).Correct(WithWindow(5)), jitter::Error);
+}
+
+TEST(CorrectionRules, SplineOverflowKeepsTheStraightLine)
+{
+  // Two knots 1e-300 s apart make the spline's slopes overflow; the corrected pose keeps
+  // its straight-line value instead of becoming NaN.
+  auto parameters = WithWindow(5, 1e300);
+  parameters.InterpolationMethod = jitter::Method::Cubic;
+  const std::vector<double> t = { 0, 1e-300, 1, 2, 3, 4 };
+  const auto result = Line({ 0, 1, 2e300, 3, 4, 5 }, t).Correct(parameters);
+  for (const double x : Xs(result))
+  {
+    EXPECT_TRUE(std::isfinite(x));
+  }
+}
+
 TEST(CorrectionRules, TimestampsMustIncreaseStrictly)
 {
   const Line repeated({ 0, 1, 2 }, { 0, 1, 1 });

@@ -82,6 +82,21 @@ TEST(QualisysTsv, TheRowsPresentWinOverNoOfFramesWithAWarning)
     table.Warnings[0], "take: NO_OF_FRAMES says 2 but the file has 1 data rows; the rows are used");
 }
 
+TEST(QualisysTsv, ARepeatedMarkerNamesLineReplacesTheNames)
+{
+  // Found by fuzzing: the names of two MARKER_NAMES lines used to add up to duplicates.
+  const auto table = ParseJointTable(
+    "NO_OF_FRAMES\t1\nFREQUENCY\t10\nMARKER_NAMES\tA\nMARKER_NAMES\tA\n1\t2\t3\n", "take");
+  EXPECT_EQ(table.JointNames, (std::vector<std::string>{ "A" }));
+}
+
+TEST(QualisysTsv, RowsKeepTheLayoutOfTheFirstRow)
+{
+  // Found by fuzzing: a row with Frame and Time after rows without used to mix the clocks.
+  EXPECT_EQ(ErrorOf("NO_OF_FRAMES\t2\nFREQUENCY\t10\nMARKER_NAMES\tA\n1\t2\t3\n7\t0.5\t1\t2\t3\n"),
+    "take: line 5: expected 3 cells (3 per marker), found 5");
+}
+
 TEST(QualisysTsv, ErrorsNameTheLine)
 {
   EXPECT_EQ(ErrorOf(std::string(QtmHeader) + "1.5\t2.5\t3.5\t4.5\t5.5\n"),

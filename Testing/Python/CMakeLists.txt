@@ -5,6 +5,20 @@ find_program(JITTER_MPIRUN NAMES mpirun mpiexec REQUIRED)
 
 set(plugin "$<TARGET_FILE:JitterCorrection>")
 set(environment "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
+if (JITTER_SANITIZE)
+  # pvpython itself is not instrumented: the sanitizer runtimes must be loaded first for
+  # the instrumented plugin to load. Python and ParaView keep memory until exit on purpose,
+  # so leak detection is for the C++ suites only.
+  set(runtimes "")
+  foreach (runtime IN ITEMS libasan.so libubsan.so)
+    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=${runtime}
+      OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND runtimes "${path}")
+  endforeach ()
+  list(JOIN runtimes ":" preload)
+  list(APPEND environment "LD_PRELOAD=${preload}"
+    "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1" "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+endif ()
 
 foreach (name IN ITEMS golden_cases writer_round_trip plugin_proxies)
   add_test(NAME pvpython.${name}

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// libFuzzer target for one table parser (chosen at compile time by JITTER_FUZZ_FORMAT):
+// any input must either parse or throw jitter::Error, and a table that parses must write
+// and read back to the same joints, times and coordinates.
+#include "FormatParsers.h"
+#include "JitterError.h"
+#include "JointTableParser.h"
+#include "JointTableWriter.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+namespace
+{
+
+jitter::JointTable Parse(const std::string& text)
+{
+  static const std::string source = "fuzz";
+#if JITTER_FUZZ_FORMAT == 1
+  jitter::detail::TableText lines(text, source);
+  return jitter::detail::ParseQualisysTsv(lines);
+#elif JITTER_FUZZ_FORMAT == 2
+  jitter::detail::TableText lines(text, source);
+  return jitter::detail::ParseTrc(lines);
+#elif JITTER_FUZZ_FORMAT == 3
+  return jitter::ParseJointTable(text, source); // detection, then any parser
+#else
+  jitter::detail::TableText lines(text, source);
+  return jitter::detail::ParseWideTable(lines);
+#endif
+}
+
+bool SameNumber(double a, double b)
+{
+  return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof(double)) == 0;
+}
+
+void Check(bool condition, const char* what)
+{
+  if (!condition)
+  {
+    std::fprintf(stderr, "round trip broken: %s\n", what);
+    std::abort();
+  }
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  jitter::JointTable table;
+  try
+  {
+    table = Parse(text);
+  }
+  catch (const jitter::Error&)
+  {
+    return 0; // refused with a message: the expected outcome for most inputs
+  }
+  Check(table.Joints() > 0 && table.Poses() > 0, "an accepted table is not empty");
+  Check(table.Positions.size() == table.Poses() * table.Joints() * 3, "coordinate count");
+  for (std::size_t p = 1; p < table.Poses(); ++p)
+  {
+    Check(table.Times[p] > table.Times[p - 1], "timestamps increase");
+  }
+  for (const double value : table.Positions)
+  {
+    Check(!std::isinf(value), "no infinite coordinate");
+  }
+
+  const std::string written = jitter::FormatJointTable(table, '\t');
+  jitter::JointTable back;
+  try
+  {
+    back = jitter::ParseJointTable(written, "fuzz round trip");
+  }
+  catch (const jitter::Error& error)
+  {
+    std::fprintf(stderr, "%s\n", error.what());
+    Check(false, "a written table reads back");
+  }
+  Check(back.JointNames == table.JointNames, "joint names");
+  Check(back.LengthUnit == table.LengthUnit, "length unit");
+  Check(back.Times.size() == table.Times.size(), "pose count");
+  for (std::size_t i = 0; i < table.Times.size(); ++i)
+  {
+    Check(SameNumber(back.Times[i], table.Times[i]), "timestamps");
+  }
+  for (std::size_t i = 0; i < table.Positions.size(); ++i)
+  {
+    Check(SameNumber(back.Positions[i], table.Positions[i]), "coordinates");
+  }
+  return 0;
+}

@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Writes the fuzzers' seed corpus (corpus/<target>/): small inputs of each format made by
+this project, a few malformed ones, and encoded recordings for the correction target.
+
+    python3 make_seed_corpus.py
+"""
+import os
+import struct
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = os.path.join(HERE, "..", "Data")
+
+
+def head(name, lines):
+    with open(os.path.join(DATA, name)) as handle:
+        return "".join(handle.readlines()[:lines])
+
+
+WIDE = {
+    "sample_head.tsv": head("sample_recording.tsv", 12),
+    "comma.csv": "Timestamp,A_X,A_Y,A_Z\r\n0,1,2,3\r\n0.5,1,nan,3\r\n",
+    "metadata.tsv": "Subject\tS1\nLengthUnit\tcm\nTimestamp\tA X\tA Y\tA Z\n0\t1\t2\t3\n1\t+4\t5e-3\t6\n",
+    "bom_dots.tsv": "\ufeffTimestamp\tHead.x\tHead.y\tHead.z\n0\t0\t0\t0\n",
+    "ragged.tsv": "Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\n",
+    "header_only.tsv": "Timestamp\tA_X\tA_Y\tA_Z\n",
+}
+QTM = {
+    "sample_head.tsv": head("sample_recording_qtm.tsv", 16),
+    "no_time_row.tsv": "NO_OF_FRAMES\t2\nFREQUENCY\t100\nMARKER_NAMES\tA\tB\n1\t2\t3\t4\t5\t6\n1\t2\t3\t4\t5\t6\n",
+    "six_d.tsv": "NO_OF_FRAMES\t1\nDATA_INCLUDED\t6D\n",
+}
+TRC = {
+    "sample_head.trc": head("sample_recording.trc", 14),
+    "short_rows.trc": "PathFileType\t4\nDataRate\tNumFrames\tUnits\n100\t2\tm\nFrame#\tTime\tA\t\t\n"
+                      "\t\tX1\tY1\tZ1\n1\t0\t1\t\t3\n2\t0.01\n",
+}
+
+
+def recording(flags, threshold, unit, window, method, joints, poses):
+    """The byte layout FuzzCorrection.cxx reads with every flag for raw doubles off."""
+    data = bytes([flags, threshold, unit, window, method, joints - 1])
+    for p in range(poses):
+        data += bytes([8])
+        for j in range(joints * 3):
+            value = 127 + (40 if (p == 3 and j == 0) else 0) + (p % 3)
+            data += bytes([value if (p, j) != (6, 1) else 255])
+    return data
+
+
+CORRECTION = {
+    "twitch": recording(0, 16, 0, 5, 0, 2, 12),
+    "seconds_cubic": recording(0, 16, 1, 16, 2, 1, 20),
+    "zeros_akima": recording(16, 8, 0, 3, 4, 3, 10),
+    "raw_doubles": bytes([3]) + struct.pack("<d", -1.0) + bytes([0]) + struct.pack("<d", 2.5),
+}
+OPTIONS = {
+    "full": b"in.tsv\0out.tsv\0--threshold\x001.5\0--window\x000.2\0--window-unit\0s\0--method\0pchip",
+    "bad": b"--threshold\0fast\0--frobnicate",
+}
+
+for target, seeds in (("fuzz_wide_table", WIDE), ("fuzz_qualisys_tsv", QTM), ("fuzz_trc", TRC),
+                      ("fuzz_any_table", {**WIDE, **QTM, **TRC}),
+                      ("fuzz_correction", CORRECTION), ("fuzz_options", OPTIONS)):
+    folder = os.path.join(HERE, "corpus", target)
+    os.makedirs(folder, exist_ok=True)
+    for name, content in seeds.items():
+        mode = "wb" if isinstance(content, bytes) else "w"
+        with open(os.path.join(folder, name), mode) as handle:
+            handle.write(content)

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (in ./build-fuzz, or $JITTER_FUZZ_BUILD_DIR) and
+# runs each one for a bounded time from the committed seed corpus. Fails on any crash, leak,
+# sanitizer report or broken invariant.
+#
+#   bash Utilities/run-fuzzers.sh [SECONDS_PER_TARGET]   (default 60)
+#
+# New inputs found are kept in the build tree (corpus-<target>/), never in the repository.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${JITTER_FUZZ_BUILD_DIR:-$root/build-fuzz}"
+seconds="${1:-60}"
+generator=()
+if command -v ninja >/dev/null 2>&1; then generator=(-G Ninja); fi
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DJITTER_WITH_PARAVIEW=OFF -DJITTER_WITH_VTK=OFF -DJITTER_BUILD_TESTING=OFF \
+    -DJITTER_BUILD_FUZZERS=ON
+fi
+cmake --build "$build" --parallel "$(nproc)"
+
+targets=(fuzz_wide_table fuzz_qualisys_tsv fuzz_trc fuzz_any_table fuzz_correction fuzz_options)
+failed=0
+for target in "${targets[@]}"; do
+  corpus="$build/corpus-$target"
+  mkdir -p "$corpus"
+  echo "== $target: ${seconds}s"
+  if ! "$build/bin/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -artifact_prefix="$build/$target-" \
+      -print_final_stats=1 "$corpus" "$root/Testing/Fuzz/corpus/$target" \
+      > "$build/$target.log" 2>&1; then
+    echo "FAILED: $target (log: $build/$target.log)"
+    tail -n 40 "$build/$target.log"
+    failed=$((failed + 1))
+  else
+    grep -E "^stat::number_of_executed_units|^Done" "$build/$target.log" | tr '\n' ' '
+    echo
+  fi
+done
+passed=$(( ${#targets[@]} - failed ))
+echo "fuzz: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
