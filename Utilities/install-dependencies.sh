@@ -8,7 +8,8 @@ set -euo pipefail
 # third-party library its bundled VTK was built against, so configuring a
 # plugin needs them even though the plugin itself does not link them.
 packages=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config python3
+  clang-14 libclang-rt-14-dev valgrind
   paraview paraview-dev python3-paraview
   libgtest-dev libgmock-dev libbenchmark-dev
   qtbase5-dev libqt5svg5-dev qttools5-dev libqt5x11extras5-dev libqt5opengl5-dev
