@@ -46,6 +46,10 @@ endif ()
 
 if (JITTER_WITH_VTK)
   add_subdirectory(Apps)
+  option(JITTER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+  if (JITTER_BUILD_BENCHMARKS)
+    add_subdirectory(Testing/Benchmarks)
+  endif ()
 endif ()
 
 if (JITTER_BUILD_TESTING)

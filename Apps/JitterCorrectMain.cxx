@@ -11,6 +11,7 @@
 #include "vtkJointSequenceWriter.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <climits>
 #include <cstdlib>
@@ -98,6 +99,13 @@ int main(int argc, char* argv[])
   if (SameFile(options.Input, options.Output))
   {
     return Fail({ options.Output + ": is the input file; write the correction to another file" });
+  }
+
+  // Joints are corrected in parallel when the SMP backend has threads; the tool owns its
+  // process, so it picks the thread backend unless told otherwise.
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
   }
 
   vtkNew<Messages> messages;

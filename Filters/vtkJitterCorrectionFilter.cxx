@@ -19,6 +19,8 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
@@ -90,11 +92,24 @@ struct vtkJitterCorrectionFilter::Internals
   };
   std::vector<PointArray> PointArrays;
 
-  // The correction of the whole recording.
+  // The correction of the whole recording, made in place in Positions: Undo holds the
+  // originals of the changed samples, so no second copy of the recording is kept.
   bool ResultReady = false;
   vtkMTimeType ResultMTime = 0;
   std::string ResultError;
-  jitter::Result Result;
+  std::vector<std::uint8_t> Labels;
+  std::vector<std::uint8_t> Missing;
+  std::vector<jitter::UndoEntry> Undo;
+  jitter::Counts Totals;
+  double MetresPerUnit = 1.0;
+
+  // Positions hold the input again.
+  void RestoreInput()
+  {
+    jitter::Undo(this->Positions.data(), this->Undo);
+    this->Undo.clear();
+    this->Undo.shrink_to_fit();
+  }
 
   void ForgetInput()
   {
@@ -104,6 +119,9 @@ struct vtkJitterCorrectionFilter::Internals
     this->InputError.clear();
     this->Positions.clear();
     this->Positions.shrink_to_fit();
+    this->Undo.clear();
+    this->Labels.clear();
+    this->Missing.clear();
     this->PointArrays.clear();
     this->Structure = nullptr;
     this->UnitFromData.clear();
@@ -402,20 +420,65 @@ void vtkJitterCorrectionFilter::Correct()
       return;
   }
 
-  jitter::RecordingView recording;
-  recording.Times = internal.Times.data();
-  recording.Positions = internal.Positions.data();
-  recording.Poses = internal.Times.size();
-  recording.Joints = static_cast<std::size_t>(internal.Joints);
+  internal.RestoreInput(); // a previous correction is undone first
+  const std::size_t poses = internal.Times.size();
+  const std::size_t joints = static_cast<std::size_t>(internal.Joints);
+  vtkSMPThreadLocal<std::vector<jitter::UndoEntry>> undo;
   try
   {
-    internal.Result = jitter::Correct(recording, parameters);
+    const jitter::InPlaceCorrection correction(internal.Times.data(), poses, joints, parameters);
+    internal.Labels.assign(poses * joints, 0);
+    internal.Missing.assign(poses * joints, 0);
+    internal.MetresPerUnit = parameters.MetresPerUnit;
+    // Joints are independent: blocks of them are corrected on as many threads as the SMP
+    // backend offers; the result is the same whatever the number of threads.
+    vtkSMPThreadLocal<jitter::Counts> counts;
+    const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    const vtkIdType grain = std::max<vtkIdType>(1, internal.Joints / (2 * threads));
+    vtkSMPTools::For(0,
+      internal.Joints,
+      grain,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        const jitter::Counts c = correction.Run(internal.Positions.data(),
+          internal.Labels.data(),
+          internal.Missing.data(),
+          static_cast<std::size_t>(begin),
+          static_cast<std::size_t>(end),
+          &undo.Local());
+        jitter::Counts& total = counts.Local();
+        total.Twitches += c.Twitches;
+        total.Jumps += c.Jumps;
+        total.CorrectedPoints += c.CorrectedPoints;
+      });
+    internal.Totals = jitter::Counts{};
+    for (const jitter::Counts& c : counts)
+    {
+      internal.Totals.Twitches += c.Twitches;
+      internal.Totals.Jumps += c.Jumps;
+      internal.Totals.CorrectedPoints += c.CorrectedPoints;
+    }
+    for (std::vector<jitter::UndoEntry>& entries : undo)
+    {
+      internal.Undo.insert(internal.Undo.end(), entries.begin(), entries.end());
+      std::vector<jitter::UndoEntry>().swap(entries);
+    }
     internal.ResultReady = true;
     ++this->NumberOfCorrections;
   }
   catch (const jitter::Error& error)
   {
     internal.ResultError = error.what();
+  }
+  catch (const std::bad_alloc&)
+  {
+    // Whatever was changed before memory ran out is put back: the kept input stays whole.
+    for (const std::vector<jitter::UndoEntry>& entries : undo)
+    {
+      jitter::Undo(internal.Positions.data(), entries);
+    }
+    internal.RestoreInput();
+    internal.ResultError = "not enough memory to correct the recording";
   }
 }
 
@@ -431,7 +494,7 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(joints);
-  std::copy_n(internal.Result.Positions.data() + first * 3, joints * 3, coordinates->GetPointer(0));
+  std::copy_n(internal.Positions.data() + first * 3, joints * 3, coordinates->GetPointer(0));
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coordinates);
   output->SetPoints(points);
@@ -456,23 +519,31 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   auto labels = vtkSmartPointer<vtkUnsignedCharArray>::New();
   labels->SetName(ArtifactTypeName);
   labels->SetNumberOfTuples(joints);
-  std::copy_n(internal.Result.Labels.data() + first, joints, labels->GetPointer(0));
+  std::copy_n(internal.Labels.data() + first, joints, labels->GetPointer(0));
   pd->AddArray(labels);
   auto speeds = vtkSmartPointer<vtkDoubleArray>::New();
   speeds->SetName(SpeedName);
   speeds->SetNumberOfTuples(joints);
-  std::copy_n(internal.Result.Speeds.data() + first, joints, speeds->GetPointer(0));
+  // Speeds are derived per step on request: keeping them for every sample would cost as
+  // much memory as the coordinates.
+  jitter::ComputeSpeeds(internal.Times.data(),
+    static_cast<std::size_t>(joints),
+    internal.Positions.data(),
+    internal.Missing.data(),
+    internal.MetresPerUnit,
+    step,
+    speeds->GetPointer(0));
   pd->AddArray(speeds);
   auto missing = vtkSmartPointer<vtkUnsignedCharArray>::New();
   missing->SetName(MissingName);
   missing->SetNumberOfTuples(joints);
-  std::copy_n(internal.Result.Missing.data() + first, joints, missing->GetPointer(0));
+  std::copy_n(internal.Missing.data() + first, joints, missing->GetPointer(0));
   pd->AddArray(missing);
 
   output->GetCellData()->ShallowCopy(internal.Structure->GetCellData());
   vtkFieldData* fd = output->GetFieldData();
   fd->ShallowCopy(internal.Structure->GetFieldData());
-  const jitter::Counts& totals = internal.Result.Totals;
+  const jitter::Counts& totals = internal.Totals;
   fd->AddArray(CountArray("NumberOfTwitches", totals.Twitches));
   fd->AddArray(CountArray("NumberOfJumps", totals.Jumps));
   fd->AddArray(CountArray("NumberOfCorrectedPoints", totals.CorrectedPoints));

@@ -17,7 +17,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
-#include <sstream>
+#include <memory>
 #include <vector>
 
 vtkStandardNewMacro(vtkJointSequenceWriter);
@@ -26,12 +26,16 @@ struct vtkJointSequenceWriter::Internals
 {
   std::vector<double> Times; // the input's TIME_STEPS; empty for a single step
   std::size_t NextStep = 0;
-  jitter::JointTable Table;
+  std::size_t Joints = 0;
+  // Rows go to the file as the steps arrive; nothing replaces FileName before Commit().
+  std::unique_ptr<jitter::TableFileWriter> File;
+  std::vector<double> Row;
 
   void Reset()
   {
     this->NextStep = 0;
-    this->Table = jitter::JointTable();
+    this->Joints = 0;
+    this->File.reset(); // removes an uncommitted temporary file
   }
 };
 
@@ -108,64 +112,63 @@ int vtkJointSequenceWriter::RequestData(vtkInformation* request,
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   const std::size_t step = internal.NextStep;
   const std::size_t steps = std::max<std::size_t>(internal.Times.size(), 1);
-  jitter::JointTable& table = internal.Table;
   const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
-
-  std::ostringstream where;
-  where << "time step " << step;
-  if (step == 0)
-  {
-    if (points == 0)
-    {
-      return fail(std::string(this->FileName) + ": nothing to write, the input has no points",
-        vtkErrorCode::UnknownError);
-    }
-    auto* names =
-      vtkStringArray::SafeDownCast(input->GetPointData()->GetAbstractArray("JointName"));
-    for (vtkIdType j = 0; j < points; ++j)
-    {
-      table.JointNames.push_back(
-        names && j < names->GetNumberOfValues() ? names->GetValue(j) : "Joint" + std::to_string(j));
-    }
-    if (auto* unit =
-          vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("LengthUnit")))
-    {
-      if (unit->GetNumberOfValues() > 0 && !jitter::CanonicalLengthUnit(unit->GetValue(0)).empty())
-      {
-        table.LengthUnit = jitter::CanonicalLengthUnit(unit->GetValue(0));
-      }
-    }
-    table.Positions.reserve(steps * static_cast<std::size_t>(points) * 3);
-    table.Times.reserve(steps);
-  }
-  else if (static_cast<std::size_t>(points) != table.Joints())
-  {
-    return fail(std::string(this->FileName) + ": the number of points changes from " +
-                  std::to_string(table.Joints()) + " to " + std::to_string(points) + " at " +
-                  where.str(),
-      vtkErrorCode::UnknownError);
-  }
-
-  double time = internal.Times.empty() ? 0.0 : internal.Times[step];
-  table.Times.push_back(time);
-  vtkDataArray* coordinates = input->GetPoints()->GetData();
-  for (vtkIdType p = 0; p < points; ++p)
-  {
-    double xyz[3];
-    coordinates->GetTuple(p, xyz);
-    table.Positions.insert(table.Positions.end(), xyz, xyz + 3);
-  }
-
-  if (++internal.NextStep < steps)
-  {
-    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
-    return 1;
-  }
-  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   try
   {
-    jitter::WriteFileAtomically(
-      this->FileName, jitter::FormatJointTable(table, jitter::DelimiterForPath(this->FileName)));
+    if (step == 0)
+    {
+      if (points == 0)
+      {
+        return fail(std::string(this->FileName) + ": nothing to write, the input has no points",
+          vtkErrorCode::UnknownError);
+      }
+      jitter::JointTable description;
+      auto* names =
+        vtkStringArray::SafeDownCast(input->GetPointData()->GetAbstractArray("JointName"));
+      for (vtkIdType j = 0; j < points; ++j)
+      {
+        description.JointNames.push_back(names && j < names->GetNumberOfValues()
+                                           ? names->GetValue(j)
+                                           : "Joint" + std::to_string(j));
+      }
+      if (auto* unit =
+            vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("LengthUnit")))
+      {
+        if (unit->GetNumberOfValues() > 0)
+        {
+          const std::string canonical = jitter::CanonicalLengthUnit(unit->GetValue(0));
+          description.LengthUnit = canonical.empty() ? description.LengthUnit : canonical;
+        }
+      }
+      internal.Joints = static_cast<std::size_t>(points);
+      internal.File = std::make_unique<jitter::TableFileWriter>(this->FileName);
+      internal.File->WriteHeader(description, jitter::DelimiterForPath(this->FileName));
+    }
+    else if (static_cast<std::size_t>(points) != internal.Joints)
+    {
+      return fail(std::string(this->FileName) + ": the number of points changes from " +
+                    std::to_string(internal.Joints) + " to " + std::to_string(points) +
+                    " at time step " + std::to_string(step),
+        vtkErrorCode::UnknownError);
+    }
+
+    internal.Row.resize(internal.Joints * 3);
+    vtkDataArray* coordinates = input->GetPoints()->GetData();
+    for (vtkIdType p = 0; p < points; ++p)
+    {
+      coordinates->GetTuple(p, internal.Row.data() + 3 * p);
+    }
+    internal.File->WriteRow(internal.Times.empty() ? 0.0 : internal.Times[step],
+      internal.Row.data(),
+      internal.Row.size());
+
+    if (++internal.NextStep < steps)
+    {
+      request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+      return 1;
+    }
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    internal.File->Commit();
   }
   catch (const jitter::Error& error)
   {
@@ -173,7 +176,7 @@ int vtkJointSequenceWriter::RequestData(vtkInformation* request,
   }
   catch (const std::bad_alloc&)
   {
-    return fail(std::string(this->FileName) + ": not enough memory to format the table",
+    return fail(std::string(this->FileName) + ": not enough memory to write the table",
       vtkErrorCode::OutOfDiskSpaceError);
   }
   internal.Reset();

@@ -25,115 +25,157 @@ inline double Distance(const double* a, const double* b)
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+constexpr std::uint8_t None = static_cast<std::uint8_t>(Label::None);
+constexpr std::uint8_t TwitchLabel = static_cast<std::uint8_t>(Label::Twitch);
+constexpr std::uint8_t JumpLabel = static_cast<std::uint8_t>(Label::Jump);
+constexpr std::uint8_t HeldLabel = static_cast<std::uint8_t>(Label::Held);
+constexpr std::uint8_t DetectedLabel = static_cast<std::uint8_t>(Label::Detected);
+
 inline bool IsCorrected(std::uint8_t label)
 {
-  return label == static_cast<std::uint8_t>(Label::Twitch) ||
-         label == static_cast<std::uint8_t>(Label::Jump);
+  return label == TwitchLabel || label == JumpLabel;
 }
 
-class Corrector
+// One run over a range of joints. Positions are corrected in place: the detection only
+// ever reads input samples that no correction has reached yet (the scan and the end
+// anchor lie after everything written so far), except for a hold, which needs the
+// original previous sample; each joint keeps the original of its last changed sample
+// for that.
+class JointRangeCorrector
 {
 public:
-  Corrector(const RecordingView& in, const Parameters& parameters, Result& out)
-    : In(in)
+  JointRangeCorrector(const double* times,
+    std::size_t poses,
+    std::size_t joints,
+    const Parameters& parameters,
+    const std::vector<std::size_t>& windows,
+    double* positions,
+    std::uint8_t* labels,
+    std::uint8_t* missing,
+    std::vector<UndoEntry>* undo)
+    : Times(times)
+    , Poses(poses)
+    , Joints(joints)
     , Params(parameters)
-    , Out(out)
-    , Stride(in.Joints * 3)
+    , Windows(windows)
+    , Positions(positions)
+    , Labels(labels)
+    , Missing(missing)
+    , Log(undo)
   {
   }
 
-  void Run()
+  Counts Correct(std::size_t begin, std::size_t end)
   {
-    const std::size_t poses = In.Poses;
-    const std::size_t joints = In.Joints;
-    Out.Positions.assign(In.Positions, In.Positions + poses * Stride);
-    Out.Labels.assign(poses * joints, static_cast<std::uint8_t>(Label::None));
-    Out.Speeds.assign(poses * joints, 0.0);
-    Out.Totals = Counts{};
-    FindMissing();
-    if (poses < 2 || joints == 0)
+    Counts totals;
+    this->FindMissing(begin, end);
+    for (std::size_t p = 0; p < this->Poses; ++p)
     {
-      ComputeSpeeds();
-      return;
+      std::fill(
+        this->Labels + p * this->Joints + begin, this->Labels + p * this->Joints + end, None);
     }
+    if (this->Poses < 2 || begin >= end)
+    {
+      return totals;
+    }
+    this->LastChanged.assign((end - begin) * 3, 0.0);
+    this->Begin = begin;
+    const double scale = this->Params.MetresPerUnit;
+    const double threshold = this->Params.VelocityThreshold;
+    const std::size_t poses = this->Poses;
+    const std::size_t joints = this->Joints;
 
-    const std::vector<std::size_t> windows =
-      EffectiveWindows(In.Times, poses, Params.Window, Params.Unit);
-    const double scale = Params.MetresPerUnit;
-    const double threshold = Params.VelocityThreshold;
-
-    // Joints are independent, so visiting every joint at pose p before pose p + 1 gives
-    // the same result as one joint at a time, while reading the data in memory order.
+    // Visiting every joint of the range at pose p before pose p + 1 reads the data in
+    // memory order and gives the same result as one joint at a time.
     for (std::size_t p = 1; p < poses; ++p)
     {
-      const double dt = In.Times[p] - In.Times[p - 1];
-      const std::size_t w = windows[p];
-      for (std::size_t j = 0; j < joints; ++j)
+      const double dt = this->Times[p] - this->Times[p - 1];
+      const std::size_t w = this->Windows[p];
+      const bool last = p == poses - 1;
+      for (std::size_t j = begin; j < end; ++j)
       {
-        if (IsCorrected(Out.Labels[p * joints + j]))
+        const std::size_t i = p * joints + j;
+        if (IsCorrected(this->Labels[i]))
         {
           continue; // corrected once: never detected or corrected again
         }
-        if (Out.Missing[p * joints + j] || Out.Missing[(p - 1) * joints + j])
+        if (this->Missing[i] | this->Missing[i - joints])
         {
           continue; // nothing is detected against, or across, a missing sample
         }
-        const double* reference = CorrectedAt(p - 1, j);
-        const double speed = scale * Distance(reference, InputAt(p, j)) / dt;
-        if (!(speed > threshold) || p == poses - 1)
+        const double* reference = this->At(p - 1, j);
+        const double speed = scale * Distance(reference, this->At(p, j)) / dt;
+        if (!(speed > threshold) || last)
         {
-          continue; // the output already holds the input position
+          continue; // the sample stays as it is
         }
         if (w < 2)
         {
           // Too short a window to interpolate: hold the ORIGINAL previous position.
-          std::copy_n(InputAt(p - 1, j), 3, CorrectedAt(p, j));
-          SetLabel(p, j, Label::Held);
+          double original[3];
+          this->OriginalAt(p - 1, j, original);
+          this->Change(p, j, original, HeldLabel);
           continue;
         }
-        const std::size_t last = std::min(p + w, poses) - 1;
-        for (std::size_t k = p + 1; k <= last; ++k)
+        const std::size_t scanEnd = std::min(p + w, poses) - 1;
+        for (std::size_t k = p + 1; k <= scanEnd; ++k)
         {
-          if (Out.Missing[k * joints + j])
+          if (this->Missing[k * joints + j])
           {
             // A gap cuts the window: the artifact cannot be bounded, so it is left.
-            SetLabel(p, j, Label::Detected);
+            this->Labels[i] = DetectedLabel;
             break;
           }
           // Divided by the single step dt, not by t[k] - t[p-1], as the reference does.
-          const double back = scale * Distance(reference, InputAt(k, j)) / dt;
+          const double back = scale * Distance(reference, this->At(k, j)) / dt;
           if (back < threshold)
           {
-            Resolve(p, j, k, Label::Twitch, Params.CorrectTwitches, Out.Totals.Twitches);
+            this->Resolve(
+              p, j, k, TwitchLabel, this->Params.CorrectTwitches, totals.Twitches, totals);
             break;
           }
           if (k == p + w - 1 || k == poses - 1)
           {
-            Resolve(p, j, k, Label::Jump, Params.CorrectJumps, Out.Totals.Jumps);
+            this->Resolve(p, j, k, JumpLabel, this->Params.CorrectJumps, totals.Jumps, totals);
             break;
           }
         }
       }
     }
-    if (Params.InterpolationMethod != Method::Default)
+    if (this->Params.InterpolationMethod != Method::Default)
     {
-      Reinterpolate();
+      this->Reinterpolate(begin, end);
     }
-    ComputeSpeeds();
+    return totals;
   }
 
 private:
-  const double* InputAt(std::size_t p, std::size_t j) const
+  double* At(std::size_t p, std::size_t j) const
   {
-    return In.Positions + p * Stride + j * 3;
+    return this->Positions + (p * this->Joints + j) * 3;
   }
-  double* CorrectedAt(std::size_t p, std::size_t j)
+
+  // The input value of a sample, even if the correction has changed it already.
+  void OriginalAt(std::size_t p, std::size_t j, double* out) const
   {
-    return Out.Positions.data() + p * Stride + j * 3;
+    const std::uint8_t label = this->Labels[p * this->Joints + j];
+    const bool changed = IsCorrected(label) || label == HeldLabel;
+    const double* source =
+      changed ? this->LastChanged.data() + (j - this->Begin) * 3 : this->At(p, j);
+    std::copy_n(source, 3, out);
   }
-  void SetLabel(std::size_t p, std::size_t j, Label label)
+
+  void Change(std::size_t p, std::size_t j, const double* value, std::uint8_t label)
   {
-    Out.Labels[p * In.Joints + j] = static_cast<std::uint8_t>(label);
+    double* target = this->At(p, j);
+    double* original = this->LastChanged.data() + (j - this->Begin) * 3;
+    std::copy_n(target, 3, original);
+    if (this->Log)
+    {
+      this->Log->push_back({ p * this->Joints + j, { target[0], target[1], target[2] } });
+    }
+    std::copy_n(value, 3, target);
+    this->Labels[p * this->Joints + j] = label;
   }
 
   // An artifact starting at pose p ends at pose b: interpolate it, or leave the event as
@@ -141,89 +183,57 @@ private:
   void Resolve(std::size_t p,
     std::size_t j,
     std::size_t b,
-    Label kind,
+    std::uint8_t kind,
     bool enabled,
-    std::size_t& counter)
+    std::size_t& counter,
+    Counts& totals)
   {
     if (!enabled)
     {
-      SetLabel(p, j, Label::Detected);
+      this->Labels[p * this->Joints + j] = DetectedLabel;
       return;
     }
-    Interpolate(p - 1, b, j, kind);
+    // Anchors: the corrected pose a and the ORIGINAL pose b; b itself is not modified.
+    const std::size_t a = p - 1;
+    double start[3];
+    double finish[3];
+    std::copy_n(this->At(a, j), 3, start);
+    std::copy_n(this->At(b, j), 3, finish);
+    const double span = this->Times[b] - this->Times[a];
+    for (std::size_t q = a + 1; q < b; ++q)
+    {
+      const double f = (this->Times[q] - this->Times[a]) / span;
+      double value[3];
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        value[axis] = start[axis] - f * (start[axis] - finish[axis]);
+      }
+      this->Change(q, j, value, kind);
+    }
+    totals.CorrectedPoints += b - a - 1;
     ++counter;
   }
 
-  // Anchors: the corrected pose a and the ORIGINAL pose b; b itself is not modified.
-  void Interpolate(std::size_t a, std::size_t b, std::size_t j, Label kind)
+  void FindMissing(std::size_t begin, std::size_t end)
   {
-    const double* start = CorrectedAt(a, j);
-    const double* end = InputAt(b, j);
-    const double span = In.Times[b] - In.Times[a];
-    for (std::size_t q = a + 1; q < b; ++q)
+    for (std::size_t p = 0; p < this->Poses; ++p)
     {
-      const double f = (In.Times[q] - In.Times[a]) / span;
-      double* target = CorrectedAt(q, j);
-      for (int axis = 0; axis < 3; ++axis)
+      for (std::size_t j = begin; j < end; ++j)
       {
-        target[axis] = start[axis] - f * (start[axis] - end[axis]);
-      }
-      SetLabel(q, j, kind);
-    }
-    Out.Totals.CorrectedPoints += b - a - 1;
-  }
-
-  void FindMissing()
-  {
-    const std::size_t samples = In.Poses * In.Joints;
-    Out.Missing.assign(samples, 0);
-    for (std::size_t i = 0; i < samples; ++i)
-    {
-      const double* xyz = In.Positions + 3 * i;
-      const bool finite = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
-      const bool zero = xyz[0] == 0.0 && xyz[1] == 0.0 && xyz[2] == 0.0;
-      Out.Missing[i] = !finite || (Params.TreatZerosAsMissing && zero);
-    }
-  }
-
-  // NaN where the sample is missing; 0 at the first pose and where the previous sample is
-  // missing (a track starts there), so no NaN reaches a valid sample.
-  void ComputeSpeeds()
-  {
-    const std::size_t joints = In.Joints;
-    for (std::size_t j = 0; j < joints && In.Poses > 0; ++j)
-    {
-      if (Out.Missing[j])
-      {
-        Out.Speeds[j] = std::numeric_limits<double>::quiet_NaN();
-      }
-    }
-    for (std::size_t p = 1; p < In.Poses; ++p)
-    {
-      const double dt = In.Times[p] - In.Times[p - 1];
-      for (std::size_t j = 0; j < joints; ++j)
-      {
-        const std::size_t i = p * joints + j;
-        if (Out.Missing[i])
-        {
-          Out.Speeds[i] = std::numeric_limits<double>::quiet_NaN();
-        }
-        else if (!Out.Missing[i - joints])
-        {
-          Out.Speeds[i] =
-            Params.MetresPerUnit * Distance(CorrectedAt(p - 1, j), CorrectedAt(p, j)) / dt;
-        }
+        const double* xyz = this->At(p, j);
+        const bool finite = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+        const bool zero = xyz[0] == 0.0 && xyz[1] == 0.0 && xyz[2] == 0.0;
+        this->Missing[p * this->Joints + j] = !finite || (this->Params.TreatZerosAsMissing && zero);
       }
     }
   }
 
   // Every twitch or jump sample of a joint is estimated again, per axis, from all the
   // joint's remaining samples (untouched, held, detected; never missing ones).
-  void Reinterpolate()
+  void Reinterpolate(std::size_t begin, std::size_t end)
   {
-    const std::size_t joints = In.Joints;
     Interpolant kind = Interpolant::Linear;
-    switch (Params.InterpolationMethod)
+    switch (this->Params.InterpolationMethod)
     {
       case Method::Cubic:
         kind = Interpolant::CubicNotAKnot;
@@ -237,22 +247,21 @@ private:
       default:
         break;
     }
-    std::vector<std::size_t> knotPoses;
-    std::vector<std::size_t> queryPoses;
+    std::vector<std::size_t> knotPoses, queryPoses;
     std::vector<double> knotTimes, knotValues, queryTimes, queryValues;
     InterpolationWorkspace workspace;
-    for (std::size_t j = 0; j < joints; ++j)
+    for (std::size_t j = begin; j < end; ++j)
     {
       knotPoses.clear();
       queryPoses.clear();
-      for (std::size_t p = 0; p < In.Poses; ++p)
+      for (std::size_t p = 0; p < this->Poses; ++p)
       {
-        const std::size_t i = p * joints + j;
-        if (IsCorrected(Out.Labels[i]))
+        const std::size_t i = p * this->Joints + j;
+        if (IsCorrected(this->Labels[i]))
         {
           queryPoses.push_back(p);
         }
-        else if (!Out.Missing[i])
+        else if (!this->Missing[i])
         {
           knotPoses.push_back(p);
         }
@@ -270,19 +279,19 @@ private:
       queryValues.resize(queryPoses.size());
       for (std::size_t k = 0; k < knotPoses.size(); ++k)
       {
-        knotTimes[k] = In.Times[knotPoses[k]];
+        knotTimes[k] = this->Times[knotPoses[k]];
       }
       for (std::size_t q = 0; q < queryPoses.size(); ++q)
       {
-        queryTimes[q] = In.Times[queryPoses[q]];
+        queryTimes[q] = this->Times[queryPoses[q]];
       }
       for (int axis = 0; axis < 3; ++axis)
       {
         for (std::size_t k = 0; k < knotPoses.size(); ++k)
         {
-          knotValues[k] = CorrectedAt(knotPoses[k], j)[axis];
+          knotValues[k] = this->At(knotPoses[k], j)[axis];
         }
-        jitter::Interpolate(kind,
+        Interpolate(kind,
           knotTimes.data(),
           knotValues.data(),
           knotTimes.size(),
@@ -296,20 +305,133 @@ private:
           // overflow; such a sample keeps its straight-line estimate, which cannot.
           if (std::isfinite(queryValues[q]))
           {
-            CorrectedAt(queryPoses[q], j)[axis] = queryValues[q];
+            this->At(queryPoses[q], j)[axis] = queryValues[q];
           }
         }
       }
     }
   }
 
-  const RecordingView& In;
+  const double* Times;
+  std::size_t Poses;
+  std::size_t Joints;
   const Parameters& Params;
-  Result& Out;
-  const std::size_t Stride;
+  const std::vector<std::size_t>& Windows;
+  double* Positions;
+  std::uint8_t* Labels;
+  std::uint8_t* Missing;
+  std::vector<UndoEntry>* Log;
+  std::size_t Begin = 0;
+  std::vector<double> LastChanged; // per joint of the range: original of its last change
 };
 
 } // namespace
+
+InPlaceCorrection::InPlaceCorrection(const double* times,
+  std::size_t poses,
+  std::size_t joints,
+  const Parameters& parameters)
+  : Times(times)
+  , PoseCount(poses)
+  , JointCount(joints)
+  , Params(parameters)
+{
+  std::string why = ValidateParameters(parameters);
+  if (why.empty())
+  {
+    why = ValidateTimes(times, poses);
+  }
+  if (!why.empty())
+  {
+    throw Error(why);
+  }
+  this->Windows = EffectiveWindows(times, poses, parameters.Window, parameters.Unit);
+}
+
+Counts InPlaceCorrection::Run(double* positions,
+  std::uint8_t* labels,
+  std::uint8_t* missing,
+  std::size_t begin,
+  std::size_t end,
+  std::vector<UndoEntry>* undo) const
+{
+  end = std::min(end, this->JointCount);
+  return JointRangeCorrector(this->Times,
+    this->PoseCount,
+    this->JointCount,
+    this->Params,
+    this->Windows,
+    positions,
+    labels,
+    missing,
+    undo)
+    .Correct(begin, end);
+}
+
+void Undo(double* positions, const std::vector<UndoEntry>& undo)
+{
+  for (const UndoEntry& entry : undo)
+  {
+    std::copy_n(entry.Original, 3, positions + entry.Sample * 3);
+  }
+}
+
+void ComputeSpeeds(const double* times,
+  std::size_t joints,
+  const double* positions,
+  const std::uint8_t* missing,
+  double metresPerUnit,
+  std::size_t pose,
+  double* speeds)
+{
+  const std::size_t first = pose * joints;
+  for (std::size_t j = 0; j < joints; ++j)
+  {
+    const std::size_t i = first + j;
+    if (missing[i])
+    {
+      speeds[j] = std::numeric_limits<double>::quiet_NaN();
+    }
+    else if (pose == 0 || missing[i - joints])
+    {
+      speeds[j] = 0.0;
+    }
+    else
+    {
+      speeds[j] = metresPerUnit * Distance(positions + (i - joints) * 3, positions + i * 3) /
+                  (times[pose] - times[pose - 1]);
+    }
+  }
+}
+
+Result Correct(const RecordingView& recording, const Parameters& parameters)
+{
+  const InPlaceCorrection correction(
+    recording.Times, recording.Poses, recording.Joints, parameters);
+  Result result;
+  const std::size_t samples = recording.Poses * recording.Joints;
+  result.Positions.assign(recording.Positions, recording.Positions + samples * 3);
+  result.Labels.assign(samples, 0);
+  result.Missing.assign(samples, 0);
+  result.Totals = correction.Run(result.Positions.data(),
+    result.Labels.data(),
+    result.Missing.data(),
+    0,
+    recording.Joints,
+    nullptr);
+  result.Speeds.resize(samples);
+  for (std::size_t p = 0; p < recording.Poses; ++p)
+  {
+    ComputeSpeeds(recording.Times,
+      recording.Joints,
+      result.Positions.data(),
+      result.Missing.data(),
+      parameters.MetresPerUnit,
+      p,
+      result.Speeds.data() + p * recording.Joints);
+  }
+  return result;
+}
 
 std::string ValidateParameters(const Parameters& parameters)
 {
@@ -375,22 +497,6 @@ std::string ValidateTimes(const double* times, std::size_t poses)
         << " s, too long a time to compute with";
   }
   return why.str();
-}
-
-Result Correct(const RecordingView& recording, const Parameters& parameters)
-{
-  std::string why = ValidateParameters(parameters);
-  if (why.empty())
-  {
-    why = ValidateTimes(recording.Times, recording.Poses);
-  }
-  if (!why.empty())
-  {
-    throw Error(why);
-  }
-  Result result;
-  Corrector(recording, parameters, result).Run();
-  return result;
 }
 
 } // namespace jitter

@@ -5,6 +5,7 @@
 #include "JitterTypes.h"
 
 #include <string>
+#include <vector>
 
 namespace jitter
 {
@@ -16,9 +17,63 @@ std::string ValidateParameters(const Parameters& parameters);
 // naming the first offending pose.
 std::string ValidateTimes(const double* times, std::size_t poses);
 
-// Runs detection and correction over the whole recording, as the specification defines.
-// Throws jitter::Error when the parameters or the timestamps are invalid.
+// Runs detection and correction over the whole recording, as the specification defines,
+// into a new Result. Throws jitter::Error when the parameters or the timestamps are invalid.
 Result Correct(const RecordingView& recording, const Parameters& parameters);
+
+// The original value of a sample the correction changed, so that the input can be had
+// back without keeping a second copy of the recording.
+struct UndoEntry
+{
+  std::size_t Sample; // pose * joints + joint
+  double Original[3];
+};
+
+// The correction where the data is: positions are corrected in place, joint by joint.
+// Joints are independent, so disjoint joint ranges may run on different threads at once,
+// with the same result as one run over all joints.
+class InPlaceCorrection
+{
+public:
+  // Validates (throws jitter::Error) and computes the window of every pose once.
+  InPlaceCorrection(const double* times,
+    std::size_t poses,
+    std::size_t joints,
+    const Parameters& parameters);
+
+  // Corrects joints [begin, end) of `positions` (pose-major, 3 per joint); fills their
+  // `labels` and `missing` flags (one per sample, pose-major) and appends the original of
+  // every changed sample to `undo` when it is given.
+  Counts Run(double* positions,
+    std::uint8_t* labels,
+    std::uint8_t* missing,
+    std::size_t begin,
+    std::size_t end,
+    std::vector<UndoEntry>* undo) const;
+
+  std::size_t Poses() const { return this->PoseCount; }
+  std::size_t Joints() const { return this->JointCount; }
+
+private:
+  const double* Times;
+  std::size_t PoseCount;
+  std::size_t JointCount;
+  Parameters Params;
+  std::vector<std::size_t> Windows;
+};
+
+// Puts the originals back: the positions become the input again.
+void Undo(double* positions, const std::vector<UndoEntry>& undo);
+
+// Speeds of every joint at one pose, in m/s, along the corrected trajectory: 0 at the
+// first pose and where the previous sample is missing, NaN where the sample is missing.
+void ComputeSpeeds(const double* times,
+  std::size_t joints,
+  const double* positions,
+  const std::uint8_t* missing,
+  double metresPerUnit,
+  std::size_t pose,
+  double* speeds);
 
 } // namespace jitter
 

@@ -13,9 +13,11 @@
 namespace jitter
 {
 
-JointTable ParseJointTable(std::string_view content, const std::string& source)
+namespace
 {
-  detail::TableText text(content, source);
+
+JointTable ParseAnyFormat(detail::TableText& text)
+{
   if (text.Empty())
   {
     text.Fail(0, "the file is empty");
@@ -34,6 +36,14 @@ JointTable ParseJointTable(std::string_view content, const std::string& source)
     return detail::ParseQualisysTsv(text);
   }
   return detail::ParseWideTable(text);
+}
+
+} // namespace
+
+JointTable ParseJointTable(std::string_view content, const std::string& source)
+{
+  detail::TableText text(content, source);
+  return ParseAnyFormat(text);
 }
 
 std::string ReadWholeFile(const std::string& path)
@@ -73,7 +83,25 @@ std::string ReadWholeFile(const std::string& path)
 
 JointTable ReadJointTableFile(const std::string& path)
 {
-  return ParseJointTable(ReadWholeFile(path), path);
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0)
+  {
+    throw Error(path + ": cannot open: " + std::strerror(errno));
+  }
+  if (S_ISDIR(info.st_mode))
+  {
+    throw Error(path + ": is a directory, not a file");
+  }
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(
+    std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file)
+  {
+    throw Error(path + ": cannot open: " + std::strerror(errno));
+  }
+  // Parsed as it is read: the text of a long recording is never held whole.
+  detail::TableText text(
+    file.get(), S_ISREG(info.st_mode) ? static_cast<std::size_t>(info.st_size) : 0, path);
+  return ParseAnyFormat(text);
 }
 
 } // namespace jitter

@@ -4,6 +4,7 @@
 
 #include "JointTable.h"
 
+#include <memory>
 #include <string>
 
 namespace jitter
@@ -13,9 +14,35 @@ namespace jitter
 // one row per pose. Every number is the shortest text that parses back to the same double.
 std::string FormatJointTable(const JointTable& table, char delimiter);
 
-// Writes the text to `path` atomically: into a temporary file beside it, flushed, then
-// renamed over the target. On any failure the temporary is removed, whatever was at
-// `path` is left untouched, and jitter::Error names the path and the reason.
+// Writes a table to a file row by row, without holding its text: into a temporary file
+// beside the target, which replaces the target only at Commit(), once flushed to disk. If
+// the writer is destroyed before Commit(), or anything fails, the temporary is removed and
+// whatever was at the target is left untouched. Failures throw jitter::Error naming the path.
+class TableFileWriter
+{
+public:
+  explicit TableFileWriter(const std::string& path);
+  ~TableFileWriter();
+  TableFileWriter(const TableFileWriter&) = delete;
+  TableFileWriter& operator=(const TableFileWriter&) = delete;
+
+  // Metadata lines (the length unit among them, unless "m") and the header row.
+  void WriteHeader(const JointTable& description, char delimiter);
+  // One pose: its time and 3 coordinates per joint.
+  void WriteRow(double time, const double* coordinates, std::size_t count);
+  // Raw text, for content that is already formatted.
+  void WriteText(const std::string& text);
+  void Commit();
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+// The whole table, streamed through a TableFileWriter; the separator follows the path.
+void WriteJointTableFile(const std::string& path, const JointTable& table);
+
+// Writes text to `path` atomically, as TableFileWriter does.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
 // The separator a file name asks for: ',' for .csv, '\t' otherwise.

@@ -4,6 +4,7 @@
 #include "JitterError.h"
 
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
@@ -14,23 +15,77 @@ namespace jitter
 namespace detail
 {
 
+namespace
+{
+constexpr std::size_t BlockSize = 1 << 20;
+}
+
 TableText::TableText(std::string_view text, const std::string& source)
   : Text(text)
   , Name(source)
 {
+  this->DropByteOrderMark();
+}
+
+TableText::TableText(std::FILE* file, std::size_t size, const std::string& source)
+  : Name(source)
+  , File(file)
+  , FileDone(false)
+  , FileSize(size)
+{
+  this->Buffer.reserve(BlockSize * 2);
+  this->Refill();
+  this->DropByteOrderMark();
+}
+
+void TableText::DropByteOrderMark()
+{
   if (this->Text.size() >= 3 && std::memcmp(this->Text.data(), "\xEF\xBB\xBF", 3) == 0)
   {
-    this->Text.remove_prefix(3); // written by some spreadsheet programs
+    this->Position = 3; // written by some spreadsheet programs
   }
+}
+
+bool TableText::Refill()
+{
+  if (this->FileDone)
+  {
+    return false;
+  }
+  // Keep what is not consumed yet at the front, then append a block.
+  this->Consumed += this->Position;
+  this->Buffer.erase(0, this->Position);
+  this->Position = 0;
+  const std::size_t kept = this->Buffer.size();
+  this->Buffer.resize(kept + BlockSize);
+  const std::size_t got = std::fread(&this->Buffer[kept], 1, BlockSize, this->File);
+  this->Buffer.resize(kept + got);
+  if (got < BlockSize)
+  {
+    if (std::ferror(this->File))
+    {
+      const int error = errno;
+      throw Error(this->Name + ": read error: " + std::strerror(error));
+    }
+    this->FileDone = true;
+  }
+  this->Text = this->Buffer;
+  return got > 0;
 }
 
 bool TableText::NextLine(std::string_view& line)
 {
+  std::size_t end = this->Text.find('\n', this->Position);
+  while (end == std::string_view::npos && !this->FileDone)
+  {
+    const std::size_t searched = this->Text.size() - this->Position;
+    this->Refill();
+    end = this->Text.find('\n', searched);
+  }
   if (this->Position >= this->Text.size())
   {
     return false;
   }
-  const std::size_t end = this->Text.find('\n', this->Position);
   const std::size_t stop = end == std::string_view::npos ? this->Text.size() : end;
   line = this->Text.substr(this->Position, stop - this->Position);
   if (!line.empty() && line.back() == '\r')
@@ -42,23 +97,46 @@ bool TableText::NextLine(std::string_view& line)
   return true;
 }
 
-std::string_view TableText::PeekContentLine() const
+std::string_view TableText::PeekContentLine()
 {
-  TableText copy = *this;
-  std::string_view line;
-  while (copy.NextLine(line))
+  std::size_t start = this->Position;
+  while (true)
   {
-    if (!IsBlankLine(line))
+    const std::size_t end = this->Text.find('\n', start);
+    if (end == std::string_view::npos && !this->FileDone)
     {
-      return line;
+      const std::size_t offset = start - this->Position;
+      this->Refill(); // moves the unconsumed text to the front of the buffer
+      start = this->Position + offset;
+      continue;
     }
+    std::string_view line =
+      this->Text.substr(start, (end == std::string_view::npos ? this->Text.size() : end) - start);
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.remove_suffix(1);
+    }
+    if (!IsBlankLine(line) || end == std::string_view::npos)
+    {
+      return IsBlankLine(line) ? std::string_view() : line;
+    }
+    start = end + 1;
   }
-  return std::string_view();
 }
 
-bool TableText::Empty() const
+std::size_t TableText::BytesLeft() const
 {
-  return this->Text.find_first_not_of(" \t\r\n", this->Position) == std::string_view::npos;
+  if (!this->File)
+  {
+    return this->Text.size() - this->Position;
+  }
+  const std::size_t done = this->Consumed + this->Position;
+  return this->FileSize > done ? this->FileSize - done : this->Text.size() - this->Position;
+}
+
+bool TableText::Empty()
+{
+  return this->PeekContentLine().empty();
 }
 
 void TableText::Fail(std::size_t line, const std::string& what) const

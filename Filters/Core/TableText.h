@@ -5,6 +5,7 @@
 #define TableText_h
 
 #include <cstddef>
+#include <cstdio>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -18,27 +19,43 @@ namespace detail
 class TableText
 {
 public:
-  // A leading UTF-8 byte-order mark is dropped.
+  // Text already in memory. A leading UTF-8 byte-order mark is dropped.
   TableText(std::string_view text, const std::string& source);
+  // Text read from an open file as it is consumed, a block at a time, so that a file of any
+  // size is parsed without holding its text. `size` is the file's size if known (for
+  // estimates only). The file is not closed here.
+  TableText(std::FILE* file, std::size_t size, const std::string& source);
 
-  // The next physical line without its end-of-line characters; false at the end.
+  // The next physical line without its end-of-line characters; false at the end. The
+  // line stays valid until the next call.
   bool NextLine(std::string_view& line);
   // The first line that is not blank, without consuming it; empty at the end.
-  std::string_view PeekContentLine() const;
+  std::string_view PeekContentLine();
   // 1-based number of the line NextLine() returned last.
   std::size_t LineNumber() const { return this->Line; }
-  std::size_t BytesLeft() const { return this->Text.size() - this->Position; }
-  bool Empty() const;
+  // About how much text is left (exact in memory; from the file size otherwise).
+  std::size_t BytesLeft() const;
+  // Whether only white space is left.
+  bool Empty();
   const std::string& Source() const { return this->Name; }
 
   // Throws jitter::Error "<source>: line N: <what>" (no line part when line is 0).
   [[noreturn]] void Fail(std::size_t line, const std::string& what) const;
 
 private:
-  std::string_view Text;
+  // Reads the next block of the file after the unconsumed text; false at the end of file.
+  bool Refill();
+  void DropByteOrderMark();
+
+  std::string_view Text; // what is at hand: all of it in memory, a window of a file
   const std::string& Name;
-  std::size_t Position = 0;
+  std::size_t Position = 0; // in Text
   std::size_t Line = 0;
+  std::FILE* File = nullptr;
+  bool FileDone = true;
+  std::size_t FileSize = 0;
+  std::size_t Consumed = 0; // bytes of the file before Text
+  std::string Buffer;       // holds Text when reading a file
 };
 
 bool IsBlankLine(std::string_view line);

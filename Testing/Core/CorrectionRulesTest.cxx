@@ -153,6 +153,66 @@ TEST(CorrectionRules, WindowBelowTwoHoldsTheOriginalPreviousPosition)
   }
 }
 
+TEST(CorrectionRules, HoldAfterALeftEventUsesTheOriginalPrevious)
+{
+  // A window in seconds longer than the recording is T-1-p poses: 2 at pose 3, 1 at pose
+  // 4. Pose 3 twitches (back at pose 4), twitch correction off: left, labelled 4. Pose 4
+  // is then 5 m from pose 3 with a 1-pose window: held at the original pose 3 (x = 5).
+  auto parameters = WithWindow(100);
+  parameters.Unit = jitter::WindowUnit::Seconds;
+  parameters.CorrectTwitches = false;
+  const auto result = Line({ 0, 0, 0, 5, 0, 0 }).Correct(parameters);
+  EXPECT_EQ(Xs(result), (std::vector<double>{ 0, 0, 0, 5, 5, 0 }));
+  EXPECT_EQ(result.Labels, (std::vector<std::uint8_t>{ None, None, None, Detected, Held, None }));
+}
+
+TEST(CorrectionRules, InPlaceOverJointRangesEqualsOneRunAndUndoRestoresTheInput)
+{
+  // Four joints with twitches, jumps and holds in a seconds window.
+  const std::size_t poses = 30;
+  const std::size_t joints = 4;
+  std::vector<double> t, p;
+  for (std::size_t i = 0; i < poses; ++i)
+  {
+    t.push_back(0.1 * static_cast<double>(i) + (i % 3 == 0 ? 0.02 : 0.0));
+    for (std::size_t j = 0; j < joints; ++j)
+    {
+      const double kick = ((i + j) % 7 == 3) ? 0.9 : ((i * (j + 1)) % 11 == 5 ? -0.6 : 0.0);
+      p.insert(p.end(), { 0.01 * static_cast<double>(i) + kick, static_cast<double>(j), 0.5 });
+    }
+  }
+  for (const auto method : { jitter::Method::Default, jitter::Method::Akima })
+  {
+    auto parameters = WithWindow(0.35);
+    parameters.Unit = jitter::WindowUnit::Seconds;
+    parameters.InterpolationMethod = method;
+    const auto whole = jitter::Correct({ t.data(), p.data(), poses, joints }, parameters);
+    ASSERT_GT(whole.Totals.CorrectedPoints, 0u);
+
+    std::vector<double> positions = p;
+    std::vector<std::uint8_t> labels(poses * joints), missing(poses * joints);
+    std::vector<jitter::UndoEntry> undo;
+    const jitter::InPlaceCorrection correction(t.data(), poses, joints, parameters);
+    jitter::Counts sum;
+    for (const auto& [begin, end] :
+      { std::pair<std::size_t, std::size_t>{ 0, 1 }, { 1, 3 }, { 3, 4 } })
+    {
+      const auto counts =
+        correction.Run(positions.data(), labels.data(), missing.data(), begin, end, &undo);
+      sum.Twitches += counts.Twitches;
+      sum.Jumps += counts.Jumps;
+      sum.CorrectedPoints += counts.CorrectedPoints;
+    }
+    EXPECT_EQ(positions, whole.Positions);
+    EXPECT_EQ(labels, whole.Labels);
+    EXPECT_EQ(sum.Twitches, whole.Totals.Twitches);
+    EXPECT_EQ(sum.Jumps, whole.Totals.Jumps);
+    EXPECT_EQ(sum.CorrectedPoints, whole.Totals.CorrectedPoints);
+    jitter::Undo(positions.data(), undo);
+    EXPECT_EQ(positions, p);
+  }
+}
+
 TEST(CorrectionRules, CorrectedOnceIsNeverDetectedAgain)
 {
   // Twitch from pose 0 to pose 3: poses 1 and 2 become 0. Were pose 2 examined again it

@@ -231,6 +231,42 @@ TEST_F(AtomicWrite, FailureNamesThePathAndTouchesNothing)
   }
 }
 
+TEST_F(AtomicWrite, FilesAreReadInBlocksAcrossLineBoundaries)
+{
+  // More than a few 1 MiB blocks, with lines of every length, a header after more than a
+  // block of blank lines and a byte-order mark: read from the file, the table is the one
+  // parsed from memory.
+  std::string text = "\xEF\xBB\xBF" + std::string(1500000, '\n') + "Subject\tlong\n";
+  text += "Timestamp\tA_X\tA_Y\tA_Z\tB_X\tB_Y\tB_Z\n";
+  for (int p = 0; p < 60000; ++p)
+  {
+    text += std::to_string(p) + "\t" + std::to_string(p * 0.001) + "\t" +
+            std::string(static_cast<std::size_t>(p % 37), '0') + "1\t3\t4\t5\t" +
+            std::to_string(p % 91) + (p % 5 == 0 ? "\r\n" : "\n");
+  }
+  const std::string path = Directory + "/out.tsv";
+  jitter::WriteFileAtomically(path, text);
+  const auto fromFile = jitter::ReadJointTableFile(path);
+  const auto fromMemory = ParseJointTable(text, path);
+  EXPECT_EQ(fromFile.Poses(), 60000u);
+  EXPECT_EQ(fromFile.JointNames, fromMemory.JointNames);
+  EXPECT_EQ(fromFile.Metadata, fromMemory.Metadata);
+  EXPECT_EQ(fromFile.Times, fromMemory.Times);
+  EXPECT_EQ(fromFile.Positions, fromMemory.Positions);
+  // An error far into the file still names its line.
+  jitter::WriteFileAtomically(path, text + "60000\t1\t2\n");
+  try
+  {
+    jitter::ReadJointTableFile(path);
+    ADD_FAILURE() << "a ragged last row was accepted";
+  }
+  catch (const jitter::Error& error)
+  {
+    EXPECT_EQ(std::string(error.what()),
+      path + ": line 1560003: expected 7 cells (Timestamp and 3 per joint), found 3");
+  }
+}
+
 TEST(JointTableFile, UnreadablePathsAreErrors)
 {
   EXPECT_THROW(jitter::ReadJointTableFile("/nonexistent/take.tsv"), jitter::Error);

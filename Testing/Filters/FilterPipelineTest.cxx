@@ -12,7 +12,9 @@
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
@@ -370,6 +372,59 @@ TEST(FilterPipeline, EveryInterpolationMethodCorrectsTheTwitch)
     EXPECT_NEAR(xyz[1], 0.0, 1e-12) << method;
     EXPECT_TRUE(pipeline.Messages->Errors.empty()) << pipeline.Messages->AllErrors();
   }
+}
+
+TEST(FilterPipeline, SameResultWhateverTheNumberOfThreads)
+{
+  // 40 joints with artifacts, corrected with 1, 2, 3 and 4 threads: bit-identical output.
+  auto make = []
+  {
+    auto source = vtkSmartPointer<CountingJointSource>::New();
+    source->Joints = 40;
+    for (std::size_t p = 0; p < 60; ++p)
+    {
+      source->Times.push_back(0.05 * static_cast<double>(p));
+      for (std::size_t j = 0; j < 40; ++j)
+      {
+        const double kick = ((p * 7 + j * 3) % 13 == 0) ? 0.8 : 0.0;
+        source->Positions.insert(source->Positions.end(),
+          { 0.002 * static_cast<double>(p) + kick, static_cast<double>(j), 0.0 });
+      }
+    }
+    return source;
+  };
+  const std::string backend = vtkSMPTools::GetBackend();
+  std::vector<double> reference;
+  vtkIdType referenceCount = -1;
+  ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+  for (const int threads : { 1, 2, 3, 4 })
+  {
+    vtkSMPTools::Initialize(threads);
+    auto source = make();
+    vtkNew<vtkJitterCorrectionFilter> filter;
+    filter->SetInputConnection(source->GetOutputPort());
+    filter->SetInterpolationMethod(vtkJitterCorrectionFilter::PCHIP);
+    std::vector<double> all;
+    for (const double t : source->Times)
+    {
+      filter->UpdateTimeStep(t);
+      auto* points = vtkDoubleArray::SafeDownCast(filter->GetOutput()->GetPoints()->GetData());
+      all.insert(all.end(), points->GetPointer(0), points->GetPointer(0) + 3 * 40);
+    }
+    const vtkIdType count = Count(filter->GetOutput(), "NumberOfCorrectedPoints");
+    if (threads == 1)
+    {
+      reference = all;
+      referenceCount = count;
+      EXPECT_GT(count, 0);
+    }
+    else
+    {
+      EXPECT_EQ(all, reference) << threads << " threads";
+      EXPECT_EQ(count, referenceCount) << threads << " threads";
+    }
+  }
+  vtkSMPTools::SetBackend(backend.c_str());
 }
 
 TEST(FilterPipeline, NoJointsIsAnError)

@@ -1,0 +1,17 @@
+# Google Benchmark programs: built with the project, run by Utilities/run-benchmarks.sh,
+# never part of the test suite's pass or fail.
+find_package(benchmark REQUIRED)
+add_executable(jitter-benchmarks
+  CoreBenchmarks.cxx
+  IOBenchmarks.cxx
+  PipelineBenchmarks.cxx
+  SyntheticRecording.cxx)
+target_link_libraries(jitter-benchmarks PRIVATE
+  JitterCorrection::Filters JitterCorrectionCore jitter_warnings
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  benchmark::benchmark benchmark::benchmark_main)
+add_custom_target(benchmarks DEPENDS jitter-benchmarks)
+
+# Writes the hour-long table the memory measurement reads.
+add_executable(jitter-make-recording MakeRecordingMain.cxx SyntheticRecording.cxx)
+target_link_libraries(jitter-make-recording PRIVATE JitterCorrectionCore jitter_warnings)

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The correction alone, without any pipeline: samples (one joint at one pose) per second
+// for 1k, 100k and 1M poses of 64 joints, clean and dirty, for every method.
+#include "JitterCorrector.h"
+#include "SyntheticRecording.h"
+
+#include <benchmark/benchmark.h>
+
+namespace
+{
+
+constexpr std::size_t Joints = 64;
+
+void Correct(benchmark::State& state, jitter::Method method)
+{
+  const auto poses = static_cast<std::size_t>(state.range(0));
+  const bool dirty = state.range(1) != 0;
+  const jitter::JointTable& table = jitter_benchmarks::CachedRecording(poses, Joints, 120.0, dirty);
+  jitter::Parameters parameters;
+  parameters.InterpolationMethod = method;
+  const jitter::RecordingView view{ table.Times.data(), table.Positions.data(), poses, Joints };
+  std::size_t corrected = 0;
+  for (auto _ : state)
+  {
+    const jitter::Result result = jitter::Correct(view, parameters);
+    corrected = result.Totals.CorrectedPoints;
+    benchmark::DoNotOptimize(result.Positions.data());
+  }
+  state.SetItemsProcessed(
+    static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(poses * Joints));
+  state.counters["corrected_fraction"] =
+    static_cast<double>(corrected) / static_cast<double>(poses * Joints);
+}
+
+void Sizes(benchmark::internal::Benchmark* b)
+{
+  for (const long poses : { 1000L, 100000L, 1000000L })
+  {
+    for (const long dirty : { 0L, 1L })
+    {
+      b->Args({ poses, dirty });
+    }
+  }
+  b->ArgNames({ "poses", "dirty" })->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+BENCHMARK_CAPTURE(Correct, Default, jitter::Method::Default)->Apply(Sizes);
+BENCHMARK_CAPTURE(Correct, Cubic, jitter::Method::Cubic)->Apply(Sizes);
+BENCHMARK_CAPTURE(Correct, PCHIP, jitter::Method::Pchip)->Apply(Sizes);
+BENCHMARK_CAPTURE(Correct, Akima, jitter::Method::Akima)->Apply(Sizes);
+
+} // namespace

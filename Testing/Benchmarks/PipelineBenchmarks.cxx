@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Reader -> filter through the real VTK pipeline on one hour at 120 Hz of 64 joints: the
+// first full update (split between parsing, the upstream passes and the correction), then
+// one more time request once the result is kept.
+#include "JitterCorrector.h"
+#include "JointTableWriter.h"
+#include "SyntheticRecording.h"
+#include "vtkJitterCorrectionFilter.h"
+#include "vtkJointSequenceReader.h"
+
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+namespace
+{
+
+constexpr std::size_t HourPoses = 432000;
+constexpr std::size_t Joints = 64;
+
+const std::string& HourFile()
+{
+  static const std::string path = []
+  {
+    const std::string file = "/tmp/jitter-benchmark-pipeline-hour.tsv";
+    jitter::WriteJointTableFile(
+      file, jitter_benchmarks::CachedRecording(HourPoses, Joints, 120.0, true));
+    return file;
+  }();
+  return path;
+}
+
+// Counts the executions of an algorithm.
+class Counter : public vtkCommand
+{
+public:
+  static Counter* New() { return new Counter; }
+  void Execute(vtkObject*, unsigned long, void*) override { ++this->Count; }
+  long Count = 0;
+};
+
+double Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+void PipelineFirstUpdate(benchmark::State& state)
+{
+  const std::string& path = HourFile();
+  const jitter::JointTable& table =
+    jitter_benchmarks::CachedRecording(HourPoses, Joints, 120.0, true);
+  double parse = 0, update = 0, correct = 0;
+  long passes = 0;
+  for (auto _ : state)
+  {
+    vtkNew<vtkJointSequenceReader> reader;
+    reader->SetFileName(path.c_str());
+    vtkNew<Counter> executions;
+    reader->AddObserver(vtkCommand::StartEvent, executions);
+    vtkNew<vtkJitterCorrectionFilter> filter;
+    filter->SetInputConnection(reader->GetOutputPort());
+    auto start = std::chrono::steady_clock::now();
+    reader->UpdateInformation();
+    parse = Seconds(start);
+    start = std::chrono::steady_clock::now();
+    filter->UpdateTimeStep(table.Times[HourPoses / 2]);
+    update = Seconds(start);
+    passes = executions->Count;
+    // The correction alone, on the same data, to split the update.
+    start = std::chrono::steady_clock::now();
+    const jitter::Result result = jitter::Correct(
+      { table.Times.data(), table.Positions.data(), HourPoses, Joints }, jitter::Parameters());
+    correct = Seconds(start);
+    benchmark::DoNotOptimize(result.Positions.data());
+  }
+  state.counters["parse_s"] = parse;
+  state.counters["update_s"] = update;
+  state.counters["correction_s"] = correct;
+  state.counters["passes_s"] = update - correct;
+  state.counters["first_update_s"] = parse + update;
+  state.counters["upstream_passes"] = static_cast<double>(passes);
+}
+BENCHMARK(PipelineFirstUpdate)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+void PipelineLaterTimeRequest(benchmark::State& state)
+{
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(HourFile().c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  const jitter::JointTable& table =
+    jitter_benchmarks::CachedRecording(HourPoses, Joints, 120.0, true);
+  filter->UpdateTimeStep(table.Times[0]);
+  vtkNew<Counter> executions;
+  reader->AddObserver(vtkCommand::StartEvent, executions);
+  std::mt19937 random(7);
+  std::uniform_int_distribution<std::size_t> pick(0, HourPoses - 1);
+  for (auto _ : state)
+  {
+    filter->UpdateTimeStep(table.Times[pick(random)]);
+    benchmark::DoNotOptimize(filter->GetOutput()->GetPoints());
+  }
+  state.counters["upstream_passes"] = static_cast<double>(executions->Count);
+  state.counters["corrections"] = filter->GetNumberOfCorrections();
+}
+BENCHMARK(PipelineLaterTimeRequest)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+} // namespace
