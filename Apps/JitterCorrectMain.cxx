@@ -112,8 +112,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkJointSequenceReader> reader;
   vtkNew<vtkJitterCorrectionFilter> filter;
   vtkNew<vtkJointSequenceWriter> writer;
-  for (vtkObject* object : { static_cast<vtkObject*>(reader),
-         static_cast<vtkObject*>(filter),
+  for (vtkObject* object : { static_cast<vtkObject*>(reader), static_cast<vtkObject*>(filter),
          static_cast<vtkObject*>(writer) })
   {
     object->AddObserver(vtkCommand::ErrorEvent, messages);

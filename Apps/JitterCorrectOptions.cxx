@@ -75,13 +75,12 @@ std::string JitterCorrectUsage()
          "line) and leaves no OUTPUT file behind.\n";
 }
 
-std::string ParseJitterCorrectOptions(const std::vector<std::string>& arguments,
-  JitterCorrectOptions& options)
+std::string ParseJitterCorrectOptions(
+  const std::vector<std::string>& arguments, JitterCorrectOptions& options)
 {
   static const std::vector<std::string> windowUnits = { "poses", "s", "ms" };
-  static const std::vector<std::string> methods = {
-    "default", "linear", "cubic", "pchip", "akima"
-  };
+  static const std::vector<std::string> methods = { "default", "linear", "cubic", "pchip",
+    "akima" };
   static const std::vector<std::string> lengthUnits = { "auto", "m", "cm", "mm" };
   std::vector<std::string> positional;
   for (std::size_t i = 0; i < arguments.size(); ++i)

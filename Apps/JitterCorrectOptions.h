@@ -25,8 +25,8 @@ struct JitterCorrectOptions
 
 // Fills `options` from the arguments (without the program name). Returns an empty string
 // on success, otherwise what is wrong with the command line.
-std::string ParseJitterCorrectOptions(const std::vector<std::string>& arguments,
-  JitterCorrectOptions& options);
+std::string ParseJitterCorrectOptions(
+  const std::vector<std::string>& arguments, JitterCorrectOptions& options);
 
 // The --help text.
 std::string JitterCorrectUsage();

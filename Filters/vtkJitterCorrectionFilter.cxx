@@ -240,9 +240,8 @@ vtkJitterCorrectionFilter::vtkJitterCorrectionFilter()
 vtkJitterCorrectionFilter::~vtkJitterCorrectionFilter() = default;
 
 //------------------------------------------------------------------------------
-int vtkJitterCorrectionFilter::RequestInformation(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector*)
+int vtkJitterCorrectionFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   Internals& internal = *this->Internal;
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
@@ -275,9 +274,8 @@ int vtkJitterCorrectionFilter::RequestInformation(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkJitterCorrectionFilter::RequestUpdateExtent(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector*)
+int vtkJitterCorrectionFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   Internals& internal = *this->Internal;
   if (!internal.Temporal || !internal.TimesError.empty())
@@ -297,9 +295,8 @@ int vtkJitterCorrectionFilter::RequestUpdateExtent(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkJitterCorrectionFilter::RequestData(vtkInformation* request,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkJitterCorrectionFilter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
@@ -435,17 +432,12 @@ void vtkJitterCorrectionFilter::Correct()
     vtkSMPThreadLocal<jitter::Counts> counts;
     const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
     const vtkIdType grain = std::max<vtkIdType>(1, internal.Joints / (2 * threads));
-    vtkSMPTools::For(0,
-      internal.Joints,
-      grain,
+    vtkSMPTools::For(0, internal.Joints, grain,
       [&](vtkIdType begin, vtkIdType end)
       {
-        const jitter::Counts c = correction.Run(internal.Positions.data(),
-          internal.Labels.data(),
-          internal.Missing.data(),
-          static_cast<std::size_t>(begin),
-          static_cast<std::size_t>(end),
-          &undo.Local());
+        const jitter::Counts c =
+          correction.Run(internal.Positions.data(), internal.Labels.data(), internal.Missing.data(),
+            static_cast<std::size_t>(begin), static_cast<std::size_t>(end), &undo.Local());
         jitter::Counts& total = counts.Local();
         total.Twitches += c.Twitches;
         total.Jumps += c.Jumps;
@@ -526,12 +518,8 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   speeds->SetNumberOfTuples(joints);
   // Speeds are derived per step on request: keeping them for every sample would cost as
   // much memory as the coordinates.
-  jitter::ComputeSpeeds(internal.Times.data(),
-    static_cast<std::size_t>(joints),
-    internal.Positions.data(),
-    internal.Missing.data(),
-    internal.MetresPerUnit,
-    step,
+  jitter::ComputeSpeeds(internal.Times.data(), static_cast<std::size_t>(joints),
+    internal.Positions.data(), internal.Missing.data(), internal.MetresPerUnit, step,
     speeds->GetPointer(0));
   pd->AddArray(speeds);
   auto missing = vtkSmartPointer<vtkUnsignedCharArray>::New();

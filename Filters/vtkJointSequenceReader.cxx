@@ -101,9 +101,8 @@ int vtkJointSequenceReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
-int vtkJointSequenceReader::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkJointSequenceReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
   internal.Loaded = false;
@@ -169,8 +168,7 @@ int vtkJointSequenceReader::RequestInformation(vtkInformation*,
   internal.Loaded = true;
 
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
-    table.Times.data(),
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), table.Times.data(),
     static_cast<int>(table.Times.size()));
   const double range[2] = { table.Times.front(), table.Times.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
@@ -178,9 +176,8 @@ int vtkJointSequenceReader::RequestInformation(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkJointSequenceReader::RequestData(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkJointSequenceReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);

@@ -59,9 +59,8 @@ int vtkJointSequenceWriter::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-vtkTypeBool vtkJointSequenceWriter::ProcessRequest(vtkInformation* request,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+vtkTypeBool vtkJointSequenceWriter::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
@@ -90,9 +89,8 @@ vtkTypeBool vtkJointSequenceWriter::ProcessRequest(vtkInformation* request,
 }
 
 //------------------------------------------------------------------------------
-int vtkJointSequenceWriter::RequestData(vtkInformation* request,
-  vtkInformationVector** inputVector,
-  vtkInformationVector*)
+int vtkJointSequenceWriter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   Internals& internal = *this->Internal;
   this->SetErrorCode(vtkErrorCode::NoError);
@@ -159,8 +157,7 @@ int vtkJointSequenceWriter::RequestData(vtkInformation* request,
       coordinates->GetTuple(p, internal.Row.data() + 3 * p);
     }
     internal.File->WriteRow(internal.Times.empty() ? 0.0 : internal.Times[step],
-      internal.Row.data(),
-      internal.Row.size());
+      internal.Row.data(), internal.Row.size());
 
     if (++internal.NextStep < steps)
     {

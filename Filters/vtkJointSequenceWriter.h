@@ -33,9 +33,8 @@ public:
   vtkGetStringMacro(FileName);
   ///@}
 
-  vtkTypeBool ProcessRequest(vtkInformation*,
-    vtkInformationVector**,
-    vtkInformationVector*) override;
+  vtkTypeBool ProcessRequest(
+    vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 protected:
   vtkJointSequenceWriter();

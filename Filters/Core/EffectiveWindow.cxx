@@ -13,10 +13,8 @@ double WindowInSeconds(double window, WindowUnit unit)
   return unit == WindowUnit::Milliseconds ? window / 1000.0 : window;
 }
 
-std::vector<std::size_t> EffectiveWindows(const double* times,
-  std::size_t poses,
-  double window,
-  WindowUnit unit)
+std::vector<std::size_t> EffectiveWindows(
+  const double* times, std::size_t poses, double window, WindowUnit unit)
 {
   std::vector<std::size_t> windows(poses, 0);
   if (unit == WindowUnit::Poses)

@@ -36,9 +36,9 @@ double ParseCoordinate(const TableText& text, std::string_view cell, Describe de
     case NumberText::OutOfRange:
       text.Fail(text.LineNumber(), describe() + ": " + Quote(cell) + " is out of range");
     case NumberText::NotANumber:
-      text.Fail(text.LineNumber(),
-        describe() + ": " + (cell.empty() ? std::string("empty cell") : Quote(cell)) +
-          " is not a number");
+      text.Fail(text.LineNumber(), describe() + ": " +
+                                     (cell.empty() ? std::string("empty cell") : Quote(cell)) +
+                                     " is not a number");
   }
   if (value - value != 0.0 && value == value) // infinite, not NaN
   {
@@ -49,10 +49,8 @@ double ParseCoordinate(const TableText& text, std::string_view cell, Describe de
 
 // A timestamp: a finite number greater than the one before.
 template<typename Describe>
-double ParseTimestamp(const TableText& text,
-  std::string_view cell,
-  Describe describe,
-  const std::vector<double>& times)
+double ParseTimestamp(
+  const TableText& text, std::string_view cell, Describe describe, const std::vector<double>& times)
 {
   const double value = ParseCoordinate(text, cell, describe);
   if (value != value)

@@ -25,13 +25,8 @@ void ComputeSlopes(const double* x, const double* y, std::size_t n, std::vector<
 // Walks the sorted queries and the knot intervals together: each query is evaluated on the
 // interval [x[i], x[i+1]) that holds it. A query on a knot gets the knot's value exactly.
 template<typename Evaluate>
-void ForEachQuery(const double* x,
-  const double* y,
-  std::size_t n,
-  const double* queries,
-  double* values,
-  std::size_t m,
-  Evaluate evaluate)
+void ForEachQuery(const double* x, const double* y, std::size_t n, const double* queries,
+  double* values, std::size_t m, Evaluate evaluate)
 {
   std::size_t i = 0;
   for (std::size_t q = 0; q < m; ++q)
@@ -44,19 +39,10 @@ void ForEachQuery(const double* x,
   }
 }
 
-void EvaluateLinear(const double* x,
-  const double* y,
-  std::size_t n,
-  const double* queries,
-  double* values,
-  std::size_t m)
+void EvaluateLinear(const double* x, const double* y, std::size_t n, const double* queries,
+  double* values, std::size_t m)
 {
-  ForEachQuery(x,
-    y,
-    n,
-    queries,
-    values,
-    m,
+  ForEachQuery(x, y, n, queries, values, m,
     [&](std::size_t i, double dx)
     {
       const double slope = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
@@ -66,21 +52,10 @@ void EvaluateLinear(const double* x,
 
 // A cubic Hermite piece per interval from the derivatives at the knots, with the
 // coefficients SciPy's CubicHermiteSpline derives, evaluated by Horner's rule.
-void EvaluateHermite(const double* x,
-  const double* y,
-  std::size_t n,
-  const double* d,
-  const std::vector<double>& slopes,
-  const double* queries,
-  double* values,
-  std::size_t m)
+void EvaluateHermite(const double* x, const double* y, std::size_t n, const double* d,
+  const std::vector<double>& slopes, const double* queries, double* values, std::size_t m)
 {
-  ForEachQuery(x,
-    y,
-    n,
-    queries,
-    values,
-    m,
+  ForEachQuery(x, y, n, queries, values, m,
     [&](std::size_t i, double dx)
     {
       const double h = x[i + 1] - x[i];
@@ -94,10 +69,8 @@ void EvaluateHermite(const double* x,
 // Solves the tridiagonal system in place (Thomas algorithm); the solution is left in
 // `right`. The spline systems are well conditioned enough for it: after the first
 // elimination step every pivot is positive.
-void SolveTridiagonal(std::vector<double>& sub,
-  std::vector<double>& diagonal,
-  std::vector<double>& super,
-  std::vector<double>& right)
+void SolveTridiagonal(std::vector<double>& sub, std::vector<double>& diagonal,
+  std::vector<double>& super, std::vector<double>& right)
 {
   const std::size_t n = diagonal.size();
   for (std::size_t i = 1; i < n; ++i)
@@ -234,16 +207,114 @@ void AkimaDerivatives(std::size_t n, InterpolationWorkspace& w)
   }
 }
 
+// Not-a-knot cubic spline derivatives for three axes sharing the knots (n >= 4): the
+// elimination factors and pivots depend on x alone, so the divisions of the Thomas
+// algorithm are done once, and the three right-hand sides run as independent chains.
+void CubicDerivativesAxes(const double* x, std::size_t n, InterpolationWorkspace& w)
+{
+  std::vector<double>& sub = w.Sub;
+  std::vector<double>& diagonal = w.Diagonal;
+  std::vector<double>& super = w.Super;
+  sub.assign(n, 0.0);
+  diagonal.assign(n, 0.0);
+  super.assign(n, 0.0);
+  for (std::size_t i = 1; i + 1 < n; ++i)
+  {
+    const double hPrevious = x[i] - x[i - 1];
+    const double hNext = x[i + 1] - x[i];
+    sub[i] = hNext;
+    diagonal[i] = 2.0 * (hPrevious + hNext);
+    super[i] = hPrevious;
+  }
+  const double h0 = x[1] - x[0];
+  const double h1 = x[2] - x[1];
+  const double span0 = x[2] - x[0];
+  diagonal[0] = h1;
+  super[0] = span0;
+  const double hLast = x[n - 1] - x[n - 2];
+  const double hBefore = x[n - 2] - x[n - 3];
+  const double spanLast = x[n - 1] - x[n - 3];
+  sub[n - 1] = spanLast;
+  diagonal[n - 1] = hBefore;
+
+  std::vector<double>& factors = w.Factors;
+  std::vector<double>& pivots = w.Pivots; // 1 / pivot
+  factors.assign(n, 0.0);
+  pivots.assign(n, 0.0);
+  double pivot = diagonal[0];
+  pivots[0] = 1.0 / pivot;
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    factors[i] = sub[i] * pivots[i - 1];
+    pivot = diagonal[i] - factors[i] * super[i - 1];
+    pivots[i] = 1.0 / pivot;
+  }
+
+  for (int a = 0; a < 3; ++a)
+  {
+    const std::vector<double>& slope = w.AxisSlopes[a];
+    std::vector<double>& right = w.AxisRight[a];
+    right.resize(n);
+    for (std::size_t i = 1; i + 1 < n; ++i)
+    {
+      right[i] = 3.0 * ((x[i + 1] - x[i]) * slope[i - 1] + (x[i] - x[i - 1]) * slope[i]);
+    }
+    right[0] = ((h0 + 2.0 * span0) * h1 * slope[0] + h0 * h0 * slope[1]) / span0;
+    right[n - 1] =
+      (hLast * hLast * slope[n - 3] + (2.0 * spanLast + hLast) * hBefore * slope[n - 2]) / spanLast;
+  }
+  std::vector<double>& r0 = w.AxisRight[0];
+  std::vector<double>& r1 = w.AxisRight[1];
+  std::vector<double>& r2 = w.AxisRight[2];
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    const double f = factors[i];
+    r0[i] -= f * r0[i - 1];
+    r1[i] -= f * r1[i - 1];
+    r2[i] -= f * r2[i - 1];
+  }
+  r0[n - 1] *= pivots[n - 1];
+  r1[n - 1] *= pivots[n - 1];
+  r2[n - 1] *= pivots[n - 1];
+  for (std::size_t i = n - 1; i-- > 0;)
+  {
+    r0[i] = (r0[i] - super[i] * r0[i + 1]) * pivots[i];
+    r1[i] = (r1[i] - super[i] * r1[i + 1]) * pivots[i];
+    r2[i] = (r2[i] - super[i] * r2[i + 1]) * pivots[i];
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    w.AxisDerivatives[a].swap(w.AxisRight[a]);
+  }
+}
+
 } // namespace
 
-void Interpolate(Interpolant kind,
-  const double* x,
-  const double* y,
-  std::size_t n,
-  const double* queries,
-  double* values,
-  std::size_t m,
-  InterpolationWorkspace& workspace)
+void InterpolateAxes(Interpolant kind, const double* x, const double* const y[3], std::size_t n,
+  const double* queries, double* const values[3], std::size_t m, InterpolationWorkspace& workspace)
+{
+  if (kind != Interpolant::CubicNotAKnot || n < 4)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      Interpolate(kind, x, y[a], n, queries, values[a], m, workspace);
+    }
+    return;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    ComputeSlopes(x, y[a], n, workspace.AxisSlopes[a]);
+  }
+  CubicDerivativesAxes(x, n, workspace);
+  for (int a = 0; a < 3; ++a)
+  {
+    EvaluateHermite(x, y[a], n, workspace.AxisDerivatives[a].data(), workspace.AxisSlopes[a],
+      queries, values[a], m);
+  }
+}
+
+void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
+  const double* queries, double* values, std::size_t m, InterpolationWorkspace& workspace)
 {
   if (kind == Interpolant::Linear || n < 3)
   {
@@ -268,13 +339,8 @@ void Interpolate(Interpolant kind,
   EvaluateHermite(x, y, n, workspace.Derivatives.data(), workspace.Slopes, queries, values, m);
 }
 
-void Interpolate(Interpolant kind,
-  const double* x,
-  const double* y,
-  std::size_t n,
-  const double* queries,
-  double* values,
-  std::size_t m)
+void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
+  const double* queries, double* values, std::size_t m)
 {
   InterpolationWorkspace workspace;
   Interpolate(kind, x, y, n, queries, values, m, workspace);

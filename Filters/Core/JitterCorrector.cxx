@@ -44,15 +44,9 @@ inline bool IsCorrected(std::uint8_t label)
 class JointRangeCorrector
 {
 public:
-  JointRangeCorrector(const double* times,
-    std::size_t poses,
-    std::size_t joints,
-    const Parameters& parameters,
-    const std::vector<std::size_t>& windows,
-    double* positions,
-    std::uint8_t* labels,
-    std::uint8_t* missing,
-    std::vector<UndoEntry>* undo)
+  JointRangeCorrector(const double* times, std::size_t poses, std::size_t joints,
+    const Parameters& parameters, const std::vector<std::size_t>& windows, double* positions,
+    std::uint8_t* labels, std::uint8_t* missing, std::vector<UndoEntry>* undo)
     : Times(times)
     , Poses(poses)
     , Joints(joints)
@@ -79,6 +73,7 @@ public:
       return totals;
     }
     this->LastChanged.assign((end - begin) * 3, 0.0);
+    this->HasCorrections.assign(end - begin, 0);
     this->Begin = begin;
     const double scale = this->Params.MetresPerUnit;
     const double threshold = this->Params.VelocityThreshold;
@@ -180,13 +175,8 @@ private:
 
   // An artifact starting at pose p ends at pose b: interpolate it, or leave the event as
   // it is (labelled) when that kind of correction is off.
-  void Resolve(std::size_t p,
-    std::size_t j,
-    std::size_t b,
-    std::uint8_t kind,
-    bool enabled,
-    std::size_t& counter,
-    Counts& totals)
+  void Resolve(std::size_t p, std::size_t j, std::size_t b, std::uint8_t kind, bool enabled,
+    std::size_t& counter, Counts& totals)
   {
     if (!enabled)
     {
@@ -211,6 +201,7 @@ private:
       this->Change(q, j, value, kind);
     }
     totals.CorrectedPoints += b - a - 1;
+    this->HasCorrections[j - this->Begin] = 1;
     ++counter;
   }
 
@@ -247,69 +238,123 @@ private:
       default:
         break;
     }
-    std::vector<std::size_t> knotPoses, queryPoses;
-    std::vector<double> knotTimes, knotValues, queryTimes, queryValues;
-    InterpolationWorkspace workspace;
+    // Only joints with corrected samples, a few at a time: their samples are gathered in
+    // one pass over the poses, reading each pose's few joints together rather than
+    // striding through the whole recording once per joint and axis.
+    std::vector<std::size_t> pending;
     for (std::size_t j = begin; j < end; ++j)
     {
-      knotPoses.clear();
-      queryPoses.clear();
+      if (this->HasCorrections[j - begin])
+      {
+        pending.push_back(j);
+      }
+    }
+    constexpr std::size_t Group = 8;
+    struct Samples
+    {
+      std::vector<double> KnotTimes, KnotXyz, QueryTimes, Values, Estimates;
+      std::vector<std::size_t> QueryPoses;
+    };
+    std::vector<Samples> group(Group);
+    InterpolationWorkspace workspace;
+    for (std::size_t first = 0; first < pending.size(); first += Group)
+    {
+      const std::size_t count = std::min(Group, pending.size() - first);
+      for (std::size_t g = 0; g < count; ++g)
+      {
+        group[g].KnotTimes.clear();
+        group[g].KnotXyz.clear();
+        group[g].QueryTimes.clear();
+        group[g].QueryPoses.clear();
+      }
       for (std::size_t p = 0; p < this->Poses; ++p)
       {
-        const std::size_t i = p * this->Joints + j;
-        if (IsCorrected(this->Labels[i]))
+        for (std::size_t g = 0; g < count; ++g)
         {
-          queryPoses.push_back(p);
-        }
-        else if (!this->Missing[i])
-        {
-          knotPoses.push_back(p);
-        }
-      }
-      // Detection only corrects between two valid samples it leaves alone, so the knots
-      // always bracket the queries; the check keeps a broken invariant from extrapolating.
-      if (queryPoses.empty() || knotPoses.size() < 2 || queryPoses.front() < knotPoses.front() ||
-          queryPoses.back() > knotPoses.back())
-      {
-        continue;
-      }
-      knotTimes.resize(knotPoses.size());
-      knotValues.resize(knotPoses.size());
-      queryTimes.resize(queryPoses.size());
-      queryValues.resize(queryPoses.size());
-      for (std::size_t k = 0; k < knotPoses.size(); ++k)
-      {
-        knotTimes[k] = this->Times[knotPoses[k]];
-      }
-      for (std::size_t q = 0; q < queryPoses.size(); ++q)
-      {
-        queryTimes[q] = this->Times[queryPoses[q]];
-      }
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        for (std::size_t k = 0; k < knotPoses.size(); ++k)
-        {
-          knotValues[k] = this->At(knotPoses[k], j)[axis];
-        }
-        Interpolate(kind,
-          knotTimes.data(),
-          knotValues.data(),
-          knotTimes.size(),
-          queryTimes.data(),
-          queryValues.data(),
-          queryTimes.size(),
-          workspace);
-        for (std::size_t q = 0; q < queryPoses.size(); ++q)
-        {
-          // Knots closer in time than double precision can resolve can make a spline
-          // overflow; such a sample keeps its straight-line estimate, which cannot.
-          if (std::isfinite(queryValues[q]))
+          const std::size_t j = pending[first + g];
+          const std::size_t i = p * this->Joints + j;
+          Samples& samples = group[g];
+          if (IsCorrected(this->Labels[i]))
           {
-            this->At(queryPoses[q], j)[axis] = queryValues[q];
+            samples.QueryPoses.push_back(p);
+            samples.QueryTimes.push_back(this->Times[p]);
+          }
+          else if (!this->Missing[i])
+          {
+            const double* xyz = this->At(p, j);
+            samples.KnotTimes.push_back(this->Times[p]);
+            samples.KnotXyz.insert(samples.KnotXyz.end(), xyz, xyz + 3);
           }
         }
       }
+      for (std::size_t g = 0; g < count; ++g)
+      {
+        this->Reestimate(kind, group[g].KnotTimes, group[g].KnotXyz, group[g].QueryTimes,
+          group[g].Values, group[g].Estimates, workspace);
+      }
+      // Written back pose by pose too, for the same reason as the gathering.
+      std::size_t cursor[Group] = {};
+      for (std::size_t g = 0; g < count; ++g)
+      {
+        if (group[g].Estimates.empty())
+        {
+          cursor[g] = group[g].QueryPoses.size(); // nothing estimated: keep the line
+        }
+      }
+      for (std::size_t p = 0; p < this->Poses; ++p)
+      {
+        for (std::size_t g = 0; g < count; ++g)
+        {
+          const Samples& samples = group[g];
+          if (cursor[g] == samples.QueryPoses.size() || samples.QueryPoses[cursor[g]] != p)
+          {
+            continue;
+          }
+          const std::size_t m = samples.QueryPoses.size();
+          double* target = this->At(p, pending[first + g]);
+          for (std::size_t axis = 0; axis < 3; ++axis)
+          {
+            // Knots closer in time than double precision can resolve can make a spline
+            // overflow; such a sample keeps its straight-line estimate, which cannot.
+            const double estimate = samples.Estimates[axis * m + cursor[g]];
+            if (std::isfinite(estimate))
+            {
+              target[axis] = estimate;
+            }
+          }
+          ++cursor[g];
+        }
+      }
     }
+  }
+
+  // Estimates of the queries, axis by axis (all X, then all Y, then all Z); empty when the
+  // knots do not bracket the queries.
+  static void Reestimate(Interpolant kind, const std::vector<double>& knotTimes,
+    const std::vector<double>& knotXyz, const std::vector<double>& queryTimes,
+    std::vector<double>& values, std::vector<double>& estimates, InterpolationWorkspace& workspace)
+  {
+    const std::size_t knots = knotTimes.size();
+    const std::size_t m = queryTimes.size();
+    estimates.clear();
+    // Detection only corrects between two valid samples it leaves alone, so the knots
+    // always bracket the queries; the check keeps a broken invariant from extrapolating.
+    if (m == 0 || knots < 2 || queryTimes.front() < knotTimes.front() ||
+      queryTimes.back() > knotTimes.back())
+    {
+      return;
+    }
+    values.resize(3 * knots);
+    estimates.resize(3 * m);
+    for (std::size_t k = 0; k < knots; ++k)
+    {
+      values[k] = knotXyz[3 * k];
+      values[knots + k] = knotXyz[3 * k + 1];
+      values[2 * knots + k] = knotXyz[3 * k + 2];
+    }
+    const double* const y[3] = { values.data(), values.data() + knots, values.data() + 2 * knots };
+    double* const out[3] = { estimates.data(), estimates.data() + m, estimates.data() + 2 * m };
+    InterpolateAxes(kind, knotTimes.data(), y, knots, queryTimes.data(), out, m, workspace);
   }
 
   const double* Times;
@@ -322,15 +367,14 @@ private:
   std::uint8_t* Missing;
   std::vector<UndoEntry>* Log;
   std::size_t Begin = 0;
-  std::vector<double> LastChanged; // per joint of the range: original of its last change
+  std::vector<double> LastChanged;          // per joint of the range: original of its last change
+  std::vector<std::uint8_t> HasCorrections; // per joint of the range
 };
 
 } // namespace
 
-InPlaceCorrection::InPlaceCorrection(const double* times,
-  std::size_t poses,
-  std::size_t joints,
-  const Parameters& parameters)
+InPlaceCorrection::InPlaceCorrection(
+  const double* times, std::size_t poses, std::size_t joints, const Parameters& parameters)
   : Times(times)
   , PoseCount(poses)
   , JointCount(joints)
@@ -348,23 +392,12 @@ InPlaceCorrection::InPlaceCorrection(const double* times,
   this->Windows = EffectiveWindows(times, poses, parameters.Window, parameters.Unit);
 }
 
-Counts InPlaceCorrection::Run(double* positions,
-  std::uint8_t* labels,
-  std::uint8_t* missing,
-  std::size_t begin,
-  std::size_t end,
-  std::vector<UndoEntry>* undo) const
+Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint8_t* missing,
+  std::size_t begin, std::size_t end, std::vector<UndoEntry>* undo) const
 {
   end = std::min(end, this->JointCount);
-  return JointRangeCorrector(this->Times,
-    this->PoseCount,
-    this->JointCount,
-    this->Params,
-    this->Windows,
-    positions,
-    labels,
-    missing,
-    undo)
+  return JointRangeCorrector(this->Times, this->PoseCount, this->JointCount, this->Params,
+    this->Windows, positions, labels, missing, undo)
     .Correct(begin, end);
 }
 
@@ -376,13 +409,8 @@ void Undo(double* positions, const std::vector<UndoEntry>& undo)
   }
 }
 
-void ComputeSpeeds(const double* times,
-  std::size_t joints,
-  const double* positions,
-  const std::uint8_t* missing,
-  double metresPerUnit,
-  std::size_t pose,
-  double* speeds)
+void ComputeSpeeds(const double* times, std::size_t joints, const double* positions,
+  const std::uint8_t* missing, double metresPerUnit, std::size_t pose, double* speeds)
 {
   const std::size_t first = pose * joints;
   for (std::size_t j = 0; j < joints; ++j)
@@ -413,22 +441,13 @@ Result Correct(const RecordingView& recording, const Parameters& parameters)
   result.Positions.assign(recording.Positions, recording.Positions + samples * 3);
   result.Labels.assign(samples, 0);
   result.Missing.assign(samples, 0);
-  result.Totals = correction.Run(result.Positions.data(),
-    result.Labels.data(),
-    result.Missing.data(),
-    0,
-    recording.Joints,
-    nullptr);
+  result.Totals = correction.Run(result.Positions.data(), result.Labels.data(),
+    result.Missing.data(), 0, recording.Joints, nullptr);
   result.Speeds.resize(samples);
   for (std::size_t p = 0; p < recording.Poses; ++p)
   {
-    ComputeSpeeds(recording.Times,
-      recording.Joints,
-      result.Positions.data(),
-      result.Missing.data(),
-      parameters.MetresPerUnit,
-      p,
-      result.Speeds.data() + p * recording.Joints);
+    ComputeSpeeds(recording.Times, recording.Joints, result.Positions.data(), result.Missing.data(),
+      parameters.MetresPerUnit, p, result.Speeds.data() + p * recording.Joints);
   }
   return result;
 }

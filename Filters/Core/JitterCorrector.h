@@ -36,20 +36,14 @@ class InPlaceCorrection
 {
 public:
   // Validates (throws jitter::Error) and computes the window of every pose once.
-  InPlaceCorrection(const double* times,
-    std::size_t poses,
-    std::size_t joints,
-    const Parameters& parameters);
+  InPlaceCorrection(
+    const double* times, std::size_t poses, std::size_t joints, const Parameters& parameters);
 
   // Corrects joints [begin, end) of `positions` (pose-major, 3 per joint); fills their
   // `labels` and `missing` flags (one per sample, pose-major) and appends the original of
   // every changed sample to `undo` when it is given.
-  Counts Run(double* positions,
-    std::uint8_t* labels,
-    std::uint8_t* missing,
-    std::size_t begin,
-    std::size_t end,
-    std::vector<UndoEntry>* undo) const;
+  Counts Run(double* positions, std::uint8_t* labels, std::uint8_t* missing, std::size_t begin,
+    std::size_t end, std::vector<UndoEntry>* undo) const;
 
   std::size_t Poses() const { return this->PoseCount; }
   std::size_t Joints() const { return this->JointCount; }
@@ -67,13 +61,8 @@ void Undo(double* positions, const std::vector<UndoEntry>& undo);
 
 // Speeds of every joint at one pose, in m/s, along the corrected trajectory: 0 at the
 // first pose and where the previous sample is missing, NaN where the sample is missing.
-void ComputeSpeeds(const double* times,
-  std::size_t joints,
-  const double* positions,
-  const std::uint8_t* missing,
-  double metresPerUnit,
-  std::size_t pose,
-  double* speeds);
+void ComputeSpeeds(const double* times, std::size_t joints, const double* positions,
+  const std::uint8_t* missing, double metresPerUnit, std::size_t pose, double* speeds);
 
 } // namespace jitter
 

@@ -61,11 +61,8 @@ void AppendHeader(std::string& out, const JointTable& table, char delimiter)
   out += '\n';
 }
 
-void AppendRow(std::string& out,
-  double time,
-  const double* coordinates,
-  std::size_t count,
-  char delimiter)
+void AppendRow(
+  std::string& out, double time, const double* coordinates, std::size_t count, char delimiter)
 {
   AppendNumber(out, time);
   for (std::size_t i = 0; i < count; ++i)
@@ -82,9 +79,7 @@ bool EndsWith(const std::string& text, const std::string& suffix)
   {
     return false;
   }
-  return std::equal(suffix.rbegin(),
-    suffix.rend(),
-    text.rbegin(),
+  return std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(),
     [](char wanted, char actual)
     { return std::tolower(static_cast<unsigned char>(actual)) == wanted; });
 }

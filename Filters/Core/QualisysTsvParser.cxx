@@ -108,10 +108,9 @@ private:
         }
         if (cells[c].empty() || !seen.emplace(cells[c]).second)
         {
-          this->Text.Fail(line,
-            "MARKER_NAMES: marker " + std::to_string(c) +
-              (cells[c].empty() ? std::string(" has no name")
-                                : " " + Quote(cells[c]) + " appears twice"));
+          this->Text.Fail(line, "MARKER_NAMES: marker " + std::to_string(c) +
+                                  (cells[c].empty() ? std::string(" has no name")
+                                                    : " " + Quote(cells[c]) + " appears twice"));
         }
         this->MarkerNames.emplace_back(cells[c]);
       }
@@ -128,9 +127,8 @@ private:
     const std::size_t line = this->Text.LineNumber();
     if (cells.size() < 2 || Lower(cells[1]) != "time")
     {
-      this->Text.Fail(line,
-        "expected 'Frame<TAB>Time<TAB><Marker> X...', found " +
-          Quote(cells.size() > 1 ? cells[1] : cells[0]) + " as column 2");
+      this->Text.Fail(line, "expected 'Frame<TAB>Time<TAB><Marker> X...', found " +
+                              Quote(cells.size() > 1 ? cells[1] : cells[0]) + " as column 2");
     }
     std::size_t end = cells.size();
     if (end > 2 && cells[end - 1].empty())
@@ -139,9 +137,9 @@ private:
     }
     if ((end - 2) % 3 != 0 || end == 2)
     {
-      this->Text.Fail(line,
-        "expected three columns (X, Y, Z) per marker after Frame and Time, found " +
-          std::to_string(end - 2) + " columns");
+      this->Text.Fail(
+        line, "expected three columns (X, Y, Z) per marker after Frame and Time, found " +
+                std::to_string(end - 2) + " columns");
     }
     for (std::size_t c = 2; c < end; c += 3)
     {
@@ -151,10 +149,9 @@ private:
         const auto [other, otherAxis] = SplitAxisColumn(cells[c + static_cast<std::size_t>(a)]);
         if (otherAxis != a || other != name || name.empty())
         {
-          this->Text.Fail(line,
-            "column " + std::to_string(c + 1 + static_cast<std::size_t>(a)) + ": expected '" +
-              std::string(name) + " " + "XYZ"[a] + "', found " +
-              Quote(cells[c + static_cast<std::size_t>(a)]));
+          this->Text.Fail(line, "column " + std::to_string(c + 1 + static_cast<std::size_t>(a)) +
+                                  ": expected '" + std::string(name) + " " + "XYZ"[a] +
+                                  "', found " + Quote(cells[c + static_cast<std::size_t>(a)]));
         }
       }
       (void)axis;
@@ -186,9 +183,9 @@ private:
     const std::size_t expected = (withTime ? 2 : 0) + 3 * joints;
     if (count != expected)
     {
-      this->Text.Fail(this->Text.LineNumber(),
-        "expected " + std::to_string(expected) + " cells (" + (withTime ? "Frame, Time and " : "") +
-          "3 per marker), found " + std::to_string(count));
+      this->Text.Fail(this->Text.LineNumber(), "expected " + std::to_string(expected) + " cells (" +
+                                                 (withTime ? "Frame, Time and " : "") +
+                                                 "3 per marker), found " + std::to_string(count));
     }
     std::size_t c = 0;
     if (withTime)
@@ -210,8 +207,7 @@ private:
     {
       const std::size_t m = (c - (withTime ? 2 : 0)) / 3;
       const std::size_t a = (c - (withTime ? 2 : 0)) % 3;
-      this->Table.Positions.push_back(ParseCoordinate(this->Text,
-        cells[c],
+      this->Table.Positions.push_back(ParseCoordinate(this->Text, cells[c],
         [&]
         {
           return "column " + std::to_string(c + 1) + " (" + this->Table.JointNames[m] + " " +

@@ -82,9 +82,9 @@ private:
         const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
         if (error != std::errc() || end != cell.data() + cell.size() || value < 0)
         {
-          this->Text.Fail(this->Text.LineNumber(),
-            std::string("the header value of ") + key + " must be a whole number, found " +
-              Quote(cell));
+          this->Text.Fail(this->Text.LineNumber(), std::string("the header value of ") + key +
+                                                     " must be a whole number, found " +
+                                                     Quote(cell));
         }
       }
       return value;
@@ -107,9 +107,8 @@ private:
       }
       if ((c - 2) % 3 != 0)
       {
-        this->Text.Fail(line,
-          "column " + std::to_string(c + 1) + ": marker " + Quote(names[c]) +
-            " is not at the start of an X, Y, Z triple");
+        this->Text.Fail(line, "column " + std::to_string(c + 1) + ": marker " + Quote(names[c]) +
+                                " is not at the start of an X, Y, Z triple");
       }
       if (!seen.emplace(names[c]).second)
       {
@@ -172,8 +171,7 @@ private:
           this->Table.Positions.push_back(missing);
           continue;
         }
-        this->Table.Positions.push_back(ParseCoordinate(this->Text,
-          cells[c],
+        this->Table.Positions.push_back(ParseCoordinate(this->Text, cells[c],
           [&]
           {
             return "column " + std::to_string(c + 1) + " (" + this->Table.JointNames[m] + " " +

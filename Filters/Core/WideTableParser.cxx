@@ -98,9 +98,8 @@ private:
       const auto [joint, axis] = SplitAxisColumn(cells[c]);
       if (axis != 0 || joint.empty())
       {
-        this->Text.Fail(line,
-          "column " + std::to_string(c + 1) + ": expected a '<Joint>_X' column, found " +
-            Quote(cells[c]));
+        this->Text.Fail(line, "column " + std::to_string(c + 1) +
+                                ": expected a '<Joint>_X' column, found " + Quote(cells[c]));
       }
       for (int a = 1; a < 3; ++a)
       {
@@ -108,23 +107,22 @@ private:
         const std::string expected = std::string(joint) + "_" + axes[a];
         if (column >= cells.size())
         {
-          this->Text.Fail(line,
-            "joint '" + std::string(joint) + "' has no " + axes[a] + " column (expected '" +
-              expected + "' as column " + std::to_string(column + 1) + ")");
+          this->Text.Fail(line, "joint '" + std::string(joint) + "' has no " + axes[a] +
+                                  " column (expected '" + expected + "' as column " +
+                                  std::to_string(column + 1) + ")");
         }
         const auto [otherJoint, otherAxis] = SplitAxisColumn(cells[column]);
         if (otherAxis != a || otherJoint != joint)
         {
-          this->Text.Fail(line,
-            "column " + std::to_string(column + 1) + ": expected '" + expected + "', found " +
-              Quote(cells[column]));
+          this->Text.Fail(line, "column " + std::to_string(column + 1) + ": expected '" + expected +
+                                  "', found " + Quote(cells[column]));
         }
       }
       if (!seen.emplace(joint).second)
       {
-        this->Text.Fail(line,
-          "joint '" + std::string(joint) + "' appears twice in the header (column " +
-            std::to_string(c + 1) + ")");
+        this->Text.Fail(line, "joint '" + std::string(joint) +
+                                "' appears twice in the header (column " + std::to_string(c + 1) +
+                                ")");
       }
       this->Table.JointNames.emplace_back(joint);
     }
@@ -168,9 +166,9 @@ private:
             delimiter);
         if (column >= expected)
         {
-          this->Text.Fail(this->Text.LineNumber(),
-            "expected " + std::to_string(expected) +
-              " cells (Timestamp and 3 per joint), found more");
+          this->Text.Fail(
+            this->Text.LineNumber(), "expected " + std::to_string(expected) +
+                                       " cells (Timestamp and 3 per joint), found more");
         }
         auto describe = [this, column] { return this->ColumnName(column); };
         if (column == 0)
@@ -191,9 +189,9 @@ private:
       }
       if (column != expected)
       {
-        this->Text.Fail(this->Text.LineNumber(),
-          "expected " + std::to_string(expected) + " cells (Timestamp and 3 per joint), found " +
-            std::to_string(column));
+        this->Text.Fail(this->Text.LineNumber(), "expected " + std::to_string(expected) +
+                                                   " cells (Timestamp and 3 per joint), found " +
+                                                   std::to_string(column));
       }
     }
     if (this->Table.Times.empty())

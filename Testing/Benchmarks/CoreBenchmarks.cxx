@@ -32,6 +32,34 @@ void Correct(benchmark::State& state, jitter::Method method)
     static_cast<double>(corrected) / static_cast<double>(poses * Joints);
 }
 
+// The engine the filter runs: in place on a buffer that already holds the recording,
+// labels and flags kept between runs, as after a property change. The copy back of the
+// input (what undoing a previous run costs at most) is outside the timing.
+void CorrectInPlace(benchmark::State& state, jitter::Method method)
+{
+  const auto poses = static_cast<std::size_t>(state.range(0));
+  const bool dirty = state.range(1) != 0;
+  const jitter::JointTable& table = jitter_benchmarks::CachedRecording(poses, Joints, 120.0, dirty);
+  jitter::Parameters parameters;
+  parameters.InterpolationMethod = method;
+  std::vector<double> positions(table.Positions);
+  std::vector<std::uint8_t> labels(poses * Joints), missing(poses * Joints);
+  std::vector<jitter::UndoEntry> undo;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    std::copy(table.Positions.begin(), table.Positions.end(), positions.begin());
+    undo.clear();
+    state.ResumeTiming();
+    const jitter::InPlaceCorrection correction(table.Times.data(), poses, Joints, parameters);
+    const auto counts =
+      correction.Run(positions.data(), labels.data(), missing.data(), 0, Joints, &undo);
+    benchmark::DoNotOptimize(counts);
+  }
+  state.SetItemsProcessed(
+    static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(poses * Joints));
+}
+
 void Sizes(benchmark::internal::Benchmark* b)
 {
   for (const long poses : { 1000L, 100000L, 1000000L })
@@ -44,6 +72,10 @@ void Sizes(benchmark::internal::Benchmark* b)
   b->ArgNames({ "poses", "dirty" })->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
+BENCHMARK_CAPTURE(CorrectInPlace, Default, jitter::Method::Default)->Apply(Sizes);
+BENCHMARK_CAPTURE(CorrectInPlace, Cubic, jitter::Method::Cubic)->Apply(Sizes);
+BENCHMARK_CAPTURE(CorrectInPlace, PCHIP, jitter::Method::Pchip)->Apply(Sizes);
+BENCHMARK_CAPTURE(CorrectInPlace, Akima, jitter::Method::Akima)->Apply(Sizes);
 BENCHMARK_CAPTURE(Correct, Default, jitter::Method::Default)->Apply(Sizes);
 BENCHMARK_CAPTURE(Correct, Cubic, jitter::Method::Cubic)->Apply(Sizes);
 BENCHMARK_CAPTURE(Correct, PCHIP, jitter::Method::Pchip)->Apply(Sizes);

@@ -17,11 +17,9 @@ int main(int argc, char* argv[])
   }
   try
   {
-    jitter::WriteJointTableFile(argv[1],
-      jitter_benchmarks::MakeRecording(std::strtoul(argv[2], nullptr, 10),
-        std::strtoul(argv[3], nullptr, 10),
-        std::strtod(argv[4], nullptr),
-        true));
+    jitter::WriteJointTableFile(
+      argv[1], jitter_benchmarks::MakeRecording(std::strtoul(argv[2], nullptr, 10),
+                 std::strtoul(argv[3], nullptr, 10), std::strtod(argv[4], nullptr), true));
   }
   catch (const jitter::Error& error)
   {

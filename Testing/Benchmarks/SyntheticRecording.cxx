@@ -66,10 +66,8 @@ jitter::JointTable MakeRecording(std::size_t poses, std::size_t joints, double r
   return table;
 }
 
-const jitter::JointTable& CachedRecording(std::size_t poses,
-  std::size_t joints,
-  double rate,
-  bool dirty)
+const jitter::JointTable& CachedRecording(
+  std::size_t poses, std::size_t joints, double rate, bool dirty)
 {
   static std::map<std::tuple<std::size_t, std::size_t, double, bool>, jitter::JointTable> cache;
   const auto key = std::make_tuple(poses, joints, rate, dirty);

@@ -15,10 +15,8 @@ namespace jitter_benchmarks
 jitter::JointTable MakeRecording(std::size_t poses, std::size_t joints, double rate, bool dirty);
 
 // The same recording, kept between benchmarks of the same size.
-const jitter::JointTable& CachedRecording(std::size_t poses,
-  std::size_t joints,
-  double rate,
-  bool dirty);
+const jitter::JointTable& CachedRecording(
+  std::size_t poses, std::size_t joints, double rate, bool dirty);
 
 } // namespace jitter_benchmarks
 

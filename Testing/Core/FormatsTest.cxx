@@ -179,10 +179,8 @@ TEST(Trc, ErrorsNameTheLine)
 TEST(WideTable, ColumnNamingVariants)
 {
   for (const char* header : { "Timestamp\tHead_X\tHead_Y\tHead_Z\n",
-         "Timestamp\tHead X\tHead Y\tHead Z\n",
-         "Timestamp\tHead.X\tHead.Y\tHead.Z\n",
-         "timestamp\thead_x\thead_y\thead_z\n",
-         "TIMESTAMP\tHead.x\tHead.y\tHead.z\n" })
+         "Timestamp\tHead X\tHead Y\tHead Z\n", "Timestamp\tHead.X\tHead.Y\tHead.Z\n",
+         "timestamp\thead_x\thead_y\thead_z\n", "TIMESTAMP\tHead.x\tHead.y\tHead.z\n" })
   {
     const auto table = ParseJointTable(std::string(header) + "0\t1\t2\t3\n", "take");
     ASSERT_EQ(table.Joints(), 1u) << header;
@@ -193,31 +191,10 @@ TEST(WideTable, ColumnNamingVariants)
 
 TEST(Skeleton, KinectV2HasItsTwentyFourBones)
 {
-  const std::vector<std::string> kinect = { "SpineBase",
-    "SpineMid",
-    "Neck",
-    "Head",
-    "ShoulderLeft",
-    "ElbowLeft",
-    "WristLeft",
-    "HandLeft",
-    "ShoulderRight",
-    "ElbowRight",
-    "WristRight",
-    "HandRight",
-    "HipLeft",
-    "KneeLeft",
-    "AnkleLeft",
-    "FootLeft",
-    "HipRight",
-    "KneeRight",
-    "AnkleRight",
-    "FootRight",
-    "SpineShoulder",
-    "HandTipLeft",
-    "ThumbLeft",
-    "HandTipRight",
-    "ThumbRight" };
+  const std::vector<std::string> kinect = { "SpineBase", "SpineMid", "Neck", "Head", "ShoulderLeft",
+    "ElbowLeft", "WristLeft", "HandLeft", "ShoulderRight", "ElbowRight", "WristRight", "HandRight",
+    "HipLeft", "KneeLeft", "AnkleLeft", "FootLeft", "HipRight", "KneeRight", "AnkleRight",
+    "FootRight", "SpineShoulder", "HandTipLeft", "ThumbLeft", "HandTipRight", "ThumbRight" };
   const auto bones = jitter::SkeletonBones(kinect);
   EXPECT_EQ(bones.size(), 24u);
   auto has = [&](std::size_t a, std::size_t b)

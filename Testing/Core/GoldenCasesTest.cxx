@@ -63,9 +63,8 @@ TEST_P(GoldenCaseTest, MatchesReferenceOutput)
   parameters.Window = c.Window;
   parameters.Unit = UnitOf(c.WindowUnit);
   parameters.InterpolationMethod = MethodOf(c.Method);
-  jitter::RecordingView recording{
-    input.Times.data(), input.Positions.data(), input.Poses(), input.Joints()
-  };
+  jitter::RecordingView recording{ input.Times.data(), input.Positions.data(), input.Poses(),
+    input.Joints() };
   const jitter::Result result = jitter::Correct(recording, parameters);
 
   EXPECT_EQ(result.Totals.Jumps, c.Jumps);
@@ -103,9 +102,7 @@ std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
   return info.param.Name;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods,
-  GoldenCaseTest,
-  ::testing::ValuesIn(jitter_testing::LoadGoldenCases()),
-  CaseName);
+INSTANTIATE_TEST_SUITE_P(
+  AllMethods, GoldenCaseTest, ::testing::ValuesIn(jitter_testing::LoadGoldenCases()), CaseName);
 
 } // namespace

@@ -13,9 +13,7 @@ namespace
 
 using jitter::Interpolant;
 
-const Interpolant All[] = { Interpolant::Linear,
-  Interpolant::CubicNotAKnot,
-  Interpolant::Pchip,
+const Interpolant All[] = { Interpolant::Linear, Interpolant::CubicNotAKnot, Interpolant::Pchip,
   Interpolant::Akima };
 
 // Uneven knots, from 0.1 to 9 with steps between 0.1 and 2.
@@ -34,10 +32,8 @@ std::vector<double> Between(const std::vector<double>& x, int perInterval)
   return q;
 }
 
-std::vector<double> Evaluate(Interpolant kind,
-  const std::vector<double>& x,
-  const std::vector<double>& y,
-  const std::vector<double>& q)
+std::vector<double> Evaluate(Interpolant kind, const std::vector<double>& x,
+  const std::vector<double>& y, const std::vector<double>& q)
 {
   std::vector<double> v(q.size());
   jitter::Interpolate(kind, x.data(), y.data(), x.size(), q.data(), v.data(), q.size());

@@ -127,23 +127,8 @@ TEST(JointTable, WritingThenReadingGivesBackEveryBit)
   table.Metadata = { { "Subject", "S01" } };
   table.Times = { 0.0, 0.1 + 0.2, 1.0 / 3.0 };
   const double tiny = std::numeric_limits<double>::denorm_min();
-  table.Positions = { -0.0,
-    1e-300,
-    tiny,
-    123456789.123456789,
-    -1.0 / 7.0,
-    5e-324,
-    0.1,
-    0.2,
-    0.30000000000000004,
-    1e300,
-    -2.5,
-    3.141592653589793,
-    std::nextafter(1.0, 2.0),
-    7,
-    8,
-    -9,
-    1e-9,
+  table.Positions = { -0.0, 1e-300, tiny, 123456789.123456789, -1.0 / 7.0, 5e-324, 0.1, 0.2,
+    0.30000000000000004, 1e300, -2.5, 3.141592653589793, std::nextafter(1.0, 2.0), 7, 8, -9, 1e-9,
     2.0 / 3.0 };
   for (const char delimiter : { '\t', ',' })
   {
@@ -156,9 +141,8 @@ TEST(JointTable, WritingThenReadingGivesBackEveryBit)
     EXPECT_EQ(
       0, std::memcmp(back.Times.data(), table.Times.data(), sizeof(double) * table.Times.size()));
     ASSERT_EQ(back.Positions.size(), table.Positions.size());
-    EXPECT_EQ(0,
-      std::memcmp(
-        back.Positions.data(), table.Positions.data(), sizeof(double) * table.Positions.size()));
+    EXPECT_EQ(0, std::memcmp(back.Positions.data(), table.Positions.data(),
+                   sizeof(double) * table.Positions.size()));
   }
 }
 

@@ -18,16 +18,12 @@ constexpr std::uint8_t Twitch = 1;
 constexpr std::uint8_t Jump = 2;
 constexpr std::uint8_t Detected = 4;
 
-const jitter::Method AllMethods[] = { jitter::Method::Default,
-  jitter::Method::Linear,
-  jitter::Method::Cubic,
-  jitter::Method::Pchip,
-  jitter::Method::Akima };
+const jitter::Method AllMethods[] = { jitter::Method::Default, jitter::Method::Linear,
+  jitter::Method::Cubic, jitter::Method::Pchip, jitter::Method::Akima };
 
 // One joint along x, one pose per second; NaN in x marks a missing sample.
 jitter::Result Correct(const std::vector<double>& x,
-  jitter::Method method = jitter::Method::Default,
-  bool zerosMissing = false,
+  jitter::Method method = jitter::Method::Default, bool zerosMissing = false,
   std::vector<double>* positions = nullptr)
 {
   static std::vector<double> times;
@@ -186,9 +182,8 @@ TEST(MissingData, ZerosAreMissingOnlyWhenAsked)
 {
   // An untracked marker written as (0, 0, 0) between two positions 2 m from the origin.
   std::vector<double> positions;
-  const std::vector<std::vector<double>> samples = {
-    { 2, 0, 0 }, { 2, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 }
-  };
+  const std::vector<std::vector<double>> samples = { { 2, 0, 0 }, { 2, 0, 0 }, { 0, 0, 0 },
+    { 0, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 } };
   for (const auto& s : samples)
   {
     positions.insert(positions.end(), s.begin(), s.end());

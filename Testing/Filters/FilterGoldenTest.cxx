@@ -92,9 +92,7 @@ std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
   return info.param.Name;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods,
-  FilterGoldenTest,
-  ::testing::ValuesIn(jitter_testing::LoadGoldenCases()),
-  CaseName);
+INSTANTIATE_TEST_SUITE_P(
+  AllMethods, FilterGoldenTest, ::testing::ValuesIn(jitter_testing::LoadGoldenCases()), CaseName);
 
 } // namespace

@@ -262,15 +262,12 @@ TEST(FilterPipeline, InvalidPropertiesAreErrorsAndTheOutputIsEmpty)
   const Case cases[] = {
     { "VelocityThreshold", [](vtkJitterCorrectionFilter* f) { f->SetVelocityThreshold(0.0); } },
     { "VelocityThreshold", [](vtkJitterCorrectionFilter* f) { f->SetVelocityThreshold(-2.0); } },
-    { "VelocityThreshold",
-      [](vtkJitterCorrectionFilter* f)
+    { "VelocityThreshold", [](vtkJitterCorrectionFilter* f)
       { f->SetVelocityThreshold(std::numeric_limits<double>::quiet_NaN()); } },
-    { "VelocityThreshold",
-      [](vtkJitterCorrectionFilter* f)
+    { "VelocityThreshold", [](vtkJitterCorrectionFilter* f)
       { f->SetVelocityThreshold(std::numeric_limits<double>::infinity()); } },
     { "Window", [](vtkJitterCorrectionFilter* f) { f->SetWindow(-1.0); } },
-    { "Window",
-      [](vtkJitterCorrectionFilter* f)
+    { "Window", [](vtkJitterCorrectionFilter* f)
       { f->SetWindow(std::numeric_limits<double>::quiet_NaN()); } },
     { "Window in poses must be a whole number",
       [](vtkJitterCorrectionFilter* f) { f->SetWindow(2.5); } },

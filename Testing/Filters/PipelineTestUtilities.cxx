@@ -28,15 +28,13 @@ CountingJointSource::CountingJointSource()
   this->SetNumberOfInputPorts(0);
 }
 
-int CountingJointSource::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int CountingJointSource::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (!this->Times.empty())
   {
-    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
-      this->Times.data(),
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), this->Times.data(),
       static_cast<int>(this->Times.size()));
     const double range[2] = { this->Times.front(), this->Times.back() };
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
@@ -44,9 +42,8 @@ int CountingJointSource::RequestInformation(vtkInformation*,
   return 1;
 }
 
-int CountingJointSource::RequestData(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int CountingJointSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   ++this->Executions;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Measures the peak memory of jitter-correct on one hour of 120 Hz, 64-joint capture, and
+writes the benchmark table (from BUILD/benchmarks.json) into README between the markers
+<!-- benchmarks:begin --> and <!-- benchmarks:end -->.
+
+    python3 benchmark_report.py BUILD README
+"""
+import json
+import os
+import platform
+import resource
+import subprocess
+import sys
+import tempfile
+
+BUILD, README = sys.argv[1], sys.argv[2]
+POSES, JOINTS, RATE = 432000, 64, 120
+RAW = POSES * JOINTS * 3 * 8
+
+
+def machine():
+    model = "unknown CPU"
+    with open("/proc/cpuinfo") as handle:
+        for line in handle:
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    memory = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2**30
+    return "%s, %d cores, %.0f GiB, %s" % (model, os.cpu_count(), memory, platform.platform())
+
+
+def peak_memory():
+    folder = tempfile.mkdtemp(prefix="jitter-memory-")
+    hour = os.path.join(folder, "hour.tsv")
+    subprocess.run([os.path.join(BUILD, "bin", "jitter-make-recording"), hour, str(POSES),
+                    str(JOINTS), str(RATE)], check=True)
+    size = os.path.getsize(hour)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    result = subprocess.run([os.path.join(BUILD, "bin", "jitter-correct"), hour,
+                             os.path.join(folder, "out.tsv")], capture_output=True, text=True,
+                            check=True)
+    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024
+    if before * 1024 >= peak:
+        raise SystemExit("the generator used more memory than the tool: cannot tell the peak")
+    for name in os.listdir(folder):
+        os.remove(os.path.join(folder, name))
+    os.rmdir(folder)
+    return peak, size, result.stdout.strip()
+
+
+def main():
+    with open(os.path.join(BUILD, "benchmarks.json")) as handle:
+        runs = {b["name"]: b for b in json.load(handle)["benchmarks"]}
+
+    def rate(name):
+        return runs[name]["items_per_second"] / 1e6
+
+    rows = []
+    for method in ("Default", "Cubic", "PCHIP", "Akima"):
+        for poses in (1000, 100000, 1000000):
+            for dirty in (0, 1):
+                name = "Correct/%s/poses:%d/dirty:%d/real_time" % (method, poses, dirty)
+                if name in runs:
+                    rows.append("| correction, %s, %s poses x 64, %s | %.0f M samples/s |"
+                                % (method, format(poses, ","), "dirty" if dirty else "clean",
+                                   rate(name)))
+    default = "Correct/Default/poses:%d/dirty:0/real_time"
+    ratio = runs[default % 1000000]["real_time"] / runs[default % 100000]["real_time"]
+    rows.append("| correction, Default, 1M / 100k poses time ratio (linear: 10) | %.1f |" % ratio)
+    for method in ("Cubic", "PCHIP", "Akima"):
+        worst = max(runs["Correct/%s/poses:%d/dirty:%d/real_time" % (method, p, d)]["real_time"]
+                    / runs["Correct/Default/poses:%d/dirty:%d/real_time" % (p, d)]["real_time"]
+                    for p in (100000, 1000000) for d in (0, 1))
+        rows.append("| correction, %s / Default time, worst of 100k and 1M poses | %.2fx |"
+                    % (method, worst))
+    for name, label in (("ParseHour", "parse the hour's text in memory"),
+                        ("ReadHourFile", "read the hour from a file"),
+                        ("FormatHour", "format the hour as text in memory"),
+                        ("WriteHourFile", "write the hour to a file (atomic)")):
+        b = runs[name + "/iterations:3/real_time"]
+        rows.append("| %s (%.0f MB) | %.0f MB/s, %.1f M samples/s |"
+                    % (label, b["bytes_per_second"] * b["real_time"] / 1e3 / 1e6,
+                       b["bytes_per_second"] / 1e6, b["items_per_second"] / 1e6))
+    first = runs["PipelineFirstUpdate/iterations:1/real_time"]
+    rows.append("| pipeline, first full update of the hour, reader included | %.2f s |"
+                % first["first_update_s"])
+    rows.append("| ... of which parsing (reader's RequestInformation) | %.2f s |" % first["parse_s"])
+    rows.append("| ... of which %d upstream passes, one per time step | %.2f s |"
+                % (first["upstream_passes"], first["passes_s"]))
+    rows.append("| ... of which the correction | %.2f s |" % first["correction_s"])
+    later = runs["PipelineLaterTimeRequest/real_time"]
+    rows.append("| pipeline, one more time request once corrected (%d upstream passes, %d corrections) "
+                "| %.1f us |" % (later["upstream_passes"], later["corrections"], later["real_time"]))
+    peak, size, summary = peak_memory()
+    rows.append("| peak memory, `jitter-correct` on the hour (%.0f MB of text; raw positions %.0f MB) "
+                "| %.0f MB = %.2fx raw |" % (size / 1e6, RAW / 1e6, peak / 1e6, peak / RAW))
+
+    table = "\n".join(
+        ["Measured on: %s." % machine(),
+         "Command: `bash Utilities/run-benchmarks.sh` (Release build, single-threaded unless noted).",
+         "",
+         "| what | figure |",
+         "|---|---|"] + rows)
+    print(table)
+    with open(README) as handle:
+        text = handle.read()
+    begin, end = "<!-- benchmarks:begin -->", "<!-- benchmarks:end -->"
+    if begin in text and end in text:
+        head, rest = text.split(begin, 1)
+        _, tail = rest.split(end, 1)
+        with open(README, "w") as handle:
+            handle.write(head + begin + "\n" + table + "\n" + end + tail)
+
+
+if __name__ == "__main__":
+    main()
