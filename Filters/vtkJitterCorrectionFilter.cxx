@@ -99,16 +99,14 @@ struct vtkJitterCorrectionFilter::Internals
   std::string ResultError;
   std::vector<std::uint8_t> Labels;
   std::vector<std::uint8_t> Missing;
-  std::vector<jitter::UndoEntry> Undo;
+  jitter::UndoLog Undo;
   jitter::Counts Totals;
   double MetresPerUnit = 1.0;
 
   // Positions hold the input again.
   void RestoreInput()
   {
-    jitter::Undo(this->Positions.data(), this->Undo);
-    this->Undo.clear();
-    this->Undo.shrink_to_fit();
+    this->Undo.Restore(this->Positions.data());
   }
 
   void ForgetInput()
@@ -119,7 +117,7 @@ struct vtkJitterCorrectionFilter::Internals
     this->InputError.clear();
     this->Positions.clear();
     this->Positions.shrink_to_fit();
-    this->Undo.clear();
+    this->Undo = jitter::UndoLog();
     this->Labels.clear();
     this->Missing.clear();
     this->PointArrays.clear();
@@ -420,7 +418,7 @@ void vtkJitterCorrectionFilter::Correct()
   internal.RestoreInput(); // a previous correction is undone first
   const std::size_t poses = internal.Times.size();
   const std::size_t joints = static_cast<std::size_t>(internal.Joints);
-  vtkSMPThreadLocal<std::vector<jitter::UndoEntry>> undo;
+  vtkSMPThreadLocal<jitter::UndoLog> undo;
   try
   {
     const jitter::InPlaceCorrection correction(internal.Times.data(), poses, joints, parameters);
@@ -450,10 +448,9 @@ void vtkJitterCorrectionFilter::Correct()
       internal.Totals.Jumps += c.Jumps;
       internal.Totals.CorrectedPoints += c.CorrectedPoints;
     }
-    for (std::vector<jitter::UndoEntry>& entries : undo)
+    for (jitter::UndoLog& entries : undo)
     {
-      internal.Undo.insert(internal.Undo.end(), entries.begin(), entries.end());
-      std::vector<jitter::UndoEntry>().swap(entries);
+      internal.Undo.Take(entries);
     }
     internal.ResultReady = true;
     ++this->NumberOfCorrections;
@@ -465,9 +462,9 @@ void vtkJitterCorrectionFilter::Correct()
   catch (const std::bad_alloc&)
   {
     // Whatever was changed before memory ran out is put back: the kept input stays whole.
-    for (const std::vector<jitter::UndoEntry>& entries : undo)
+    for (jitter::UndoLog& entries : undo)
     {
-      jitter::Undo(internal.Positions.data(), entries);
+      entries.Restore(internal.Positions.data());
     }
     internal.RestoreInput();
     internal.ResultError = "not enough memory to correct the recording";

@@ -46,7 +46,7 @@ class JointRangeCorrector
 public:
   JointRangeCorrector(const double* times, std::size_t poses, std::size_t joints,
     const Parameters& parameters, const std::vector<std::size_t>& windows, double* positions,
-    std::uint8_t* labels, std::uint8_t* missing, std::vector<UndoEntry>* undo)
+    std::uint8_t* labels, std::uint8_t* missing, UndoLog* undo)
     : Times(times)
     , Poses(poses)
     , Joints(joints)
@@ -167,7 +167,7 @@ private:
     std::copy_n(target, 3, original);
     if (this->Log)
     {
-      this->Log->push_back({ p * this->Joints + j, { target[0], target[1], target[2] } });
+      this->Log->Add(p * this->Joints + j, target);
     }
     std::copy_n(value, 3, target);
     this->Labels[p * this->Joints + j] = label;
@@ -365,7 +365,7 @@ private:
   double* Positions;
   std::uint8_t* Labels;
   std::uint8_t* Missing;
-  std::vector<UndoEntry>* Log;
+  UndoLog* Log;
   std::size_t Begin = 0;
   std::vector<double> LastChanged;          // per joint of the range: original of its last change
   std::vector<std::uint8_t> HasCorrections; // per joint of the range
@@ -393,7 +393,7 @@ InPlaceCorrection::InPlaceCorrection(
 }
 
 Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint8_t* missing,
-  std::size_t begin, std::size_t end, std::vector<UndoEntry>* undo) const
+  std::size_t begin, std::size_t end, UndoLog* undo) const
 {
   end = std::min(end, this->JointCount);
   return JointRangeCorrector(this->Times, this->PoseCount, this->JointCount, this->Params,
@@ -401,12 +401,61 @@ Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint
     .Correct(begin, end);
 }
 
-void Undo(double* positions, const std::vector<UndoEntry>& undo)
+void UndoLog::Add(std::size_t sample, const double* original)
 {
-  for (const UndoEntry& entry : undo)
+  if (this->Used == 0 || this->Blocks[this->Used - 1].size() == BlockEntries)
   {
-    std::copy_n(entry.Original, 3, positions + entry.Sample * 3);
+    if (this->Used == this->Blocks.size())
+    {
+      this->Blocks.emplace_back();
+      this->Blocks.back().reserve(BlockEntries);
+    }
+    ++this->Used;
   }
+  this->Blocks[this->Used - 1].push_back({ sample, { original[0], original[1], original[2] } });
+}
+
+void UndoLog::Take(UndoLog& other)
+{
+  // Spare blocks stay at the end, after the ones in use.
+  std::vector<std::vector<UndoEntry>> spare(
+    std::make_move_iterator(this->Blocks.begin() + static_cast<std::ptrdiff_t>(this->Used)),
+    std::make_move_iterator(this->Blocks.end()));
+  this->Blocks.resize(this->Used);
+  for (std::size_t b = 0; b < other.Used; ++b)
+  {
+    this->Blocks.push_back(std::move(other.Blocks[b]));
+  }
+  this->Used = this->Blocks.size();
+  for (auto& block : spare)
+  {
+    this->Blocks.push_back(std::move(block));
+  }
+  other.Blocks.clear();
+  other.Used = 0;
+}
+
+void UndoLog::Restore(double* positions)
+{
+  for (std::size_t b = 0; b < this->Used; ++b)
+  {
+    for (const UndoEntry& entry : this->Blocks[b])
+    {
+      std::copy_n(entry.Original, 3, positions + entry.Sample * 3);
+    }
+    this->Blocks[b].clear(); // capacity kept
+  }
+  this->Used = 0;
+}
+
+std::size_t UndoLog::Size() const
+{
+  std::size_t size = 0;
+  for (std::size_t b = 0; b < this->Used; ++b)
+  {
+    size += this->Blocks[b].size();
+  }
+  return size;
 }
 
 void ComputeSpeeds(const double* times, std::size_t joints, const double* positions,

@@ -29,6 +29,25 @@ struct UndoEntry
   double Original[3];
 };
 
+// The originals of every changed sample, in fixed-size blocks: it grows without ever
+// moving what it holds (a long dirty recording changes millions of samples).
+class UndoLog
+{
+public:
+  void Add(std::size_t sample, const double* original);
+  // Moves the other log's blocks into this one.
+  void Take(UndoLog& other);
+  // Puts the originals back: the positions become the input again. Then empties the log,
+  // keeping its memory for the next correction (a property change corrects again).
+  void Restore(double* positions);
+  std::size_t Size() const;
+
+private:
+  static constexpr std::size_t BlockEntries = 1 << 14;
+  std::vector<std::vector<UndoEntry>> Blocks;
+  std::size_t Used = 0; // blocks in use; the others are empty and kept for reuse
+};
+
 // The correction where the data is: positions are corrected in place, joint by joint.
 // Joints are independent, so disjoint joint ranges may run on different threads at once,
 // with the same result as one run over all joints.
@@ -40,10 +59,10 @@ public:
     const double* times, std::size_t poses, std::size_t joints, const Parameters& parameters);
 
   // Corrects joints [begin, end) of `positions` (pose-major, 3 per joint); fills their
-  // `labels` and `missing` flags (one per sample, pose-major) and appends the original of
+  // `labels` and `missing` flags (one per sample, pose-major) and adds the original of
   // every changed sample to `undo` when it is given.
   Counts Run(double* positions, std::uint8_t* labels, std::uint8_t* missing, std::size_t begin,
-    std::size_t end, std::vector<UndoEntry>* undo) const;
+    std::size_t end, UndoLog* undo) const;
 
   std::size_t Poses() const { return this->PoseCount; }
   std::size_t Joints() const { return this->JointCount; }
@@ -55,9 +74,6 @@ private:
   Parameters Params;
   std::vector<std::size_t> Windows;
 };
-
-// Puts the originals back: the positions become the input again.
-void Undo(double* positions, const std::vector<UndoEntry>& undo);
 
 // Speeds of every joint at one pose, in m/s, along the corrected trajectory: 0 at the
 // first pose and where the previous sample is missing, NaN where the sample is missing.

@@ -32,9 +32,9 @@ void Correct(benchmark::State& state, jitter::Method method)
     static_cast<double>(corrected) / static_cast<double>(poses * Joints);
 }
 
-// The engine the filter runs: in place on a buffer that already holds the recording,
-// labels and flags kept between runs, as after a property change. The copy back of the
-// input (what undoing a previous run costs at most) is outside the timing.
+// The engine the filter runs, as after a property change: in place on the buffer that
+// holds the recording, the previous correction undone first (outside the timing), its
+// memory reused.
 void CorrectInPlace(benchmark::State& state, jitter::Method method)
 {
   const auto poses = static_cast<std::size_t>(state.range(0));
@@ -44,12 +44,11 @@ void CorrectInPlace(benchmark::State& state, jitter::Method method)
   parameters.InterpolationMethod = method;
   std::vector<double> positions(table.Positions);
   std::vector<std::uint8_t> labels(poses * Joints), missing(poses * Joints);
-  std::vector<jitter::UndoEntry> undo;
+  jitter::UndoLog undo;
   for (auto _ : state)
   {
     state.PauseTiming();
-    std::copy(table.Positions.begin(), table.Positions.end(), positions.begin());
-    undo.clear();
+    undo.Restore(positions.data());
     state.ResumeTiming();
     const jitter::InPlaceCorrection correction(table.Times.data(), poses, Joints, parameters);
     const auto counts =

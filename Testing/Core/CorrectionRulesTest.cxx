@@ -191,7 +191,7 @@ TEST(CorrectionRules, InPlaceOverJointRangesEqualsOneRunAndUndoRestoresTheInput)
 
     std::vector<double> positions = p;
     std::vector<std::uint8_t> labels(poses * joints), missing(poses * joints);
-    std::vector<jitter::UndoEntry> undo;
+    jitter::UndoLog undo;
     const jitter::InPlaceCorrection correction(t.data(), poses, joints, parameters);
     jitter::Counts sum;
     for (const auto& [begin, end] :
@@ -208,7 +208,9 @@ TEST(CorrectionRules, InPlaceOverJointRangesEqualsOneRunAndUndoRestoresTheInput)
     EXPECT_EQ(sum.Twitches, whole.Totals.Twitches);
     EXPECT_EQ(sum.Jumps, whole.Totals.Jumps);
     EXPECT_EQ(sum.CorrectedPoints, whole.Totals.CorrectedPoints);
-    jitter::Undo(positions.data(), undo);
+    EXPECT_GT(undo.Size(), 0u);
+    undo.Restore(positions.data());
+    EXPECT_EQ(undo.Size(), 0u);
     EXPECT_EQ(positions, p);
   }
 }
