@@ -104,10 +104,7 @@ struct vtkJitterCorrectionFilter::Internals
   double MetresPerUnit = 1.0;
 
   // Positions hold the input again.
-  void RestoreInput()
-  {
-    this->Undo.Restore(this->Positions.data());
-  }
+  void RestoreInput() { this->Undo.Restore(this->Positions.data()); }
 
   void ForgetInput()
   {

@@ -60,20 +60,26 @@ def main():
     for method in ("Default", "Cubic", "PCHIP", "Akima"):
         for poses in (1000, 100000, 1000000):
             for dirty in (0, 1):
-                name = "Correct/%s/poses:%d/dirty:%d/real_time" % (method, poses, dirty)
+                name = "CorrectInPlace/%s/poses:%d/dirty:%d/real_time" % (method, poses, dirty)
                 if name in runs:
-                    rows.append("| correction, %s, %s poses x 64, %s | %.0f M samples/s |"
-                                % (method, format(poses, ","), "dirty" if dirty else "clean",
-                                   rate(name)))
-    default = "Correct/Default/poses:%d/dirty:0/real_time"
+                    rows.append("| correction (in place, as the filter runs it), %s, %s poses x 64, %s "
+                                "| %.0f M samples/s |" % (method, format(poses, ","),
+                                                          "dirty" if dirty else "clean", rate(name)))
+    for poses in (1000, 100000, 1000000):
+        name = "Correct/Default/poses:%d/dirty:0/real_time" % poses
+        if name in runs:
+            rows.append("| `jitter::Correct()` into a new result (copies, speeds), Default, %s poses, "
+                        "clean | %.0f M samples/s |" % (format(poses, ","), rate(name)))
+    default = "CorrectInPlace/Default/poses:%d/dirty:0/real_time"
     ratio = runs[default % 1000000]["real_time"] / runs[default % 100000]["real_time"]
-    rows.append("| correction, Default, 1M / 100k poses time ratio (linear: 10) | %.1f |" % ratio)
+    rows.append("| correction, Default, clean: time of 1M poses / time of 100k (linear: 10) | %.1f |"
+                % ratio)
     for method in ("Cubic", "PCHIP", "Akima"):
-        worst = max(runs["Correct/%s/poses:%d/dirty:%d/real_time" % (method, p, d)]["real_time"]
-                    / runs["Correct/Default/poses:%d/dirty:%d/real_time" % (p, d)]["real_time"]
+        worst = max(runs["CorrectInPlace/%s/poses:%d/dirty:%d/real_time" % (method, p, d)]["real_time"]
+                    / runs["CorrectInPlace/Default/poses:%d/dirty:%d/real_time" % (p, d)]["real_time"]
                     for p in (100000, 1000000) for d in (0, 1))
-        rows.append("| correction, %s / Default time, worst of 100k and 1M poses | %.2fx |"
-                    % (method, worst))
+        rows.append("| correction, %s time / Default time, worst of 100k and 1M, clean and dirty "
+                    "| %.2fx |" % (method, worst))
     for name, label in (("ParseHour", "parse the hour's text in memory"),
                         ("ReadHourFile", "read the hour from a file"),
                         ("FormatHour", "format the hour as text in memory"),

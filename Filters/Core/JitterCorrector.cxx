@@ -340,7 +340,7 @@ private:
     // Detection only corrects between two valid samples it leaves alone, so the knots
     // always bracket the queries; the check keeps a broken invariant from extrapolating.
     if (m == 0 || knots < 2 || queryTimes.front() < knotTimes.front() ||
-      queryTimes.back() > knotTimes.back())
+        queryTimes.back() > knotTimes.back())
     {
       return;
     }

@@ -46,41 +46,6 @@ JointTable ParseJointTable(std::string_view content, const std::string& source)
   return ParseAnyFormat(text);
 }
 
-std::string ReadWholeFile(const std::string& path)
-{
-  struct stat info;
-  if (::stat(path.c_str(), &info) != 0)
-  {
-    throw Error(path + ": cannot open: " + std::strerror(errno));
-  }
-  if (S_ISDIR(info.st_mode))
-  {
-    throw Error(path + ": is a directory, not a file");
-  }
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(
-    std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file)
-  {
-    throw Error(path + ": cannot open: " + std::strerror(errno));
-  }
-  std::string content;
-  if (S_ISREG(info.st_mode) && info.st_size > 0)
-  {
-    content.reserve(static_cast<std::size_t>(info.st_size));
-  }
-  char buffer[1 << 16];
-  std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0)
-  {
-    content.append(buffer, got);
-  }
-  if (std::ferror(file.get()))
-  {
-    throw Error(path + ": read error: " + std::strerror(errno));
-  }
-  return content;
-}
-
 JointTable ReadJointTableFile(const std::string& path)
 {
   struct stat info;

@@ -23,10 +23,6 @@ JointTable ParseJointTable(std::string_view text, const std::string& source);
 // Reads and parses a file; errors name the path.
 JointTable ReadJointTableFile(const std::string& path);
 
-// The whole content of a regular file; throws jitter::Error (naming the path and the
-// system's reason) when it cannot be read.
-std::string ReadWholeFile(const std::string& path);
-
 } // namespace jitter
 
 #endif
