@@ -24,6 +24,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -100,6 +101,7 @@ struct vtkJitterCorrectionFilter::Internals
   std::vector<std::uint8_t> Labels;
   std::vector<std::uint8_t> Missing;
   jitter::UndoLog Undo;
+  std::vector<jitter::Event> Events; // in pose order, then joint order
   jitter::Counts Totals;
   double MetresPerUnit = 1.0;
 
@@ -115,6 +117,7 @@ struct vtkJitterCorrectionFilter::Internals
     this->Positions.clear();
     this->Positions.shrink_to_fit();
     this->Undo = jitter::UndoLog();
+    this->Events.clear();
     this->Labels.clear();
     this->Missing.clear();
     this->PointArrays.clear();
@@ -229,6 +232,18 @@ struct vtkJitterCorrectionFilter::Internals
 vtkJitterCorrectionFilter::vtkJitterCorrectionFilter()
   : Internal(new Internals)
 {
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkJitterCorrectionFilter::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
 }
 
 //------------------------------------------------------------------------------
@@ -297,6 +312,10 @@ int vtkJitterCorrectionFilter::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  if (vtkTable* events = vtkTable::GetData(outputVector, 1))
+  {
+    events->Initialize(); // filled again below unless the input is refused
+  }
 
   if (!internal.Temporal)
   {
@@ -349,6 +368,7 @@ int vtkJitterCorrectionFilter::RequestData(
     requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
   this->FillOutput(jitter::StepAtTime(internal.Times, requested), output);
+  this->FillEvents(vtkTable::GetData(outputVector, 1));
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requested);
   return 1;
 }
@@ -425,14 +445,15 @@ void vtkJitterCorrectionFilter::Correct()
     // Joints are independent: blocks of them are corrected on as many threads as the SMP
     // backend offers; the result is the same whatever the number of threads.
     vtkSMPThreadLocal<jitter::Counts> counts;
+    vtkSMPThreadLocal<std::vector<jitter::Event>> events;
     const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
     const vtkIdType grain = std::max<vtkIdType>(1, internal.Joints / (2 * threads));
     vtkSMPTools::For(0, internal.Joints, grain,
       [&](vtkIdType begin, vtkIdType end)
       {
-        const jitter::Counts c =
-          correction.Run(internal.Positions.data(), internal.Labels.data(), internal.Missing.data(),
-            static_cast<std::size_t>(begin), static_cast<std::size_t>(end), &undo.Local());
+        const jitter::Counts c = correction.Run(internal.Positions.data(), internal.Labels.data(),
+          internal.Missing.data(), static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+          &undo.Local(), &events.Local());
         jitter::Counts& total = counts.Local();
         total.Twitches += c.Twitches;
         total.Jumps += c.Jumps;
@@ -449,6 +470,15 @@ void vtkJitterCorrectionFilter::Correct()
     {
       internal.Undo.Take(entries);
     }
+    internal.Events.clear();
+    for (std::vector<jitter::Event>& list : events)
+    {
+      internal.Events.insert(internal.Events.end(), list.begin(), list.end());
+    }
+    // Whatever the threads did first, the table lists events in pose, then joint, order.
+    std::sort(internal.Events.begin(), internal.Events.end(),
+      [](const jitter::Event& a, const jitter::Event& b)
+      { return a.FirstPose != b.FirstPose ? a.FirstPose < b.FirstPose : a.Joint < b.Joint; });
     internal.ResultReady = true;
     ++this->NumberOfCorrections;
   }
@@ -529,6 +559,69 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   fd->AddArray(CountArray("NumberOfTwitches", totals.Twitches));
   fd->AddArray(CountArray("NumberOfJumps", totals.Jumps));
   fd->AddArray(CountArray("NumberOfCorrectedPoints", totals.CorrectedPoints));
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
+{
+  Internals& internal = *this->Internal;
+  if (!table)
+  {
+    return;
+  }
+  table->Initialize();
+  const auto rows = static_cast<vtkIdType>(internal.Events.size());
+  auto column = [&](auto array, const char* name)
+  {
+    array->SetName(name);
+    array->SetNumberOfTuples(rows);
+    table->AddColumn(array);
+    return array;
+  };
+  auto joint = column(vtkSmartPointer<vtkIdTypeArray>::New(), "Joint");
+  auto jointName = column(vtkSmartPointer<vtkStringArray>::New(), "JointName");
+  auto type = column(vtkSmartPointer<vtkStringArray>::New(), "Type");
+  auto firstPose = column(vtkSmartPointer<vtkIdTypeArray>::New(), "FirstPose");
+  auto lastPose = column(vtkSmartPointer<vtkIdTypeArray>::New(), "LastPose");
+  auto startTime = column(vtkSmartPointer<vtkDoubleArray>::New(), "StartTime");
+  auto endTime = column(vtkSmartPointer<vtkDoubleArray>::New(), "EndTime");
+  auto peakSpeed = column(vtkSmartPointer<vtkDoubleArray>::New(), "PeakSpeed");
+  vtkStringArray* names = nullptr;
+  for (const auto& entry : internal.PointArrays)
+  {
+    if (std::strcmp(entry.FirstStep->GetName(), "JointName") == 0)
+    {
+      names = vtkStringArray::SafeDownCast(entry.FirstStep);
+    }
+  }
+  for (vtkIdType r = 0; r < rows; ++r)
+  {
+    const jitter::Event& e = internal.Events[static_cast<std::size_t>(r)];
+    const auto j = static_cast<vtkIdType>(e.Joint);
+    joint->SetValue(r, j);
+    jointName->SetValue(r,
+      names && j < names->GetNumberOfValues() ? names->GetValue(j) : "Joint" + std::to_string(j));
+    switch (e.Type)
+    {
+      case jitter::Label::Twitch:
+        type->SetValue(r, "twitch");
+        break;
+      case jitter::Label::Jump:
+        type->SetValue(r, "jump");
+        break;
+      case jitter::Label::Held:
+        type->SetValue(r, "held");
+        break;
+      default:
+        type->SetValue(r, "detected");
+        break;
+    }
+    firstPose->SetValue(r, static_cast<vtkIdType>(e.FirstPose));
+    lastPose->SetValue(r, static_cast<vtkIdType>(e.LastPose));
+    startTime->SetValue(r, internal.Times[e.FirstPose]);
+    endTime->SetValue(r, internal.Times[e.LastPose]);
+    peakSpeed->SetValue(r, e.PeakSpeed);
+  }
 }
 
 //------------------------------------------------------------------------------

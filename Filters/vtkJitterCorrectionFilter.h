@@ -19,12 +19,19 @@
  *
  * Cells and cell data come from the first time step; point arrays that differ between
  * steps are kept per step.
+ *
+ * Output port 1 is a vtkTable of the detected events, one row each, in pose order:
+ * `Joint` (index), `JointName`, `Type` (twitch, jump, held, detected), `FirstPose`,
+ * `LastPose`, `StartTime`, `EndTime` (s) and `PeakSpeed` (m/s, the fastest step of the
+ * input across the event). It is the same at every time.
  */
 #ifndef vtkJitterCorrectionFilter_h
 #define vtkJitterCorrectionFilter_h
 
 #include "JitterCorrectionFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkTable;
 
 #include <cstddef>
 #include <memory>
@@ -144,6 +151,7 @@ protected:
   vtkJitterCorrectionFilter();
   ~vtkJitterCorrectionFilter() override;
 
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -161,6 +169,7 @@ protected:
 private:
   void Correct();
   void FillOutput(std::size_t step, vtkPolyData* output);
+  void FillEvents(vtkTable* table);
 
   vtkJitterCorrectionFilter(const vtkJitterCorrectionFilter&) = delete;
   void operator=(const vtkJitterCorrectionFilter&) = delete;

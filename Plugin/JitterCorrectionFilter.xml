@@ -16,6 +16,9 @@
         Speed (m/s) and Missing (1 where the input pose is missing); field data: NumberOfTwitches, NumberOfJumps, NumberOfCorrectedPoints.
       </Documentation>
 
+      <OutputPort name="Corrected" index="0"/>
+      <OutputPort name="Artifacts" index="1"/>
+
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
           <Group name="sources"/>

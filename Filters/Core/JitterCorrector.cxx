@@ -46,7 +46,7 @@ class JointRangeCorrector
 public:
   JointRangeCorrector(const double* times, std::size_t poses, std::size_t joints,
     const Parameters& parameters, const std::vector<std::size_t>& windows, double* positions,
-    std::uint8_t* labels, std::uint8_t* missing, UndoLog* undo)
+    std::uint8_t* labels, std::uint8_t* missing, UndoLog* undo, std::vector<Event>* events)
     : Times(times)
     , Poses(poses)
     , Joints(joints)
@@ -56,6 +56,7 @@ public:
     , Labels(labels)
     , Missing(missing)
     , Log(undo)
+    , Events(events)
   {
   }
 
@@ -109,6 +110,7 @@ public:
           // Too short a window to interpolate: hold the ORIGINAL previous position.
           double original[3];
           this->OriginalAt(p - 1, j, original);
+          this->Record(j, Label::Held, p, p, speed);
           this->Change(p, j, original, HeldLabel);
           continue;
         }
@@ -119,6 +121,7 @@ public:
           {
             // A gap cuts the window: the artifact cannot be bounded, so it is left.
             this->Labels[i] = DetectedLabel;
+            this->Record(j, Label::Detected, p, k - 1, this->PeakSpeed(p, j, k - 1, speed));
             break;
           }
           // Divided by the single step dt, not by t[k] - t[p-1], as the reference does.
@@ -178,11 +181,14 @@ private:
   void Resolve(std::size_t p, std::size_t j, std::size_t b, std::uint8_t kind, bool enabled,
     std::size_t& counter, Counts& totals)
   {
+    const double peak = this->Events ? this->PeakSpeed(p, j, b, 0.0) : 0.0;
     if (!enabled)
     {
       this->Labels[p * this->Joints + j] = DetectedLabel;
+      this->Record(j, Label::Detected, p, b - 1, peak);
       return;
     }
+    this->Record(j, static_cast<Label>(kind), p, b - 1, peak);
     // Anchors: the corrected pose a and the ORIGINAL pose b; b itself is not modified.
     const std::size_t a = p - 1;
     double start[3];
@@ -203,6 +209,35 @@ private:
     totals.CorrectedPoints += b - a - 1;
     this->HasCorrections[j - this->Begin] = 1;
     ++counter;
+  }
+
+  void Record(std::size_t j, Label type, std::size_t first, std::size_t last, double peak)
+  {
+    if (this->Events)
+    {
+      this->Events->push_back({ j, type, first, last, peak });
+    }
+  }
+
+  // The fastest step of the input from the corrected pose p-1 through pose last + 1 (the
+  // pose that ends the event), or `atLeast`. Only input samples are read: nothing after
+  // p-1 has been changed yet.
+  double PeakSpeed(std::size_t p, std::size_t j, std::size_t last, double atLeast) const
+  {
+    double peak = atLeast;
+    const std::size_t end = std::min(last + 1, this->Poses - 1);
+    for (std::size_t q = p; q <= end; ++q)
+    {
+      if (this->Missing[q * this->Joints + j])
+      {
+        break;
+      }
+      const double speed = this->Params.MetresPerUnit *
+                           Distance(this->At(q - 1, j), this->At(q, j)) /
+                           (this->Times[q] - this->Times[q - 1]);
+      peak = std::fmax(peak, speed);
+    }
+    return peak;
   }
 
   void FindMissing(std::size_t begin, std::size_t end)
@@ -366,6 +401,7 @@ private:
   std::uint8_t* Labels;
   std::uint8_t* Missing;
   UndoLog* Log;
+  std::vector<Event>* Events;
   std::size_t Begin = 0;
   std::vector<double> LastChanged;          // per joint of the range: original of its last change
   std::vector<std::uint8_t> HasCorrections; // per joint of the range
@@ -393,11 +429,11 @@ InPlaceCorrection::InPlaceCorrection(
 }
 
 Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint8_t* missing,
-  std::size_t begin, std::size_t end, UndoLog* undo) const
+  std::size_t begin, std::size_t end, UndoLog* undo, std::vector<Event>* events) const
 {
   end = std::min(end, this->JointCount);
   return JointRangeCorrector(this->Times, this->PoseCount, this->JointCount, this->Params,
-    this->Windows, positions, labels, missing, undo)
+    this->Windows, positions, labels, missing, undo, events)
     .Correct(begin, end);
 }
 

@@ -21,6 +21,17 @@ std::string ValidateTimes(const double* times, std::size_t poses);
 // into a new Result. Throws jitter::Error when the parameters or the timestamps are invalid.
 Result Correct(const RecordingView& recording, const Parameters& parameters);
 
+// One detected event of one joint: the poses it covers (those corrected, held or left),
+// and the fastest movement of the input across it.
+struct Event
+{
+  std::size_t Joint = 0;
+  Label Type = Label::None; // Twitch, Jump, Held or Detected
+  std::size_t FirstPose = 0;
+  std::size_t LastPose = 0;
+  double PeakSpeed = 0.0; // m/s
+};
+
 // The original value of a sample the correction changed, so that the input can be had
 // back without keeping a second copy of the recording.
 struct UndoEntry
@@ -59,10 +70,11 @@ public:
     const double* times, std::size_t poses, std::size_t joints, const Parameters& parameters);
 
   // Corrects joints [begin, end) of `positions` (pose-major, 3 per joint); fills their
-  // `labels` and `missing` flags (one per sample, pose-major) and adds the original of
-  // every changed sample to `undo` when it is given.
+  // `labels` and `missing` flags (one per sample, pose-major); adds the original of every
+  // changed sample to `undo`, and every event to `events`, when they are given (events in
+  // pose order for each joint).
   Counts Run(double* positions, std::uint8_t* labels, std::uint8_t* missing, std::size_t begin,
-    std::size_t end, UndoLog* undo) const;
+    std::size_t end, UndoLog* undo, std::vector<Event>* events = nullptr) const;
 
   std::size_t Poses() const { return this->PoseCount; }
   std::size_t Joints() const { return this->JointCount; }

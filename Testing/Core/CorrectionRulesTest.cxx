@@ -215,6 +215,52 @@ TEST(CorrectionRules, InPlaceOverJointRangesEqualsOneRunAndUndoRestoresTheInput)
   }
 }
 
+std::vector<jitter::Event> EventsOf(const Line& line, const jitter::Parameters& parameters)
+{
+  std::vector<double> positions = line.Positions;
+  const std::size_t poses = line.Times.size();
+  std::vector<std::uint8_t> labels(poses), missing(poses);
+  std::vector<jitter::Event> events;
+  jitter::InPlaceCorrection(line.Times.data(), poses, 1, parameters)
+    .Run(positions.data(), labels.data(), missing.data(), 0, 1, nullptr, &events);
+  return events;
+}
+
+void ExpectEvent(
+  const jitter::Event& e, jitter::Label type, std::size_t first, std::size_t last, double peak)
+{
+  EXPECT_EQ(e.Type, type);
+  EXPECT_EQ(e.FirstPose, first);
+  EXPECT_EQ(e.LastPose, last);
+  EXPECT_DOUBLE_EQ(e.PeakSpeed, peak);
+}
+
+TEST(CorrectionRules, EventsListEveryArtifactWithItsPosesAndPeakSpeed)
+{
+  // Twitch 0 -> 3: poses 1 and 2; the input moves 5 m in 1 s into it and out of it.
+  auto events = EventsOf(Line({ 0, 5, 5, 0, 0, 0 }), WithWindow(5));
+  ASSERT_EQ(events.size(), 1u);
+  ExpectEvent(events[0], jitter::Label::Twitch, 1, 2, 5.0);
+  // Two holds (window 1): each at the speed that started it.
+  events = EventsOf(Line({ 0, 0, 5, 5, 5 }), WithWindow(1));
+  ASSERT_EQ(events.size(), 2u);
+  ExpectEvent(events[0], jitter::Label::Held, 2, 2, 5.0);
+  ExpectEvent(events[1], jitter::Label::Held, 3, 3, 5.0);
+  // A twitch left (correction off), then the jump it leads to: 2..4 at 5 m/s.
+  auto noTwitches = WithWindow(5);
+  noTwitches.CorrectTwitches = false;
+  events = EventsOf(Line({ 0, 5, 0, 0, 0, 0 }), noTwitches);
+  ASSERT_EQ(events.size(), 2u);
+  ExpectEvent(events[0], jitter::Label::Detected, 1, 1, 5.0);
+  ExpectEvent(events[1], jitter::Label::Jump, 2, 4, 5.0);
+  // A window cut by a gap: left, covering the poses before the gap.
+  events = EventsOf(Line({ 0, 0, 3, 3, std::nan(""), 0, 0 }), WithWindow(5));
+  ASSERT_EQ(events.size(), 1u);
+  ExpectEvent(events[0], jitter::Label::Detected, 2, 3, 3.0);
+  // No artifact, no event.
+  EXPECT_TRUE(EventsOf(Line({ 0, 0.5, 1, 1.5 }), WithWindow(5)).empty());
+}
+
 TEST(CorrectionRules, CorrectedOnceIsNeverDetectedAgain)
 {
   // Twitch from pose 0 to pose 3: poses 1 and 2 become 0. Were pose 2 examined again it

@@ -7,10 +7,13 @@
 #include "vtkJitterCorrectionFilter.h"
 #include "vtkJointSequenceReader.h"
 
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
 
 #include <gtest/gtest.h>
 
@@ -85,6 +88,36 @@ TEST_P(FilterGoldenTest, EveryTimeStepMatchesTheReference)
   }
   EXPECT_EQ(mismatches, 0u);
   EXPECT_EQ(filter->GetNumberOfCorrections(), 1);
+
+  // The artifact table agrees with the totals: one row per twitch and per jump, and their
+  // poses are the corrected points.
+  vtkTable* events = vtkTable::SafeDownCast(filter->GetOutputDataObject(1));
+  ASSERT_NE(events, nullptr);
+  auto* type = vtkStringArray::SafeDownCast(events->GetColumnByName("Type"));
+  auto* first = vtkIdTypeArray::SafeDownCast(events->GetColumnByName("FirstPose"));
+  auto* last = vtkIdTypeArray::SafeDownCast(events->GetColumnByName("LastPose"));
+  auto* start = vtkDoubleArray::SafeDownCast(events->GetColumnByName("StartTime"));
+  auto* peak = vtkDoubleArray::SafeDownCast(events->GetColumnByName("PeakSpeed"));
+  ASSERT_TRUE(type && first && last && start && peak);
+  std::size_t twitches = 0, jumps = 0, corrected = 0;
+  for (vtkIdType r = 0; r < events->GetNumberOfRows(); ++r)
+  {
+    const std::string kind = type->GetValue(r);
+    const auto size = static_cast<std::size_t>(last->GetValue(r) - first->GetValue(r) + 1);
+    twitches += kind == "twitch";
+    jumps += kind == "jump";
+    corrected += (kind == "twitch" || kind == "jump") ? size : 0;
+    EXPECT_TRUE(kind == "twitch" || kind == "jump" || kind == "held") << kind;
+    EXPECT_EQ(start->GetValue(r), expected.Times[static_cast<std::size_t>(first->GetValue(r))]);
+    EXPECT_GT(peak->GetValue(r), c.VelocityThreshold); // every event starts above it
+    if (r > 0)
+    {
+      EXPECT_LE(first->GetValue(r - 1), first->GetValue(r)); // in pose order
+    }
+  }
+  EXPECT_EQ(twitches, c.Twitches);
+  EXPECT_EQ(jumps, c.Jumps);
+  EXPECT_EQ(corrected, c.CorrectedPoints);
 }
 
 std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)

@@ -78,6 +78,22 @@ class Proxies(unittest.TestCase):
         self.assertIsNotNone(data.GetPointData().GetArray("Missing"))
         self.assertEqual(data.GetPointData().GetAbstractArray("JointName").GetValue(0), "Head")
 
+    def test_artifact_table_on_the_second_port(self):
+        self.corrector.UpdatePipeline(0.0)
+        table = servermanager.Fetch(self.corrector, idx=1)
+        self.assertEqual(table.GetClassName(), "vtkTable")
+        columns = [table.GetColumnName(c) for c in range(table.GetNumberOfColumns())]
+        self.assertEqual(columns, ["Joint", "JointName", "Type", "FirstPose", "LastPose",
+                                   "StartTime", "EndTime", "PeakSpeed"])
+        types = table.GetColumnByName("Type")
+        kinds = [types.GetValue(r) for r in range(table.GetNumberOfRows())]
+        self.assertEqual(kinds.count("jump"), 46)
+        self.assertEqual(kinds.count("twitch"), 24)
+        first, last = table.GetColumnByName("FirstPose"), table.GetColumnByName("LastPose")
+        corrected = sum(last.GetValue(r) - first.GetValue(r) + 1
+                        for r in range(table.GetNumberOfRows()) if kinds[r] in ("jump", "twitch"))
+        self.assertEqual(corrected, 226)
+
     def test_invalid_threshold_gives_an_empty_output(self):
         self.corrector.VelocityThreshold = 0.0
         data = fetch_step(self.corrector, 0.0)
