@@ -42,6 +42,16 @@ if (JITTER_WITH_PARAVIEW)
     LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
     PLUGINS ${plugins})
   set(JITTER_WITH_VTK ON)
+elseif (JITTER_WITH_VTK)
+  # The VTK module alone, against any VTK 9 (stock VTK 9.1 from Debian, for instance):
+  # -DJITTER_WITH_PARAVIEW=OFF -DVTK_DIR=<prefix>/lib/cmake/vtk-9.x
+  find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOCore)
+  vtk_module_scan(
+    MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+    REQUEST_MODULES JitterCorrection::Filters
+    PROVIDES_MODULES jitter_modules
+    ENABLE_TESTS OFF)
+  vtk_module_build(MODULES ${jitter_modules} INSTALL_EXPORT JitterCorrection)
 endif ()
 
 if (JITTER_WITH_VTK)

@@ -2,9 +2,10 @@
 # The whole test suite from a fresh Debian 12 machine: install what is missing, then
 #   1. the libFuzzer targets, 60 s each (clang tree, build-fuzz/);
 #   2. the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/);
-#   3. the whole suite: core, VTK pipeline, command line, pvpython, pvbatch under MPI, and
+#   3. the VTK module, the tool and their tests against stock VTK 9.1 (build-vtk91/);
+#   4. the whole suite: core, VTK pipeline, command line, pvpython, pvbatch under MPI, and
 #      the C++ suites under valgrind (build/).
-# JITTER_QUICK=1 runs step 3 only; JITTER_FUZZ_SECONDS changes the time per fuzz target.
+# JITTER_QUICK=1 runs step 4 only; JITTER_FUZZ_SECONDS changes the time per fuzz target.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${JITTER_BUILD_DIR:-$root/build}"
@@ -12,6 +13,7 @@ bash "$root/Utilities/install-dependencies.sh"
 if [ "${JITTER_QUICK:-0}" != 1 ]; then
   bash "$root/Utilities/run-fuzzers.sh" "${JITTER_FUZZ_SECONDS:-60}"
   bash "$root/Utilities/run-sanitized-tests.sh"
+  bash "$root/Utilities/run-stock-vtk-tests.sh"
 fi
 bash "$root/Utilities/build.sh"
 cd "$build"
