@@ -41,3 +41,16 @@ add_test(NAME pvbatch.mpi2
     "${JITTER_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_pvbatch_mpi.py"
     "${plugin}" "${JITTER_GOLDEN_DIR}")
 set_tests_properties(pvbatch.mpi2 PROPERTIES ENVIRONMENT "${environment}" TIMEOUT 600)
+
+# The plugin in the real ParaView client, in an Xvfb window; leaves a screenshot in the
+# build tree. Not in a sanitizer build: the client and Xvfb would need the sanitizer
+# runtimes preloaded too.
+find_program(JITTER_PARAVIEW paraview REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+if (NOT JITTER_SANITIZE)
+add_test(NAME gui.paraview_window
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_gui_window.py"
+    "${JITTER_PARAVIEW}" "${plugin}" "${PROJECT_SOURCE_DIR}/Testing/Data/sample_recording.tsv"
+    "${CMAKE_CURRENT_BINARY_DIR}/paraview-window.png")
+set_tests_properties(gui.paraview_window PROPERTIES TIMEOUT 600)
+endif ()
