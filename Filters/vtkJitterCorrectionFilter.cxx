@@ -537,6 +537,8 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   labels->SetNumberOfTuples(joints);
   std::copy_n(internal.Labels.data() + first, joints, labels->GetPointer(0));
   pd->AddArray(labels);
+  // Active scalars: ParaView colours the corrected skeleton by what was done to each joint.
+  pd->SetActiveScalars(ArtifactTypeName);
   auto speeds = vtkSmartPointer<vtkDoubleArray>::New();
   speeds->SetName(SpeedName);
   speeds->SetNumberOfTuples(joints);

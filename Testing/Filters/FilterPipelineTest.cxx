@@ -169,6 +169,8 @@ TEST(FilterPipeline, OutputKeepsTheStructureAndAddsTheResultArrays)
   EXPECT_EQ(names->GetValue(2), "Joint2");
   EXPECT_NE(
     vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("ArtifactType")), nullptr);
+  ASSERT_NE(output->GetPointData()->GetScalars(), nullptr);
+  EXPECT_STREQ(output->GetPointData()->GetScalars()->GetName(), "ArtifactType");
   auto* speed = vtkDoubleArray::SafeDownCast(output->GetPointData()->GetArray("Speed"));
   ASSERT_NE(speed, nullptr);
   EXPECT_NEAR(speed->GetValue(0), 0.01, 1e-12); // 1 mm in 0.1 s
