@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Configures and builds the project in ./build (or $JITTER_BUILD_DIR). Safe to re-run:
-# only what changed is rebuilt.
+# Configures (once) and builds the project in ./build, or in $JITTER_BUILD_DIR. Arguments
+# are added to the first configuration, after the defaults, so they can override them
+# (the other scripts make their own build trees this way). Safe to re-run: only what
+# changed is rebuilt.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${JITTER_BUILD_DIR:-$root/build}"

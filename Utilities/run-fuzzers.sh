@@ -10,15 +10,10 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${JITTER_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${1:-60}"
-generator=()
-if command -v ninja >/dev/null 2>&1; then generator=(-G Ninja); fi
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DJITTER_WITH_PARAVIEW=OFF -DJITTER_WITH_VTK=OFF -DJITTER_BUILD_TESTING=OFF \
-    -DJITTER_BUILD_FUZZERS=ON
-fi
-cmake --build "$build" --parallel "$(nproc)"
+JITTER_BUILD_DIR="$build" bash "$root/Utilities/build.sh" \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DJITTER_WITH_PARAVIEW=OFF -DJITTER_WITH_VTK=OFF -DJITTER_BUILD_TESTING=OFF \
+  -DJITTER_BUILD_FUZZERS=ON -DJITTER_WARNINGS_AS_ERRORS=OFF
 
 targets=(fuzz_wide_table fuzz_qualisys_tsv fuzz_trc fuzz_any_table fuzz_correction fuzz_options)
 failed=0

@@ -20,13 +20,7 @@ fi
 # The unpacked libraries are found through LD_LIBRARY_PATH, by the build too: test
 # discovery runs the test programs.
 export LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-generator=()
-if command -v ninja >/dev/null 2>&1; then generator=(-G Ninja); fi
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
-    -DJITTER_WITH_PARAVIEW=OFF -DJITTER_BUILD_BENCHMARKS=OFF \
-    -DVTK_DIR="$libdir/cmake/vtk-9.1" -DJITTER_WARNINGS_AS_ERRORS=ON
-fi
-cmake --build "$build" --parallel "$(nproc)"
+JITTER_BUILD_DIR="$build" bash "$root/Utilities/build.sh" \
+  -DJITTER_WITH_PARAVIEW=OFF -DJITTER_BUILD_BENCHMARKS=OFF -DVTK_DIR="$libdir/cmake/vtk-9.1"
 cd "$build"
 ctest --output-on-failure --parallel "$(nproc)" --timeout 1800 --label-exclude memcheck
