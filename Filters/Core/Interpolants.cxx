@@ -66,76 +66,22 @@ void EvaluateHermite(const double* x, const double* y, std::size_t n, const doub
     });
 }
 
-// Solves the tridiagonal system in place (Thomas algorithm); the solution is left in
-// `right`. The spline systems are well conditioned enough for it: after the first
-// elimination step every pivot is positive.
-void SolveTridiagonal(std::vector<double>& sub, std::vector<double>& diagonal,
-  std::vector<double>& super, std::vector<double>& right)
-{
-  const std::size_t n = diagonal.size();
-  for (std::size_t i = 1; i < n; ++i)
-  {
-    const double factor = sub[i] / diagonal[i - 1];
-    diagonal[i] -= factor * super[i - 1];
-    right[i] -= factor * right[i - 1];
-  }
-  right[n - 1] /= diagonal[n - 1];
-  for (std::size_t i = n - 1; i-- > 0;)
-  {
-    right[i] = (right[i] - super[i] * right[i + 1]) / diagonal[i];
-  }
-}
-
-// First derivatives of the not-a-knot cubic spline at the knots (n >= 3).
-void CubicDerivatives(const double* x, std::size_t n, InterpolationWorkspace& w)
+// First derivatives of the not-a-knot cubic spline on three knots: the parabola through
+// them, s0 + s1 = 2 m0;  h1 s0 + 2 (h0 + h1) s1 + h0 s2 = 3 (h0 m1 + h1 m0);  s1 + s2 = 2 m1.
+void ParabolaDerivatives(const double* x, InterpolationWorkspace& w)
 {
   const std::vector<double>& slope = w.Slopes;
   std::vector<double>& d = w.Derivatives;
-  d.resize(n);
-  if (n == 3)
-  {
-    // Not-a-knot on three knots is the parabola through them:
-    //   s0 + s1 = 2 m0;  h1 s0 + 2 (h0 + h1) s1 + h0 s2 = 3 (h0 m1 + h1 m0);  s1 + s2 = 2 m1.
-    const double h0 = x[1] - x[0];
-    const double h1 = x[2] - x[1];
-    const double b0 = 2.0 * slope[0];
-    const double b1 = 3.0 * (h0 * slope[1] + h1 * slope[0]);
-    const double b2 = 2.0 * slope[1];
-    // Substitute s0 = b0 - s1 and s2 = b2 - s1 into the middle row.
-    d[1] = (b1 - h1 * b0 - h0 * b2) / (2.0 * (h0 + h1) - h1 - h0);
-    d[0] = b0 - d[1];
-    d[2] = b2 - d[1];
-    return;
-  }
-  w.Sub.assign(n, 0.0);
-  w.Diagonal.assign(n, 0.0);
-  w.Super.assign(n, 0.0);
-  w.Right.assign(n, 0.0);
-  for (std::size_t i = 1; i + 1 < n; ++i)
-  {
-    const double hPrevious = x[i] - x[i - 1];
-    const double hNext = x[i + 1] - x[i];
-    w.Sub[i] = hNext;
-    w.Diagonal[i] = 2.0 * (hPrevious + hNext);
-    w.Super[i] = hPrevious;
-    w.Right[i] = 3.0 * (hNext * slope[i - 1] + hPrevious * slope[i]);
-  }
-  // Not-a-knot: the third derivative is continuous across x[1] and across x[n-2].
+  d.resize(3);
   const double h0 = x[1] - x[0];
   const double h1 = x[2] - x[1];
-  const double span0 = x[2] - x[0];
-  w.Diagonal[0] = h1;
-  w.Super[0] = span0;
-  w.Right[0] = ((h0 + 2.0 * span0) * h1 * slope[0] + h0 * h0 * slope[1]) / span0;
-  const double hLast = x[n - 1] - x[n - 2];
-  const double hBefore = x[n - 2] - x[n - 3];
-  const double spanLast = x[n - 1] - x[n - 3];
-  w.Sub[n - 1] = spanLast;
-  w.Diagonal[n - 1] = hBefore;
-  w.Right[n - 1] =
-    (hLast * hLast * slope[n - 3] + (2.0 * spanLast + hLast) * hBefore * slope[n - 2]) / spanLast;
-  SolveTridiagonal(w.Sub, w.Diagonal, w.Super, w.Right);
-  d.swap(w.Right);
+  const double b0 = 2.0 * slope[0];
+  const double b1 = 3.0 * (h0 * slope[1] + h1 * slope[0]);
+  const double b2 = 2.0 * slope[1];
+  // Substitute s0 = b0 - s1 and s2 = b2 - s1 into the middle row.
+  d[1] = (b1 - h1 * b0 - h0 * b2) / (2.0 * (h0 + h1) - h1 - h0);
+  d[0] = b0 - d[1];
+  d[2] = b2 - d[1];
 }
 
 // PCHIP: Fritsch-Carlson weighted harmonic means inside, SciPy's one-sided three-point
@@ -207,10 +153,12 @@ void AkimaDerivatives(std::size_t n, InterpolationWorkspace& w)
   }
 }
 
-// Not-a-knot cubic spline derivatives for three axes sharing the knots (n >= 4): the
-// elimination factors and pivots depend on x alone, so the divisions of the Thomas
-// algorithm are done once, and the three right-hand sides run as independent chains.
-void CubicDerivativesAxes(const double* x, std::size_t n, InterpolationWorkspace& w)
+// Not-a-knot cubic spline derivatives for 1 to 3 axes sharing the knots (n >= 4), from
+// w.AxisSlopes into w.AxisDerivatives. The elimination factors and pivots of the Thomas
+// algorithm depend on x alone, so its divisions are done once, and the right-hand sides
+// of the axes run as independent chains. After the first elimination step every pivot is
+// positive: the system needs no pivoting.
+void CubicDerivativesAxes(const double* x, std::size_t n, int axes, InterpolationWorkspace& w)
 {
   std::vector<double>& sub = w.Sub;
   std::vector<double>& diagonal = w.Diagonal;
@@ -250,11 +198,12 @@ void CubicDerivativesAxes(const double* x, std::size_t n, InterpolationWorkspace
     pivots[i] = 1.0 / pivot;
   }
 
-  for (int a = 0; a < 3; ++a)
+  for (int a = 0; a < axes; ++a)
   {
     const std::vector<double>& slope = w.AxisSlopes[a];
     std::vector<double>& right = w.AxisRight[a];
     right.resize(n);
+    // Not-a-knot: the third derivative is continuous across x[1] and across x[n-2].
     for (std::size_t i = 1; i + 1 < n; ++i)
     {
       right[i] = 3.0 * ((x[i + 1] - x[i]) * slope[i - 1] + (x[i] - x[i - 1]) * slope[i]);
@@ -263,26 +212,27 @@ void CubicDerivativesAxes(const double* x, std::size_t n, InterpolationWorkspace
     right[n - 1] =
       (hLast * hLast * slope[n - 3] + (2.0 * spanLast + hLast) * hBefore * slope[n - 2]) / spanLast;
   }
-  std::vector<double>& r0 = w.AxisRight[0];
-  std::vector<double>& r1 = w.AxisRight[1];
-  std::vector<double>& r2 = w.AxisRight[2];
+  double* r[3] = { w.AxisRight[0].data(), w.AxisRight[1].data(), w.AxisRight[2].data() };
   for (std::size_t i = 1; i < n; ++i)
   {
     const double f = factors[i];
-    r0[i] -= f * r0[i - 1];
-    r1[i] -= f * r1[i - 1];
-    r2[i] -= f * r2[i - 1];
+    for (int a = 0; a < axes; ++a)
+    {
+      r[a][i] -= f * r[a][i - 1];
+    }
   }
-  r0[n - 1] *= pivots[n - 1];
-  r1[n - 1] *= pivots[n - 1];
-  r2[n - 1] *= pivots[n - 1];
+  for (int a = 0; a < axes; ++a)
+  {
+    r[a][n - 1] *= pivots[n - 1];
+  }
   for (std::size_t i = n - 1; i-- > 0;)
   {
-    r0[i] = (r0[i] - super[i] * r0[i + 1]) * pivots[i];
-    r1[i] = (r1[i] - super[i] * r1[i + 1]) * pivots[i];
-    r2[i] = (r2[i] - super[i] * r2[i + 1]) * pivots[i];
+    for (int a = 0; a < axes; ++a)
+    {
+      r[a][i] = (r[a][i] - super[i] * r[a][i + 1]) * pivots[i];
+    }
   }
-  for (int a = 0; a < 3; ++a)
+  for (int a = 0; a < axes; ++a)
   {
     w.AxisDerivatives[a].swap(w.AxisRight[a]);
   }
@@ -305,7 +255,7 @@ void InterpolateAxes(Interpolant kind, const double* x, const double* const y[3]
   {
     ComputeSlopes(x, y[a], n, workspace.AxisSlopes[a]);
   }
-  CubicDerivativesAxes(x, n, workspace);
+  CubicDerivativesAxes(x, n, 3, workspace);
   for (int a = 0; a < 3; ++a)
   {
     EvaluateHermite(x, y[a], n, workspace.AxisDerivatives[a].data(), workspace.AxisSlopes[a],
@@ -321,11 +271,19 @@ void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t
     EvaluateLinear(x, y, n, queries, values, m);
     return;
   }
+  if (kind == Interpolant::CubicNotAKnot && n >= 4)
+  {
+    ComputeSlopes(x, y, n, workspace.AxisSlopes[0]);
+    CubicDerivativesAxes(x, n, 1, workspace);
+    EvaluateHermite(
+      x, y, n, workspace.AxisDerivatives[0].data(), workspace.AxisSlopes[0], queries, values, m);
+    return;
+  }
   ComputeSlopes(x, y, n, workspace.Slopes);
   switch (kind)
   {
     case Interpolant::CubicNotAKnot:
-      CubicDerivatives(x, n, workspace);
+      ParabolaDerivatives(x, workspace);
       break;
     case Interpolant::Pchip:
       PchipDerivatives(x, n, workspace);

@@ -29,10 +29,10 @@ void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t
 // Reusable working memory, so that interpolating many joint axes allocates once.
 struct InterpolationWorkspace
 {
-  std::vector<double> Slopes;                      // (y[i+1] - y[i]) / (x[i+1] - x[i])
-  std::vector<double> Derivatives;                 // at the knots
-  std::vector<double> Sub, Diagonal, Super, Right; // tridiagonal system of the cubic spline
-  std::vector<double> Extended;                    // Akima's slopes with two extra on each side
+  std::vector<double> Slopes;               // (y[i+1] - y[i]) / (x[i+1] - x[i])
+  std::vector<double> Derivatives;          // at the knots
+  std::vector<double> Sub, Diagonal, Super; // tridiagonal system of the cubic spline
+  std::vector<double> Extended;             // Akima's slopes with two extra on each side
   std::vector<double> AxisSlopes[3], AxisDerivatives[3], AxisRight[3];
   std::vector<double> Factors, Pivots; // elimination factors and reciprocal pivots
 };
