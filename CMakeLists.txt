@@ -45,7 +45,8 @@ if (JITTER_WITH_PARAVIEW)
 elseif (JITTER_WITH_VTK)
   # The VTK module alone, against any VTK 9 (stock VTK 9.1 from Debian, for instance):
   # -DJITTER_WITH_PARAVIEW=OFF -DVTK_DIR=<prefix>/lib/cmake/vtk-9.x
-  find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOCore)
+  find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOCore
+    ParallelCore)
   vtk_module_scan(
     MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
     REQUEST_MODULES JitterCorrection::Filters

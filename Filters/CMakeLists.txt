@@ -4,7 +4,10 @@ set(classes
   vtkJointSequenceWriter)
 
 vtk_module_add_module(JitterCorrection::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  # What the filter and the writer do together across MPI processes.
+  SOURCES ProcessGroup.cxx
+  PRIVATE_HEADERS ProcessGroup.h)
 # The core is an implementation detail of the module: its headers are not part of the
 # module's interface, so it is linked privately.
 vtk_module_link(JitterCorrection::Filters PRIVATE JitterCorrectionCore jitter_warnings)

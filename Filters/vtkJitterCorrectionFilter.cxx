@@ -4,6 +4,7 @@
 #include "JitterCorrector.h"
 #include "JitterError.h"
 #include "JointTable.h"
+#include "ProcessGroup.h"
 #include "TimeSteps.h"
 
 #include "vtkAbstractArray.h"
@@ -15,6 +16,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -58,6 +60,15 @@ std::string TimeText(double t)
   return s.str();
 }
 
+// Whatever the threads or processes did first, the table lists events in pose, then
+// joint, order.
+void SortEvents(std::vector<jitter::Event>& events)
+{
+  std::sort(events.begin(), events.end(),
+    [](const jitter::Event& a, const jitter::Event& b)
+    { return a.FirstPose != b.FirstPose ? a.FirstPose < b.FirstPose : a.Joint < b.Joint; });
+}
+
 vtkSmartPointer<vtkIdTypeArray> CountArray(const char* name, std::size_t value)
 {
   auto array = vtkSmartPointer<vtkIdTypeArray>::New();
@@ -75,6 +86,8 @@ struct vtkJitterCorrectionFilter::Internals
   std::string TimesError;
   vtkExecutive* Upstream = nullptr;
   vtkMTimeType UpstreamMTime = 0;
+  int Piece = 0; // the piece of the recording the input holds
+  int Pieces = 1;
 
   // The whole input, gathered one time step per upstream execution.
   bool Pulling = false;
@@ -96,14 +109,19 @@ struct vtkJitterCorrectionFilter::Internals
   // The correction of the whole recording, made in place in Positions: Undo holds the
   // originals of the changed samples, so no second copy of the recording is kept.
   bool ResultReady = false;
-  vtkMTimeType ResultMTime = 0;
   std::string ResultError;
   std::vector<std::uint8_t> Labels;
   std::vector<std::uint8_t> Missing;
   jitter::UndoLog Undo;
-  std::vector<jitter::Event> Events; // in pose order, then joint order
-  jitter::Counts Totals;
   double MetresPerUnit = 1.0;
+
+  // What the output reports of the whole recording: when the input is distributed, the
+  // figures of every process's joints, with their indices in the whole recording.
+  bool Settled = false; // result or error known for the kept input and the properties
+  vtkMTimeType SettledMTime = 0;
+  std::vector<jitter::Event> Events; // in pose order, then joint order
+  std::vector<std::string> Names;    // of every joint of the recording
+  jitter::Counts Totals;
 
   // Positions hold the input again.
   void RestoreInput() { this->Undo.Restore(this->Positions.data()); }
@@ -124,6 +142,7 @@ struct vtkJitterCorrectionFilter::Internals
     this->Structure = nullptr;
     this->UnitFromData.clear();
     this->ResultReady = false;
+    this->Settled = false;
   }
 
   void FailInput(const std::string& why)
@@ -137,14 +156,37 @@ struct vtkJitterCorrectionFilter::Internals
     return "time step " + std::to_string(step) + " (t = " + TimeText(this->Times[step]) + " s)";
   }
 
+  // The names of the joints this process holds: the JointName point array, or Joint<i>
+  // (i counted from `offset`, the index of the first of them in the whole recording).
+  std::vector<std::string> LocalNames(vtkIdType offset) const
+  {
+    vtkStringArray* names = nullptr;
+    for (const auto& entry : this->PointArrays)
+    {
+      if (std::strcmp(entry.FirstStep->GetName(), "JointName") == 0)
+      {
+        names = vtkStringArray::SafeDownCast(entry.FirstStep);
+      }
+    }
+    std::vector<std::string> local;
+    for (vtkIdType j = 0; j < this->Joints; ++j)
+    {
+      local.push_back(names && j < names->GetNumberOfValues()
+                        ? names->GetValue(j)
+                        : "Joint" + std::to_string(offset + j));
+    }
+    return local;
+  }
+
   // Copies one time step of the input into the gathered recording; false on bad input.
-  bool Gather(vtkPolyData* input, std::size_t step)
+  // A piece of a distributed recording may hold no joints at all.
+  bool Gather(vtkPolyData* input, std::size_t step, bool emptyAllowed)
   {
     const std::size_t poses = this->Times.size();
     const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
     if (step == 0)
     {
-      if (points == 0)
+      if (points == 0 && !emptyAllowed)
       {
         this->FailInput("the input has no points (joints) at " + this->StepText(0));
         return false;
@@ -152,6 +194,10 @@ struct vtkJitterCorrectionFilter::Internals
       this->Joints = points;
       this->Positions.assign(poses * static_cast<std::size_t>(points) * 3, 0.0);
       this->Structure = vtkSmartPointer<vtkPolyData>::New();
+      if (!input)
+      {
+        return true;
+      }
       this->Structure->CopyStructure(input);
       this->Structure->GetCellData()->ShallowCopy(input->GetCellData());
       this->Structure->GetFieldData()->ShallowCopy(input->GetFieldData());
@@ -176,6 +222,10 @@ struct vtkJitterCorrectionFilter::Internals
                       this->StepText(0) + " to " + std::to_string(points) + " at " +
                       this->StepText(step) + "; every time step must hold the same joints");
       return false;
+    }
+    if (points == 0)
+    {
+      return true;
     }
 
     double* target = this->Positions.data() + step * static_cast<std::size_t>(points) * 3;
@@ -230,9 +280,26 @@ struct vtkJitterCorrectionFilter::Internals
 
 //------------------------------------------------------------------------------
 vtkJitterCorrectionFilter::vtkJitterCorrectionFilter()
-  : Internal(new Internals)
+  : Controller(vtkMultiProcessController::GetGlobalController())
+  , Internal(new Internals)
 {
   this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Controller != controller)
+  {
+    this->Controller = controller;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkMultiProcessController* vtkJitterCorrectionFilter::GetController()
+{
+  return this->Controller;
 }
 
 //------------------------------------------------------------------------------
@@ -285,9 +352,25 @@ int vtkJitterCorrectionFilter::RequestInformation(
 
 //------------------------------------------------------------------------------
 int vtkJitterCorrectionFilter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   Internals& internal = *this->Internal;
+  // The executive has passed the piece request on upstream; a different piece is a
+  // different input.
+  const int port = std::max(0, request->Get(vtkExecutive::FROM_OUTPUT_PORT()));
+  vtkInformation* outInfo = outputVector->GetInformationObject(port);
+  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+                      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+                      : 0;
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+                       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+                       : 1;
+  if (piece != internal.Piece || pieces != internal.Pieces)
+  {
+    internal.ForgetInput();
+    internal.Piece = piece;
+    internal.Pieces = pieces;
+  }
   if (!internal.Temporal || !internal.TimesError.empty())
   {
     return 1; // the request goes upstream as it came
@@ -331,10 +414,15 @@ int vtkJitterCorrectionFilter::RequestData(
     return 1;
   }
 
+  // Collective steps below are taken by every process at the same point: pulling the input
+  // involves none, so a process that stops early on bad input simply waits for the others.
+  vtkMultiProcessController* group =
+    jitter::parallel::DistributedGroup(this->Controller, internal.Piece, internal.Pieces);
   if (internal.Pulling)
   {
     const std::size_t step = internal.NextStep;
-    if (internal.Gather(input, step) && ++internal.NextStep < internal.Times.size())
+    if (internal.Gather(input, step, group != nullptr) &&
+        ++internal.NextStep < internal.Times.size())
     {
       request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
       return 1;
@@ -343,17 +431,26 @@ int vtkJitterCorrectionFilter::RequestData(
     internal.Pulling = false;
     internal.InputReady = internal.InputError.empty();
     internal.ResultReady = false;
+    internal.Settled = false;
+  }
+
+  if (!internal.Settled || this->GetMTime() > internal.SettledMTime)
+  {
+    internal.ResultReady = false;
+    internal.ResultError.clear();
+    if (internal.InputError.empty())
+    {
+      this->Correct();
+    }
+    this->Share(group);
+    internal.Settled = true;
+    internal.SettledMTime = this->GetMTime();
   }
   if (!internal.InputError.empty())
   {
     vtkErrorMacro("Invalid input: " << internal.InputError);
     output->Initialize();
     return 1;
-  }
-
-  if (!internal.ResultReady || this->GetMTime() > internal.ResultMTime)
-  {
-    this->Correct();
   }
   if (!internal.ResultError.empty())
   {
@@ -379,7 +476,6 @@ void vtkJitterCorrectionFilter::Correct()
   Internals& internal = *this->Internal;
   internal.ResultReady = false;
   internal.ResultError.clear();
-  internal.ResultMTime = this->GetMTime();
 
   jitter::Parameters parameters;
   parameters.VelocityThreshold = this->VelocityThreshold;
@@ -475,10 +571,7 @@ void vtkJitterCorrectionFilter::Correct()
     {
       internal.Events.insert(internal.Events.end(), list.begin(), list.end());
     }
-    // Whatever the threads did first, the table lists events in pose, then joint, order.
-    std::sort(internal.Events.begin(), internal.Events.end(),
-      [](const jitter::Event& a, const jitter::Event& b)
-      { return a.FirstPose != b.FirstPose ? a.FirstPose < b.FirstPose : a.Joint < b.Joint; });
+    SortEvents(internal.Events);
     internal.ResultReady = true;
     ++this->NumberOfCorrections;
   }
@@ -496,6 +589,72 @@ void vtkJitterCorrectionFilter::Correct()
     internal.RestoreInput();
     internal.ResultError = "not enough memory to correct the recording";
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
+{
+  Internals& internal = *this->Internal;
+  const bool failed = !internal.InputError.empty() || !internal.ResultError.empty();
+  if (!group)
+  {
+    if (!failed)
+    {
+      internal.Names = internal.LocalNames(0);
+    }
+    return;
+  }
+
+  // A recording is corrected whole or not at all: figures of some pieces only would be
+  // wrong totals.
+  const int firstFailure = jitter::parallel::FirstFailure(group, failed);
+  if (firstFailure >= 0)
+  {
+    if (!failed)
+    {
+      internal.ResultError =
+        "process " + std::to_string(firstFailure) +
+        " could not correct its joints (see its error), so the recording is left uncorrected";
+      internal.ResultReady = false;
+    }
+    return;
+  }
+
+  const std::vector<vtkIdType> joints = jitter::parallel::AllGather(group, internal.Joints);
+  const vtkIdType offset = jitter::parallel::Offset(group, joints);
+  internal.Names = jitter::parallel::AllGather(group, internal.LocalNames(offset));
+
+  vtkIdType totals[3] = { static_cast<vtkIdType>(internal.Totals.Twitches),
+    static_cast<vtkIdType>(internal.Totals.Jumps),
+    static_cast<vtkIdType>(internal.Totals.CorrectedPoints) };
+  jitter::parallel::AllSum(group, totals, 3);
+  internal.Totals.Twitches = static_cast<std::size_t>(totals[0]);
+  internal.Totals.Jumps = static_cast<std::size_t>(totals[1]);
+  internal.Totals.CorrectedPoints = static_cast<std::size_t>(totals[2]);
+
+  constexpr std::size_t fields = 4; // joint, type, first pose, last pose
+  std::vector<vtkIdType> integers;
+  std::vector<double> peaks;
+  for (const jitter::Event& e : internal.Events)
+  {
+    integers.insert(
+      integers.end(), { offset + static_cast<vtkIdType>(e.Joint), static_cast<vtkIdType>(e.Type),
+                        static_cast<vtkIdType>(e.FirstPose), static_cast<vtkIdType>(e.LastPose) });
+    peaks.push_back(e.PeakSpeed);
+  }
+  integers = jitter::parallel::AllGather(group, integers);
+  peaks = jitter::parallel::AllGather(group, peaks);
+  internal.Events.resize(peaks.size());
+  for (std::size_t i = 0; i < peaks.size(); ++i)
+  {
+    jitter::Event& e = internal.Events[i];
+    e.Joint = static_cast<std::size_t>(integers[i * fields]);
+    e.Type = static_cast<jitter::Label>(integers[i * fields + 1]);
+    e.FirstPose = static_cast<std::size_t>(integers[i * fields + 2]);
+    e.LastPose = static_cast<std::size_t>(integers[i * fields + 3]);
+    e.PeakSpeed = peaks[i];
+  }
+  SortEvents(internal.Events);
 }
 
 //------------------------------------------------------------------------------
@@ -588,21 +747,12 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
   auto startTime = column(vtkSmartPointer<vtkDoubleArray>::New(), "StartTime");
   auto endTime = column(vtkSmartPointer<vtkDoubleArray>::New(), "EndTime");
   auto peakSpeed = column(vtkSmartPointer<vtkDoubleArray>::New(), "PeakSpeed");
-  vtkStringArray* names = nullptr;
-  for (const auto& entry : internal.PointArrays)
-  {
-    if (std::strcmp(entry.FirstStep->GetName(), "JointName") == 0)
-    {
-      names = vtkStringArray::SafeDownCast(entry.FirstStep);
-    }
-  }
   for (vtkIdType r = 0; r < rows; ++r)
   {
     const jitter::Event& e = internal.Events[static_cast<std::size_t>(r)];
     const auto j = static_cast<vtkIdType>(e.Joint);
     joint->SetValue(r, j);
-    jointName->SetValue(r,
-      names && j < names->GetNumberOfValues() ? names->GetValue(j) : "Joint" + std::to_string(j));
+    jointName->SetValue(r, e.Joint < internal.Names.size() ? internal.Names[e.Joint] : "");
     switch (e.Type)
     {
       case jitter::Label::Twitch:
@@ -639,4 +789,5 @@ void vtkJitterCorrectionFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LengthUnit: " << this->LengthUnit << "\n";
   os << indent << "TreatZerosAsMissing: " << this->TreatZerosAsMissing << "\n";
   os << indent << "NumberOfCorrections: " << this->NumberOfCorrections << "\n";
+  os << indent << "Controller: " << this->Controller.GetPointer() << "\n";
 }

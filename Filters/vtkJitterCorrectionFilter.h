@@ -24,13 +24,22 @@
  * `Joint` (index), `JointName`, `Type` (twitch, jump, held, detected), `FirstPose`,
  * `LastPose`, `StartTime`, `EndTime` (s) and `PeakSpeed` (m/s, the fastest step of the
  * input across the event). It is the same at every time.
+ *
+ * Distributed (piece r of N on process r of the Controller's N, as ParaView's pvbatch and
+ * pvserver ask): each process corrects the joints of its piece, a contiguous block of the
+ * recording's joints in rank order (what vtkJointSequenceReader delivers). The totals and
+ * the artifact table are then shared, so that every process holds the whole recording's
+ * figures, with joint indices of the whole recording. The correction is the same, bit for
+ * bit, whatever the number of processes.
  */
 #ifndef vtkJitterCorrectionFilter_h
 #define vtkJitterCorrectionFilter_h
 
 #include "JitterCorrectionFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // for the controller
 
+class vtkMultiProcessController;
 class vtkTable;
 
 #include <cstddef>
@@ -147,6 +156,16 @@ public:
    */
   vtkGetMacro(NumberOfCorrections, int);
 
+  ///@{
+  /**
+   * The processes that share totals and events when the input is distributed, one piece
+   * per process. The global controller by default; none (or a single process) means the
+   * input is the whole recording.
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController();
+  ///@}
+
 protected:
   vtkJitterCorrectionFilter();
   ~vtkJitterCorrectionFilter() override;
@@ -165,9 +184,11 @@ protected:
   int LengthUnit = AUTO;
   vtkTypeBool TreatZerosAsMissing = 0;
   int NumberOfCorrections = 0;
+  vtkSmartPointer<vtkMultiProcessController> Controller;
 
 private:
   void Correct();
+  void Share(vtkMultiProcessController* group);
   void FillOutput(std::size_t step, vtkPolyData* output);
   void FillEvents(vtkTable* table);
 

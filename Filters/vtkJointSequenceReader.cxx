@@ -30,12 +30,62 @@ struct vtkJointSequenceReader::Internals
 {
   bool Loaded = false;
   jitter::JointTable Table;
-  // Shared by every time step's output: they do not change with time, and sharing them
-  // lets downstream filters keep them once instead of once per step.
-  vtkSmartPointer<vtkStringArray> JointNames;
+  std::vector<std::pair<std::size_t, std::size_t>> Bones; // joint indices of the file
+
+  // The piece last asked for: a contiguous block of joints [FirstJoint, EndJoint).
+  int Piece = -1;
+  int Pieces = 0;
+  std::size_t FirstJoint = 0;
+  std::size_t EndJoint = 0;
+  // Shared by every time step's output of that piece: they do not change with time, and
+  // sharing them lets downstream filters keep them once instead of once per step.
+  vtkSmartPointer<vtkStringArray> PieceNames;
   vtkSmartPointer<vtkStringArray> LengthUnit;
-  vtkSmartPointer<vtkCellArray> Vertices;
-  vtkSmartPointer<vtkCellArray> Bones;
+  vtkSmartPointer<vtkCellArray> PieceVertices;
+  vtkSmartPointer<vtkCellArray> PieceBones;
+
+  void SelectPiece(int piece, int pieces)
+  {
+    if (piece == this->Piece && pieces == this->Pieces)
+    {
+      return;
+    }
+    this->Piece = piece;
+    this->Pieces = pieces;
+    const std::size_t joints = this->Table.Joints();
+    const auto p = static_cast<std::size_t>(std::max(0, piece));
+    const auto n = static_cast<std::size_t>(std::max(1, pieces));
+    this->FirstJoint = std::min(joints, joints * p / n);
+    this->EndJoint = std::min(joints, joints * (p + 1) / n);
+
+    const auto first = static_cast<vtkIdType>(this->FirstJoint);
+    const auto count = static_cast<vtkIdType>(this->EndJoint - this->FirstJoint);
+    this->PieceNames = vtkSmartPointer<vtkStringArray>::New();
+    this->PieceNames->SetName("JointName");
+    this->PieceNames->SetNumberOfValues(count);
+    this->PieceVertices = vtkSmartPointer<vtkCellArray>::New();
+    for (vtkIdType j = 0; j < count; ++j)
+    {
+      this->PieceNames->SetValue(j, this->Table.JointNames[static_cast<std::size_t>(first + j)]);
+      this->PieceVertices->InsertNextCell(1, &j);
+    }
+    // A bone whose ends fall in different pieces is drawn by neither.
+    this->PieceBones = nullptr;
+    for (const auto& [from, to] : this->Bones)
+    {
+      if (from >= this->FirstJoint && from < this->EndJoint && to >= this->FirstJoint &&
+          to < this->EndJoint)
+      {
+        if (!this->PieceBones)
+        {
+          this->PieceBones = vtkSmartPointer<vtkCellArray>::New();
+        }
+        const vtkIdType ends[2] = { static_cast<vtkIdType>(from) - first,
+          static_cast<vtkIdType>(to) - first };
+        this->PieceBones->InsertNextCell(2, ends);
+      }
+    }
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -107,6 +157,8 @@ int vtkJointSequenceReader::RequestInformation(
   Internals& internal = *this->Internal;
   internal.Loaded = false;
   internal.Table = jitter::JointTable();
+  internal.Bones.clear();
+  internal.Piece = -1;
   this->SetErrorCode(vtkErrorCode::NoError);
   // A bad file is reported once, clearly, and gives an empty output; the pipeline itself
   // carries on (returning failure would add the executive's own, much less readable,
@@ -135,31 +187,12 @@ int vtkJointSequenceReader::RequestInformation(
   }
   const jitter::JointTable& table = internal.Table;
 
-  internal.JointNames = vtkSmartPointer<vtkStringArray>::New();
-  internal.JointNames->SetName("JointName");
-  internal.JointNames->SetNumberOfValues(static_cast<vtkIdType>(table.Joints()));
-  for (std::size_t j = 0; j < table.Joints(); ++j)
-  {
-    internal.JointNames->SetValue(static_cast<vtkIdType>(j), table.JointNames[j]);
-  }
   internal.LengthUnit = vtkSmartPointer<vtkStringArray>::New();
   internal.LengthUnit->SetName("LengthUnit");
   internal.LengthUnit->InsertNextValue(table.LengthUnit);
-  internal.Vertices = vtkSmartPointer<vtkCellArray>::New();
-  for (vtkIdType j = 0; j < static_cast<vtkIdType>(table.Joints()); ++j)
+  if (this->ConnectSkeleton)
   {
-    internal.Vertices->InsertNextCell(1, &j);
-  }
-  internal.Bones = nullptr;
-  const auto bones = jitter::SkeletonBones(table.JointNames);
-  if (this->ConnectSkeleton && !bones.empty())
-  {
-    internal.Bones = vtkSmartPointer<vtkCellArray>::New();
-    for (const auto& [from, to] : bones)
-    {
-      const vtkIdType ends[2] = { static_cast<vtkIdType>(from), static_cast<vtkIdType>(to) };
-      internal.Bones->InsertNextCell(2, ends);
-    }
+    internal.Bones = jitter::SkeletonBones(table.JointNames);
   }
   for (const std::string& warning : table.Warnings)
   {
@@ -172,6 +205,8 @@ int vtkJointSequenceReader::RequestInformation(
     static_cast<int>(table.Times.size()));
   const double range[2] = { table.Times.front(), table.Times.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  // Joints are independent: a piece is a block of them, at every time step.
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   return 1;
 }
 
@@ -196,22 +231,30 @@ int vtkJointSequenceReader::RequestData(
       table.Times, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
   }
 
-  const vtkIdType joints = static_cast<vtkIdType>(table.Joints());
+  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+                      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+                      : 0;
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+                       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+                       : 1;
+  internal.SelectPiece(piece, pieces);
+
+  const auto joints = static_cast<vtkIdType>(internal.EndJoint - internal.FirstJoint);
   auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(joints);
-  std::copy_n(
-    table.Positions.data() + step * table.Joints() * 3, joints * 3, coordinates->GetPointer(0));
+  std::copy_n(table.Positions.data() + (step * table.Joints() + internal.FirstJoint) * 3,
+    joints * 3, coordinates->GetPointer(0));
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coordinates);
 
   output->SetPoints(points);
-  output->SetVerts(internal.Vertices);
-  if (internal.Bones)
+  output->SetVerts(internal.PieceVertices);
+  if (internal.PieceBones)
   {
-    output->SetLines(internal.Bones);
+    output->SetLines(internal.PieceBones);
   }
-  output->GetPointData()->AddArray(internal.JointNames);
+  output->GetPointData()->AddArray(internal.PieceNames);
   output->GetFieldData()->AddArray(internal.LengthUnit);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), table.Times[step]);
   return 1;

@@ -10,8 +10,10 @@
  * samples, NaN). The output holds one point (double precision)
  * and one vertex per joint, the string point array `JointName`, the string field array
  * `LengthUnit` ("m" unless the file says otherwise), and announces the timestamps as
- * TIME_STEPS. A malformed file is an error naming the file and the line; the output is then
- * empty and GetErrorCode() is not vtkErrorCode::NoError.
+ * TIME_STEPS. It honours piece requests: piece r of N holds the r-th of N contiguous
+ * blocks of joints (bones whose ends fall in different pieces are left out), so that MPI
+ * processes each read and correct a share of the joints. A malformed file is an error naming the
+ * file and the line; the output is then empty and GetErrorCode() is not vtkErrorCode::NoError.
  */
 #ifndef vtkJointSequenceReader_h
 #define vtkJointSequenceReader_h

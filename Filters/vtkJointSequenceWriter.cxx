@@ -4,12 +4,14 @@
 #include "JitterError.h"
 #include "JointTable.h"
 #include "JointTableWriter.h"
+#include "ProcessGroup.h"
 
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -26,8 +28,18 @@ struct vtkJointSequenceWriter::Internals
 {
   std::vector<double> Times; // the input's TIME_STEPS; empty for a single step
   std::size_t NextStep = 0;
-  std::size_t Joints = 0;
+  std::size_t Joints = 0; // of this process's piece
+
+  // When the input is distributed, every step's pieces are gathered on the first process,
+  // which alone writes. Null in a serial run.
+  vtkMultiProcessController* Group = nullptr;
+  std::vector<vtkIdType> Lengths; // of each process's part of a step: 1 + 3 x its joints
+  std::vector<vtkIdType> Offsets;
+  std::vector<double> Sent;
+  std::vector<double> Received;
+
   // Rows go to the file as the steps arrive; nothing replaces FileName before Commit().
+  jitter::JointTable Description; // names and unit, for the header
   std::unique_ptr<jitter::TableFileWriter> File;
   std::vector<double> Row;
 
@@ -35,14 +47,32 @@ struct vtkJointSequenceWriter::Internals
   {
     this->NextStep = 0;
     this->Joints = 0;
+    this->Group = nullptr;
     this->File.reset(); // removes an uncommitted temporary file
   }
 };
 
 //------------------------------------------------------------------------------
 vtkJointSequenceWriter::vtkJointSequenceWriter()
-  : Internal(new Internals)
+  : Controller(vtkMultiProcessController::GetGlobalController())
+  , Internal(new Internals)
 {
+}
+
+//------------------------------------------------------------------------------
+void vtkJointSequenceWriter::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Controller != controller)
+  {
+    this->Controller = controller;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkMultiProcessController* vtkJointSequenceWriter::GetController()
+{
+  return this->Controller;
 }
 
 //------------------------------------------------------------------------------
@@ -83,6 +113,13 @@ vtkTypeBool vtkJointSequenceWriter::ProcessRequest(
       inInfo->Set(
         vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), internal.Times[internal.NextStep]);
     }
+    if (inInfo)
+    {
+      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), this->Piece);
+      inInfo->Set(
+        vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), this->NumberOfPieces);
+      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    }
     return 1;
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
@@ -93,91 +130,204 @@ int vtkJointSequenceWriter::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   Internals& internal = *this->Internal;
-  this->SetErrorCode(vtkErrorCode::NoError);
-  auto fail = [&](const std::string& why, unsigned long code)
-  {
-    vtkErrorMacro(<< why);
-    this->SetErrorCode(code);
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    internal.Reset();
-    return 1;
-  };
-  if (!this->FileName || !*this->FileName)
-  {
-    return fail(
-      "No FileName set: give the table (.tsv or .csv) to write.", vtkErrorCode::NoFileNameError);
-  }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   const std::size_t step = internal.NextStep;
   const std::size_t steps = std::max<std::size_t>(internal.Times.size(), 1);
-  const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
-  try
+  if (step == 0)
   {
-    if (step == 0)
-    {
-      if (points == 0)
-      {
-        return fail(std::string(this->FileName) + ": nothing to write, the input has no points",
-          vtkErrorCode::UnknownError);
-      }
-      jitter::JointTable description;
-      auto* names =
-        vtkStringArray::SafeDownCast(input->GetPointData()->GetAbstractArray("JointName"));
-      for (vtkIdType j = 0; j < points; ++j)
-      {
-        description.JointNames.push_back(names && j < names->GetNumberOfValues()
-                                           ? names->GetValue(j)
-                                           : "Joint" + std::to_string(j));
-      }
-      if (auto* unit =
-            vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("LengthUnit")))
-      {
-        if (unit->GetNumberOfValues() > 0)
-        {
-          const std::string canonical = jitter::CanonicalLengthUnit(unit->GetValue(0));
-          description.LengthUnit = canonical.empty() ? description.LengthUnit : canonical;
-        }
-      }
-      internal.Joints = static_cast<std::size_t>(points);
-      internal.File = std::make_unique<jitter::TableFileWriter>(this->FileName);
-      internal.File->WriteHeader(description, jitter::DelimiterForPath(this->FileName));
-    }
-    else if (static_cast<std::size_t>(points) != internal.Joints)
-    {
-      return fail(std::string(this->FileName) + ": the number of points changes from " +
-                    std::to_string(internal.Joints) + " to " + std::to_string(points) +
-                    " at time step " + std::to_string(step),
-        vtkErrorCode::UnknownError);
-    }
+    this->SetErrorCode(vtkErrorCode::NoError);
+    internal.Group =
+      jitter::parallel::DistributedGroup(this->Controller, this->Piece, this->NumberOfPieces);
+  }
+  vtkMultiProcessController* group = internal.Group;
+  const bool root = !group || group->GetLocalProcessId() == 0;
 
-    internal.Row.resize(internal.Joints * 3);
+  // What this process holds of the step: a status, then three coordinates per joint.
+  std::string problem;
+  unsigned long code = vtkErrorCode::UnknownError;
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
+  std::vector<std::string> names;
+  std::string unit;
+  if (!this->FileName || !*this->FileName)
+  {
+    problem = "No FileName set: give the table (.tsv or .csv) to write.";
+    code = vtkErrorCode::NoFileNameError;
+  }
+  else if (step == 0)
+  {
+    auto* jointNames =
+      input ? vtkStringArray::SafeDownCast(input->GetPointData()->GetAbstractArray("JointName"))
+            : nullptr;
+    for (vtkIdType j = 0; j < points; ++j)
+    {
+      names.push_back(jointNames && j < jointNames->GetNumberOfValues() ? jointNames->GetValue(j)
+                                                                        : std::string());
+    }
+    auto* unitArray =
+      input ? vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("LengthUnit"))
+            : nullptr;
+    unit = unitArray && unitArray->GetNumberOfValues() > 0 ? unitArray->GetValue(0) : "";
+    internal.Joints = static_cast<std::size_t>(points);
+  }
+  else if (static_cast<std::size_t>(points) != internal.Joints)
+  {
+    problem = std::string(this->FileName) + ": the number of points changes from " +
+              std::to_string(internal.Joints) + " to " + std::to_string(points) + " at time step " +
+              std::to_string(step);
+  }
+  internal.Sent.assign(1 + internal.Joints * 3, 0.0);
+  internal.Sent[0] = problem.empty() ? 1.0 : 0.0;
+  if (problem.empty() && points > 0)
+  {
     vtkDataArray* coordinates = input->GetPoints()->GetData();
     for (vtkIdType p = 0; p < points; ++p)
     {
-      coordinates->GetTuple(p, internal.Row.data() + 3 * p);
+      coordinates->GetTuple(p, internal.Sent.data() + 1 + 3 * p);
+    }
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    this->SetErrorCode(code);
+  }
+
+  // The first step tells the first process how the table is made up.
+  if (step == 0)
+  {
+    internal.Description = jitter::JointTable();
+    std::vector<vtkIdType> joints{ points };
+    std::vector<std::string> units{ unit };
+    if (group)
+    {
+      joints = jitter::parallel::AllGather(group, points);
+      names = jitter::parallel::AllGather(group, names);
+      units = jitter::parallel::AllGather(group, units);
+    }
+    internal.Lengths.clear();
+    internal.Offsets.clear();
+    vtkIdType length = 0;
+    for (vtkIdType count : joints)
+    {
+      internal.Offsets.push_back(length);
+      internal.Lengths.push_back(1 + 3 * count);
+      length += 1 + 3 * count;
+    }
+    internal.Received.assign(static_cast<std::size_t>(length), 0.0);
+    for (std::size_t j = 0; j < names.size(); ++j)
+    {
+      internal.Description.JointNames.push_back(
+        names[j].empty() ? "Joint" + std::to_string(j) : names[j]);
+    }
+    for (const std::string& u : units)
+    {
+      const std::string canonical = jitter::CanonicalLengthUnit(u);
+      if (!canonical.empty())
+      {
+        internal.Description.LengthUnit = canonical;
+        break;
+      }
+    }
+  }
+
+  if (group)
+  {
+    group->GatherV(internal.Sent.data(), internal.Received.data(),
+      static_cast<vtkIdType>(internal.Sent.size()), internal.Lengths.data(),
+      internal.Offsets.data(), 0);
+  }
+  else
+  {
+    internal.Received = internal.Sent;
+  }
+
+  // The first process writes, and tells the others whether to go on.
+  enum Decision
+  {
+    GoOn = 0,
+    Done = 1,
+    Failed = 2
+  };
+  int decision = GoOn;
+  if (root)
+  {
+    decision = this->WriteStep(step, steps);
+  }
+  if (group)
+  {
+    group->Broadcast(&decision, 1, 0);
+  }
+  if (decision == GoOn)
+  {
+    ++internal.NextStep;
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return 1;
+  }
+  if (decision == Failed && this->GetErrorCode() == vtkErrorCode::NoError)
+  {
+    this->SetErrorCode(vtkErrorCode::UnknownError); // the first process said why
+  }
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  internal.Reset();
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkJointSequenceWriter::WriteStep(std::size_t step, std::size_t steps)
+{
+  Internals& internal = *this->Internal;
+  const std::string file = this->FileName ? this->FileName : "";
+  try
+  {
+    // Every process's piece, in rank order, is one row: a status, then its coordinates.
+    internal.Row.clear();
+    for (std::size_t p = 0; p < internal.Lengths.size(); ++p)
+    {
+      const double* piece = internal.Received.data() + internal.Offsets[p];
+      if (piece[0] != 1.0)
+      {
+        if (p > 0)
+        {
+          vtkErrorMacro(<< file << ": process " << p << " could not give time step " << step
+                        << " (see its error); nothing is written");
+        }
+        internal.File.reset();
+        return 2;
+      }
+      internal.Row.insert(internal.Row.end(), piece + 1, piece + internal.Lengths[p]);
+    }
+    if (step == 0)
+    {
+      if (internal.Row.empty())
+      {
+        vtkErrorMacro(<< file << ": nothing to write, the input has no points");
+        this->SetErrorCode(vtkErrorCode::UnknownError);
+        return 2;
+      }
+      internal.File = std::make_unique<jitter::TableFileWriter>(file);
+      internal.File->WriteHeader(internal.Description, jitter::DelimiterForPath(file));
     }
     internal.File->WriteRow(internal.Times.empty() ? 0.0 : internal.Times[step],
       internal.Row.data(), internal.Row.size());
-
-    if (++internal.NextStep < steps)
+    if (step + 1 < steps)
     {
-      request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
-      return 1;
+      return 0;
     }
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
     internal.File->Commit();
+    internal.File.reset();
+    return 1;
   }
   catch (const jitter::Error& error)
   {
-    return fail(error.what(), vtkErrorCode::CannotOpenFileError);
+    vtkErrorMacro(<< error.what());
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
   }
   catch (const std::bad_alloc&)
   {
-    return fail(std::string(this->FileName) + ": not enough memory to write the table",
-      vtkErrorCode::OutOfDiskSpaceError);
+    vtkErrorMacro(<< file << ": not enough memory to write the table");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
   }
-  internal.Reset();
-  return 1;
+  internal.File.reset(); // removes the temporary file
+  return 2;
 }
 
 //------------------------------------------------------------------------------
@@ -185,4 +335,6 @@ void vtkJointSequenceWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "Piece: " << this->Piece << " of " << this->NumberOfPieces << "\n";
+  os << indent << "Controller: " << this->Controller.GetPointer() << "\n";
 }

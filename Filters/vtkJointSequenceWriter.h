@@ -9,14 +9,23 @@
  * `LengthUnit`. Every number is written as the shortest text that reads back to the same
  * double. The table goes to a temporary file that replaces FileName only once it is
  * complete, so a failure never leaves a half-written or clobbered file.
+ *
+ * Distributed (Piece r of NumberOfPieces N on process r of the Controller's N, as ParaView
+ * sets it on every process): each process asks for its piece, the pieces of every time
+ * step are gathered on process 0 in rank order, and process 0 alone writes the whole
+ * table. With pieces from vtkJointSequenceReader, the joints are in the file's order.
  */
 #ifndef vtkJointSequenceWriter_h
 #define vtkJointSequenceWriter_h
 
 #include "JitterCorrectionFiltersModule.h"
+#include "vtkSmartPointer.h" // for the controller
 #include "vtkWriter.h"
 
+#include <cstddef>
 #include <memory>
+
+class vtkMultiProcessController;
 
 class JITTERCORRECTIONFILTERS_EXPORT vtkJointSequenceWriter : public vtkWriter
 {
@@ -33,6 +42,26 @@ public:
   vtkGetStringMacro(FileName);
   ///@}
 
+  ///@{
+  /**
+   * The piece this process asks for, of NumberOfPieces (0 of 1 by default: the whole
+   * input). ParaView sets both on each process.
+   */
+  vtkSetClampMacro(Piece, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Piece, int);
+  vtkSetClampMacro(NumberOfPieces, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfPieces, int);
+  ///@}
+
+  ///@{
+  /**
+   * The processes that gather the pieces when there is one per process; the global
+   * controller by default.
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController();
+  ///@}
+
   vtkTypeBool ProcessRequest(
     vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -45,8 +74,14 @@ protected:
   void WriteData() override {}
 
   char* FileName = nullptr;
+  int Piece = 0;
+  int NumberOfPieces = 1;
+  vtkSmartPointer<vtkMultiProcessController> Controller;
 
 private:
+  // Writes the gathered step (on the first process); 0 go on, 1 done, 2 failed.
+  int WriteStep(std::size_t step, std::size_t steps);
+
   vtkJointSequenceWriter(const vtkJointSequenceWriter&) = delete;
   void operator=(const vtkJointSequenceWriter&) = delete;
 

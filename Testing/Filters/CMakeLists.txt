@@ -2,6 +2,7 @@ add_executable(JitterFilterTests
   FilterPipelineTest.cxx
   FilterGoldenTest.cxx
   JointSequenceIOTest.cxx
+  PiecesTest.cxx
   PipelineTestUtilities.cxx)
 target_link_libraries(JitterFilterTests PRIVATE
   JitterCorrection::Filters

@@ -2,6 +2,7 @@
 find_program(JITTER_PVPYTHON pvpython REQUIRED)
 find_program(JITTER_PVBATCH pvbatch REQUIRED)
 find_program(JITTER_MPIRUN NAMES mpirun mpiexec REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 set(plugin "$<TARGET_FILE:JitterCorrection>")
 set(environment "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
@@ -34,19 +35,19 @@ add_test(NAME pvpython.plugin_path
 set_tests_properties(pvpython.plugin_path PROPERTIES
   ENVIRONMENT "${environment};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:JitterCorrection>" TIMEOUT 600)
 
-# Open MPI refuses to start as root unless told; CI runs as root. Two ranks on two cores
-# may still need --oversubscribe where fewer slots are detected.
-add_test(NAME pvbatch.mpi2
-  COMMAND "${JITTER_MPIRUN}" --allow-run-as-root --oversubscribe -np 2
-    "${JITTER_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/test_pvbatch_mpi.py"
-    "${plugin}" "${JITTER_GOLDEN_DIR}")
-set_tests_properties(pvbatch.mpi2 PROPERTIES ENVIRONMENT "${environment}" TIMEOUT 600)
+# ParaView's MPI engine: pvbatch on 1, 2 and 4 processes and a 2-process pvserver must
+# write the same table, bit for bit, and every process must report the global figures.
+find_program(JITTER_PVSERVER pvserver REQUIRED)
+add_test(NAME mpi.identical_results
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_identical.py"
+    "${JITTER_MPIRUN}" "${JITTER_PVBATCH}" "${JITTER_PVSERVER}" "${JITTER_PVPYTHON}"
+    "${plugin}" "${JITTER_GOLDEN_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/mpi")
+set_tests_properties(mpi.identical_results PROPERTIES ENVIRONMENT "${environment}" TIMEOUT 900)
 
 # The plugin in the real ParaView client, in an Xvfb window; leaves a screenshot in the
 # build tree. Not in a sanitizer build: the client and Xvfb would need the sanitizer
 # runtimes preloaded too.
 find_program(JITTER_PARAVIEW paraview REQUIRED)
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 if (NOT JITTER_SANITIZE)
 add_test(NAME gui.paraview_window
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_gui_window.py"

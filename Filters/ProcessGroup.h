@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The processes of a distributed pipeline (piece r of N on MPI rank r of N) and the
+// collective steps the filter and the writer take together. Every function taking a group
+// is collective: each process of the group calls it, in the same order, or they all wait.
+#ifndef jitter_ProcessGroup_h
+#define jitter_ProcessGroup_h
+
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+class vtkInformation;
+class vtkMultiProcessController;
+
+namespace jitter
+{
+namespace parallel
+{
+
+// The controller through which the processes share their results, or null when the
+// request in `info` (UPDATE_PIECE_NUMBER and UPDATE_NUMBER_OF_PIECES) is not one piece per
+// process of `controller`: a serial run, or pieces streamed one after another.
+vtkMultiProcessController* DistributedGroup(
+  vtkMultiProcessController* controller, vtkInformation* info);
+vtkMultiProcessController* DistributedGroup(
+  vtkMultiProcessController* controller, int piece, int pieces);
+
+// Every process's value, in rank order.
+std::vector<vtkIdType> AllGather(vtkMultiProcessController* group, vtkIdType local);
+
+// Every process's values one after another, in rank order.
+std::vector<vtkIdType> AllGather(
+  vtkMultiProcessController* group, const std::vector<vtkIdType>& local);
+std::vector<double> AllGather(vtkMultiProcessController* group, const std::vector<double>& local);
+std::vector<std::string> AllGather(
+  vtkMultiProcessController* group, const std::vector<std::string>& local);
+
+// Sums `values` over the processes, in place on every process.
+void AllSum(vtkMultiProcessController* group, vtkIdType* values, int count);
+
+// The lowest rank for which `failed` is true, or -1 when none failed.
+int FirstFailure(vtkMultiProcessController* group, bool failed);
+
+// The sum of the counts of the processes before this one: where its block starts.
+vtkIdType Offset(vtkMultiProcessController* group, const std::vector<vtkIdType>& counts);
+
+} // namespace parallel
+} // namespace jitter
+
+#endif
