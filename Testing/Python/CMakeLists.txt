@@ -44,6 +44,14 @@ add_test(NAME mpi.identical_results
     "${plugin}" "${JITTER_GOLDEN_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/mpi")
 set_tests_properties(mpi.identical_results PROPERTIES ENVIRONMENT "${environment}" TIMEOUT 900)
 
+# The folder batch script: alone, files spread over processes, joints split over them.
+add_test(NAME pvbatch.batch_script
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_batch_script.py"
+    "${JITTER_MPIRUN}" "${JITTER_PVBATCH}" "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/jitter_batch.py"
+    "$<TARGET_FILE:jitter-correct>" "${PROJECT_SOURCE_DIR}/Testing/Data" "${JITTER_GOLDEN_DIR}"
+    "${CMAKE_CURRENT_BINARY_DIR}/batch")
+set_tests_properties(pvbatch.batch_script PROPERTIES ENVIRONMENT "${environment}" TIMEOUT 900)
+
 # The plugin in the real ParaView client, in an Xvfb window; leaves a screenshot in the
 # build tree. Not in a sanitizer build: the client and Xvfb would need the sanitizer
 # runtimes preloaded too.

@@ -1,0 +1,273 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Corrects every joint table in a folder with the JitterCorrection plugin.
+
+    pvbatch jitter_batch.py INPUT_DIR OUTPUT_DIR [options]
+    mpirun -np N pvbatch --symmetric jitter_batch.py INPUT_DIR OUTPUT_DIR [options]
+
+Every .tsv, .csv, .txt and .trc file of INPUT_DIR is read, corrected and written to
+OUTPUT_DIR under the same name (.csv stays comma separated; the other formats become tab
+separated .tsv tables). One progress line per file, then a summary table. A file that
+cannot be read, corrected or written is reported and skipped; the others are still
+written. The exit status is 0 when every file was corrected, 1 otherwise, 2 on bad usage.
+
+With --symmetric, every MPI process runs this script and takes its share of the files
+(file i goes to process i mod N), each corrected whole by the process that holds it.
+Without it, files are corrected one after the other, each split across all processes
+(a block of joints per process). The results are the same either way.
+"""
+import argparse
+import json
+import os
+import re
+import sys
+import time
+
+TABLE_EXTENSIONS = (".tsv", ".csv", ".txt", ".trc")
+WINDOW_UNITS = {"poses": "Poses", "s": "Seconds", "ms": "Milliseconds"}
+METHODS = {"default": "Default", "linear": "Linear", "cubic": "Cubic", "pchip": "PCHIP",
+           "akima": "Akima"}
+LENGTH_UNITS = {"auto": "Auto", "m": "Meters", "cm": "Centimeters", "mm": "Millimeters"}
+# Filled in by the build with the plugin it made; --plugin or PV_PLUGIN_PATH otherwise.
+DEFAULT_PLUGIN = "@JITTER_PLUGIN_FILE@"
+
+
+def positive(text):
+    value = float(text)
+    if not value > 0:
+        raise argparse.ArgumentTypeError("must be a number > 0, got %s" % text)
+    return value
+
+
+def parse_arguments(argv):
+    parser = argparse.ArgumentParser(
+        prog="pvbatch jitter_batch.py",
+        description="Correct twitches and jumps in every joint table of a folder.")
+    parser.add_argument("input_dir", metavar="INPUT_DIR")
+    parser.add_argument("output_dir", metavar="OUTPUT_DIR")
+    parser.add_argument("--threshold", type=positive, default=1.0,
+                        help="velocity threshold in m/s (default 1)")
+    parser.add_argument("--window", type=positive, default=5.0,
+                        help="window, in the window unit (default 5)")
+    parser.add_argument("--window-unit", choices=sorted(WINDOW_UNITS), default="poses")
+    parser.add_argument("--method", choices=sorted(METHODS), default="default")
+    parser.add_argument("--no-twitches", action="store_true",
+                        help="leave twitches as they are (labelled, not corrected)")
+    parser.add_argument("--no-jumps", action="store_true",
+                        help="leave jumps as they are (labelled, not corrected)")
+    parser.add_argument("--length-unit", choices=sorted(LENGTH_UNITS), default="auto",
+                        help="unit of the coordinates (default: what the file says, else m)")
+    parser.add_argument("--zeros-missing", action="store_true",
+                        help="a joint at (0, 0, 0) is missing, like a NaN coordinate")
+    parser.add_argument("--plugin", help="the JitterCorrection plugin to load")
+    options = parser.parse_args(argv)
+    if not os.path.isdir(options.input_dir):
+        parser.error("INPUT_DIR %s is not a folder" % options.input_dir)
+    if os.path.realpath(options.input_dir) == os.path.realpath(options.output_dir):
+        parser.error("OUTPUT_DIR must not be INPUT_DIR: the recordings would be replaced")
+    return options
+
+
+def output_name(name):
+    stem, extension = os.path.splitext(name)
+    return stem + (".csv" if extension.lower() == ".csv" else ".tsv")
+
+
+class ErrorCollector:
+    """Keeps the error messages a VTK object reports, to show them in the summary."""
+
+    def __init__(self):
+        self.messages = []
+
+    def watch(self, proxy):
+        from vtkmodules.util.misc import calldata_type
+        from vtkmodules.util.vtkConstants import VTK_STRING
+
+        @calldata_type(VTK_STRING)
+        def on_error(_caller, _event, message):
+            # "ERROR: In <source file>, line <n>\n<class> (<address>): <message>"
+            text = message.strip().split("\n", 1)[-1].strip()
+            self.messages.append(re.sub(r"^\w+ \(0x[0-9a-fA-F]+\): ", "", text))
+
+        proxy.GetClientSideObject().AddObserver("ErrorEvent", on_error)
+
+
+def correct_file(simple, options, source, target):
+    """Reader -> filter -> writer on one file; returns the figures of the result."""
+    from paraview import servermanager
+    errors = ErrorCollector()
+    # Watched before it is given the file, so that a read error is caught too.
+    reader = servermanager.sources.JointSequenceReader()
+    errors.watch(reader)
+    proxies = [reader]
+    try:
+        reader.FileName = source
+        reader.UpdatePipelineInformation()
+        if errors.messages:
+            raise RuntimeError(errors.messages[0])
+        corrector = simple.JitterCorrection(
+            Input=reader, VelocityThreshold=options.threshold, Window=options.window,
+            WindowUnit=WINDOW_UNITS[options.window_unit],
+            InterpolationMethod=METHODS[options.method],
+            CorrectTwitches=0 if options.no_twitches else 1,
+            CorrectJumps=0 if options.no_jumps else 1,
+            LengthUnit=LENGTH_UNITS[options.length_unit],
+            TreatZerosAsMissing=1 if options.zeros_missing else 0)
+        proxies.append(corrector)
+        errors.watch(corrector)
+        times = list(reader.TimestepValues) or [0.0]
+        corrector.UpdatePipeline(times[0])
+        if errors.messages:
+            raise RuntimeError(errors.messages[0])
+        output = corrector.GetClientSideObject().GetOutputDataObject(0)
+        figures = {"poses": len(times)}
+        for key, array in (("jumps", "NumberOfJumps"), ("twitches", "NumberOfTwitches"),
+                           ("corrected", "NumberOfCorrectedPoints")):
+            values = output.GetFieldData().GetAbstractArray(array)
+            figures[key] = int(values.GetValue(0)) if values else 0
+        # Data information covers every process's piece: the joints of the whole recording.
+        figures["joints"] = reader.GetDataInformation().GetNumberOfPoints()
+        writer = simple.JointSequenceWriter(Input=corrector, FileName=target)
+        proxies.append(writer)
+        errors.watch(writer)
+        writer.UpdatePipeline()
+        if errors.messages:
+            raise RuntimeError(errors.messages[0])
+        return figures
+    finally:
+        for proxy in reversed(proxies[1:]):
+            simple.Delete(proxy)
+
+
+def share_results(controller, results):
+    """Every process's results, on every process, in file order (symmetric runs)."""
+    from vtkmodules.vtkCommonCore import vtkIdTypeArray, vtkUnsignedCharArray
+    text = json.dumps(results).encode("utf-8")
+    local = vtkUnsignedCharArray()
+    local.SetNumberOfValues(len(text))
+    for i, byte in enumerate(text):
+        local.SetValue(i, byte)
+    gathered = vtkUnsignedCharArray()
+    controller.AllGatherV(local, gathered)
+    # Each process's length, to split the bytes again.
+    mine, all_lengths = vtkIdTypeArray(), vtkIdTypeArray()
+    mine.InsertNextValue(len(text))
+    controller.AllGather(mine, all_lengths)
+    lengths = [all_lengths.GetValue(i) for i in range(all_lengths.GetNumberOfValues())]
+    data = bytes(gathered.GetValue(i) for i in range(gathered.GetNumberOfValues()))
+    merged, start = [], 0
+    for length in lengths:
+        merged.extend(json.loads(data[start:start + length].decode("utf-8")))
+        start += length
+    return sorted(merged, key=lambda result: result["index"])
+
+
+def print_summary(results, seconds):
+    columns = ("File", "Status", "Poses", "Joints", "Jumps", "Twitches", "Corrected", "Seconds")
+    rows = []
+    for r in results:
+        if r["ok"]:
+            rows.append((r["file"], "corrected", str(r["poses"]), str(r["joints"]),
+                         str(r["jumps"]), str(r["twitches"]), str(r["corrected"]),
+                         "%.2f" % r["seconds"]))
+        else:
+            rows.append((r["file"], "FAILED", "", "", "", "", "", "%.2f" % r["seconds"]))
+    good = [r for r in results if r["ok"]]
+    rows.append(("all files", "%d of %d" % (len(good), len(results)),
+                 str(sum(r["poses"] for r in good)), "",
+                 str(sum(r["jumps"] for r in good)), str(sum(r["twitches"] for r in good)),
+                 str(sum(r["corrected"] for r in good)), "%.2f" % seconds))
+    widths = [max(len(c), *(len(row[i]) for row in rows)) for i, c in enumerate(columns)]
+    line = lambda cells: "  ".join(  # noqa: E731
+        cell.ljust(w) if i < 2 else cell.rjust(w) for i, (cell, w) in enumerate(zip(cells, widths)))
+    print()
+    print(line(columns))
+    print(line(["-" * w for w in widths]))
+    for row in rows[:-1]:
+        print(line(row))
+    print(line(["-" * w for w in widths]))
+    print(line(rows[-1]))
+    for r in results:
+        if not r["ok"]:
+            print("%s: %s" % (r["file"], r["error"]))
+    sys.stdout.flush()
+
+
+def main(argv):
+    from paraview import servermanager, simple
+    from vtkmodules.vtkParallelCore import vtkDummyController, vtkMultiProcessController
+
+    options = parse_arguments(argv)
+    controller = vtkMultiProcessController.GetGlobalController()
+    symmetric = servermanager.vtkProcessModule.GetProcessModule().GetSymmetricMPIMode()
+    rank = controller.GetLocalProcessId() if symmetric else 0
+    processes = controller.GetNumberOfProcesses() if symmetric else 1
+
+    plugin = options.plugin or (DEFAULT_PLUGIN if not DEFAULT_PLUGIN.startswith("@") else None)
+    if plugin:
+        simple.LoadPlugin(plugin, ns=vars(simple))
+    if not hasattr(simple, "JitterCorrection"):
+        sys.stderr.write("jitter_batch: the JitterCorrection plugin is not loaded; give "
+                         "--plugin PATH or set PV_PLUGIN_PATH\n")
+        return 2
+    os.makedirs(options.output_dir, exist_ok=True)
+    names = sorted(n for n in os.listdir(options.input_dir)
+                   if n.lower().endswith(TABLE_EXTENSIONS)
+                   and os.path.isfile(os.path.join(options.input_dir, n)))
+    targets = [output_name(n) for n in names]
+    clashes = sorted({t for t in targets if targets.count(t) > 1})
+    if clashes:
+        sys.stderr.write("jitter_batch: several inputs would be written as %s; rename them\n"
+                         % ", ".join(clashes))
+        return 2
+    if rank == 0:
+        print("jitter_batch: %d recordings in %s, on %d process%s" % (
+            len(names), options.input_dir, controller.GetNumberOfProcesses(),
+            "es" if controller.GetNumberOfProcesses() > 1 else ""))
+        sys.stdout.flush()
+
+    # In a symmetric run each process corrects whole files on its own: its pipelines
+    # must not wait for the others, so they see a single process while it works.
+    # SetGlobalController keeps no reference: `alone` must live while it is in use.
+    alone = vtkDummyController()
+    if symmetric and processes > 1:
+        vtkMultiProcessController.SetGlobalController(alone)
+    started = time.time()
+    results = []
+    try:
+        for index in range(rank, len(names), processes):
+            name = names[index]
+            source = os.path.join(options.input_dir, name)
+            target = os.path.join(options.output_dir, targets[index])
+            begin = time.time()
+            result = {"index": index, "file": name}
+            try:
+                result.update(correct_file(simple, options, source, target))
+                result["ok"] = True
+            except RuntimeError as error:
+                result.update(ok=False, error=str(error))
+            result["seconds"] = time.time() - begin
+            results.append(result)
+            prefix = "[%d/%d]" % (index + 1, len(names))
+            if processes > 1:
+                prefix = "process %d: %s" % (rank, prefix)
+            if result["ok"]:
+                print("%s %s -> %s: %d poses, %d joints, %d jumps, %d twitches, %d corrected "
+                      "points (%.2f s)" % (prefix, name, target, result["poses"],
+                                           result["joints"], result["jumps"],
+                                           result["twitches"], result["corrected"],
+                                           result["seconds"]))
+            else:
+                print("%s %s: FAILED, skipped: %s" % (prefix, name, result["error"]))
+            sys.stdout.flush()
+    finally:
+        vtkMultiProcessController.SetGlobalController(controller)
+
+    if symmetric and processes > 1:
+        results = share_results(controller, results)
+    if rank == 0:
+        print_summary(results, time.time() - started)
+    return 0 if all(r["ok"] for r in results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,132 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The folder batch script under pvbatch: alone, with its files spread over 2 and 3
+processes (--symmetric), and with each file split over 2 processes. A folder of good
+recordings in every format, a malformed one and a file that is not a table:
+
+- every good recording is written, the same bytes in every run, and matches the reference
+  correction (golden inputs) or jitter-correct's (the sample in other formats);
+- the malformed file is reported with its file and line, skipped and not written;
+- each file gets a progress line, the summary table lists every file and the totals;
+- the exit status is 1 (one file failed); the inputs are left exactly as they were;
+- usage errors (same folder for input and output, a bad option) exit with 2.
+
+    python3 test_batch_script.py MPIRUN PVBATCH BATCH_SCRIPT JITTER_CORRECT DATA GOLDEN WORK
+"""
+import hashlib
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from jitter_test_support import read_table  # noqa: E402
+
+MPIRUN, PVBATCH, SCRIPT, TOOL, DATA, GOLDEN, WORK = sys.argv[1:8]
+MPI = [MPIRUN, "--allow-run-as-root", "--oversubscribe"]
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+def digest(folder):
+    return {name: hashlib.sha256(open(os.path.join(folder, name), "rb").read()).hexdigest()
+            for name in sorted(os.listdir(folder))}
+
+
+def run(command):
+    return subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                          timeout=600)
+
+
+shutil.rmtree(WORK, ignore_errors=True)
+inputs = os.path.join(WORK, "recordings")
+os.makedirs(inputs)
+shutil.copy(os.path.join(GOLDEN, "steady30.tsv"), os.path.join(inputs, "steady30.tsv"))
+shutil.copy(os.path.join(GOLDEN, "variable15.tsv"), os.path.join(inputs, "variable15.tsv"))
+with open(os.path.join(DATA, "sample_recording.tsv")) as tabs, \
+        open(os.path.join(inputs, "walk_comma.csv"), "w") as commas:
+    commas.write(tabs.read().replace("\t", ","))
+shutil.copy(os.path.join(DATA, "sample_recording.trc"), os.path.join(inputs, "walk.trc"))
+shutil.copy(os.path.join(DATA, "sample_recording_qtm.tsv"), os.path.join(inputs, "walk_qtm.tsv"))
+with open(os.path.join(inputs, "broken.tsv"), "w") as handle:
+    handle.write("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\t2\n")
+with open(os.path.join(inputs, "notes.md"), "w") as handle:
+    handle.write("not a recording\n")
+before = digest(inputs)
+good = ["steady30.tsv", "variable15.tsv", "walk.tsv", "walk_comma.csv", "walk_qtm.tsv"]
+options = ["--zeros-missing"]  # the Qualisys export marks untracked markers with zeros
+
+runs = {
+    "alone": [PVBATCH, SCRIPT],
+    "files over 2 processes": MPI + ["-np", "2", PVBATCH, "--symmetric", SCRIPT],
+    "files over 3 processes": MPI + ["-np", "3", PVBATCH, "--symmetric", SCRIPT],
+    "joints over 2 processes": MPI + ["-np", "2", PVBATCH, SCRIPT],
+}
+written = {}
+for label, command in runs.items():
+    out = os.path.join(WORK, label.replace(" ", "_"))
+    result = run(command + [inputs, out] + options)
+    text = result.stdout
+    check(result.returncode == 1, "%s: exit status %d, expected 1 (one file failed)\n%s%s"
+          % (label, result.returncode, text, result.stderr))
+    check(sorted(os.listdir(out)) == sorted(good),
+          "%s: wrote %s, expected %s" % (label, sorted(os.listdir(out)), sorted(good)))
+    check("broken.tsv: FAILED, skipped: " in text and "broken.tsv: line 3: expected 4 cells"
+          in text, "%s: the malformed file is not reported with its line:\n%s" % (label, text))
+    for name in good:
+        check(sum(1 for line in text.splitlines() if "] %s -> " % name.replace(
+            "walk.tsv", "walk.trc") in line) == 1, "%s: no single progress line for %s" % (
+                label, name))
+    check(re.search(r"^all files +5 of 6 +1700 ", text, re.M), "%s: summary does not count 5 of 6:\n%s"
+          % (label, text))
+    check("notes.md" not in text, "%s: a file that is not a table was taken" % label)
+    written[label] = digest(out)
+    check(digest(inputs) == before, "%s: the input folder was changed" % label)
+
+reference_label = "alone"
+for label, files in written.items():
+    check(files == written[reference_label],
+          "%s: outputs differ from the run alone" % label)
+
+out = os.path.join(WORK, "alone")
+# Golden input with the default options: the reference correction.
+times, rows, _ = read_table(os.path.join(out, "steady30.tsv"))
+_, want, _ = read_table(os.path.join(GOLDEN, "expected", "steady30_1_5_poses_default.tsv"))
+worst = max(abs(a - b) for r, w in zip(rows, want) for a, b in zip(r, w))
+check(len(rows) == len(want) and worst <= 1e-9, "steady30: differs from the reference by %g"
+      % worst)
+# Other formats: the same as jitter-correct on the same file with the same options.
+for source, name in (("walk.trc", "walk.tsv"), ("walk_qtm.tsv", "walk_qtm.tsv"),
+                     ("walk_comma.csv", "walk_comma.csv")):
+    expected = os.path.join(WORK, "tool-" + name)
+    result = run([TOOL, os.path.join(inputs, source), expected, "--quiet"] + options)
+    check(result.returncode == 0, "jitter-correct failed on %s: %s" % (source, result.stderr))
+    check(open(expected, "rb").read() == open(os.path.join(out, name), "rb").read(),
+          "%s: batch output differs from jitter-correct's" % name)
+
+# Options reach the filter: a seconds window with cubic re-interpolation.
+cubic = os.path.join(WORK, "cubic")
+result = run([PVBATCH, SCRIPT, inputs, cubic, "--window", "0.25", "--window-unit", "s",
+              "--method", "cubic"])
+_, rows, _ = read_table(os.path.join(cubic, "steady30.tsv"))
+_, want, _ = read_table(os.path.join(GOLDEN, "expected", "steady30_1_0p25_s_cubic.tsv"))
+worst = max(abs(a - b) for r, w in zip(rows, want) for a, b in zip(r, w))
+check(worst <= 1e-9, "cubic, 0.25 s: differs from the reference by %g" % worst)
+
+# Usage errors.
+result = run([PVBATCH, SCRIPT, inputs, inputs])
+check(result.returncode == 2 and "must not be INPUT_DIR" in result.stderr,
+      "same folder: exit %d, %s" % (result.returncode, result.stderr))
+check(digest(inputs) == before, "same folder: the inputs were changed")
+result = run([PVBATCH, SCRIPT, inputs, os.path.join(WORK, "x"), "--threshold", "-1"])
+check(result.returncode == 2 and "--threshold" in result.stderr,
+      "bad threshold: exit %d, %s" % (result.returncode, result.stderr))
+
+if failures:
+    sys.exit("\n".join(failures))
+print("batch script: %d runs agree; reference and jitter-correct matched" % len(runs))
