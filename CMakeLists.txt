@@ -52,7 +52,24 @@ elseif (JITTER_WITH_VTK)
     REQUEST_MODULES JitterCorrection::Filters
     PROVIDES_MODULES jitter_modules
     ENABLE_TESTS OFF)
-  vtk_module_build(MODULES ${jitter_modules} INSTALL_EXPORT JitterCorrection)
+  # Installed as a CMake package: find_package(JitterCorrection) gives the target
+  # JitterCorrection::Filters.
+  set(jitter_package_dir "${CMAKE_INSTALL_LIBDIR}/cmake/JitterCorrection")
+  vtk_module_build(MODULES ${jitter_modules}
+    INSTALL_EXPORT JitterCorrection
+    TARGET_NAMESPACE JitterCorrection
+    CMAKE_DESTINATION "${jitter_package_dir}"
+    HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/JitterCorrection")
+  include(CMakePackageConfigHelpers)
+  configure_package_config_file(CMake/JitterCorrectionConfig.cmake.in
+    "${CMAKE_BINARY_DIR}/${jitter_package_dir}/JitterCorrectionConfig.cmake"
+    INSTALL_DESTINATION "${jitter_package_dir}")
+  write_basic_package_version_file(
+    "${CMAKE_BINARY_DIR}/${jitter_package_dir}/JitterCorrectionConfigVersion.cmake"
+    COMPATIBILITY SameMajorVersion)
+  install(FILES "${CMAKE_BINARY_DIR}/${jitter_package_dir}/JitterCorrectionConfig.cmake"
+    "${CMAKE_BINARY_DIR}/${jitter_package_dir}/JitterCorrectionConfigVersion.cmake"
+    DESTINATION "${jitter_package_dir}")
 endif ()
 
 if (JITTER_WITH_VTK)

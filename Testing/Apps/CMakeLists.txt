@@ -7,3 +7,14 @@ add_test(NAME cli.bad_input
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py"
     "$<TARGET_FILE:jitter-correct>")
 set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 600)
+
+# An application of its own, built against an install of this project (VTK builds only:
+# the ParaView build ships the module inside the plugin).
+if (NOT JITTER_WITH_PARAVIEW)
+  add_test(NAME cmake.find_package_consumer
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/Consumer/test_consumer.py"
+      "${CMAKE_COMMAND}" "${PROJECT_BINARY_DIR}" "${VTK_DIR}"
+      "${PROJECT_SOURCE_DIR}/Testing/Data/sample_recording.tsv"
+      "${CMAKE_CURRENT_BINARY_DIR}/consumer")
+  set_tests_properties(cmake.find_package_consumer PROPERTIES TIMEOUT 900)
+endif ()
