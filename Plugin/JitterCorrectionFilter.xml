@@ -163,7 +163,8 @@
       </PropertyGroup>
 
       <Hints>
-        <ShowInMenu category="Temporal"/>
+        <ShowInMenu category="Temporal" icon=":/JitterCorrection/Icons/JitterCorrection.png"/>
+        <PipelineIcon name=":/JitterCorrection/Icons/JitterCorrection.png"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

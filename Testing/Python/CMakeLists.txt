@@ -60,6 +60,6 @@ if (NOT JITTER_SANITIZE)
 add_test(NAME gui.paraview_window
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_gui_window.py"
     "${JITTER_PARAVIEW}" "${plugin}" "${PROJECT_SOURCE_DIR}/Testing/Data/sample_recording.tsv"
-    "${CMAKE_CURRENT_BINARY_DIR}/paraview-window.png")
+    "${CMAKE_CURRENT_BINARY_DIR}/paraview-view.png" "${CMAKE_CURRENT_BINARY_DIR}/paraview-window.png")
 set_tests_properties(gui.paraview_window PROPERTIES TIMEOUT 600)
 endif ()

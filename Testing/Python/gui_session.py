@@ -30,10 +30,18 @@ try:
     result["menu"] = prototype.GetHints().FindNestedElementByName("ShowInMenu").GetAttribute("category")
     result["groups"] = [corrector.SMProxy.GetPropertyGroup(i).GetXMLLabel()
                         for i in range(corrector.SMProxy.GetNumberOfPropertyGroups())]
-    display = Show(corrector)
-    ColorBy(display, ("POINTS", "ArtifactType"))
-    display.PointSize = 12
     view = GetActiveViewOrCreate("RenderView")
+    result["reader_point_size"] = Show(reader, view).PointSize
+    simple.Hide(reader, view)
+    display = Show(corrector, view)
+    # What ParaView does by default with the plugin's output: no styling here.
+    result["point_size"] = display.PointSize
+    ColorBy(display, ("POINTS", "ArtifactType"))
+    lut = simple.GetColorTransferFunction("ArtifactType")
+    result["categorical"] = lut.InterpretValuesAsCategories
+    result["annotations"] = list(lut.Annotations)
+    result["colours"] = list(lut.IndexedColors)
+    display.SetScalarBarVisibility(view, True)
     view.ViewTime = pose
     ResetCamera()
     Render()

@@ -1,11 +1,18 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""The plugin in a real ParaView window: starts the paraview client under Xvfb with
-gui_session.py, and checks what the session found (totals, skeleton lines, the twitch
-label at its pose, the menu category, the panel's groups) and the screenshot it saved
-(a PNG of the requested size that is not blank).
+"""The plugin in a real ParaView window, under Xvfb, two ways:
 
-    python3 test_gui_window.py PARAVIEW PLUGIN SAMPLE SCREENSHOT
+- through the client's own Python (gui_session.py): totals, skeleton lines, the twitch
+  label at its pose, the menu category, the panel's groups, the categorical colour map and
+  its named labels, the joints' size, and a screenshot of the render view (a PNG of the
+  requested size that is not blank);
+- through its widgets, as a user would (gui_panel_events.xml.in, played by the client's
+  test player): File > Open with the Joint Sequence Reader, Filters > Temporal > Jitter
+  Correction, every property's widget at its default, Apply, the totals in the
+  Information panel, the artifact table in a SpreadSheet view, the colouring and the
+  joints' size; then a screenshot of the whole window, panel included.
+
+    python3 test_gui_window.py PARAVIEW PLUGIN SAMPLE SCREENSHOT WINDOW_SCREENSHOT
 """
 import json
 import os
@@ -16,9 +23,14 @@ import subprocess
 import sys
 import tempfile
 import unittest
+import time
 import zlib
 
-PARAVIEW, PLUGIN, SAMPLE, SCREENSHOT = sys.argv[1:5]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from screen_capture import xwd_to_png  # noqa: E402
+
+PARAVIEW, PLUGIN, SAMPLE, SCREENSHOT, WINDOW_SCREENSHOT = sys.argv[1:6]
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def png_pixels(path):
@@ -65,6 +77,25 @@ def png_pixels(path):
     return width, height, colours
 
 
+def start_x_server(folder):
+    """An X server of our own whose screen is a file in `folder`, so that the window can be
+    captured. Away from the low display numbers `xvfb-run -a` takes and gives back."""
+    for number in range(140, 200):
+        if os.path.exists("/tmp/.X%d-lock" % number):
+            continue
+        server = subprocess.Popen(["Xvfb", ":%d" % number, "-screen", "0", "1400x900x24",
+                                   "-fbdir", folder, "-nolisten", "tcp"],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        deadline = time.time() + 20
+        while time.time() < deadline and server.poll() is None:
+            if os.path.exists("/tmp/.X11-unix/X%d" % number):
+                return server, ":%d" % number
+            time.sleep(0.1)
+        server.kill()
+        server.wait()
+    raise RuntimeError("no X server could be started on displays :140 to :199")
+
+
 class GuiWindow(unittest.TestCase):
     def test_plugin_in_the_paraview_client(self):
         if not shutil.which("xvfb-run"):
@@ -97,9 +128,55 @@ class GuiWindow(unittest.TestCase):
         self.assertEqual(result["labels"], [1, 0, 0, 0, 0, 0])  # the head's twitch
         self.assertEqual(result["menu"], "Temporal")
         self.assertEqual(result["groups"], ["Detection", "Correction", "Data"])
+        self.assertEqual(result["categorical"], 1)
+        self.assertEqual(result["annotations"], ["0", "none", "1", "twitch", "2", "jump",
+                                                 "3", "held", "4", "detected"])
+        self.assertEqual(len(result["colours"]), 15)
+        self.assertEqual(result["point_size"], 10)
+        self.assertEqual(result["reader_point_size"], 2)  # other data keep ParaView's default
         width, height, colours = png_pixels(SCREENSHOT)
         self.assertEqual((width, height), (900, 600))
         self.assertGreater(len(colours), 3, "the screenshot is blank")
+
+    def test_widgets_of_the_paraview_client(self):
+        if not shutil.which("Xvfb"):
+            self.skipTest("no display server can be started: Xvfb is not installed")
+        folder = tempfile.mkdtemp(prefix="jitter-qt-")
+        state = os.path.join(folder, "session.pvsm")
+        events = os.path.join(folder, "events.xml")
+        with open(os.path.join(HERE, "gui_panel_events.xml.in")) as handle:
+            text = handle.read().replace("@SAMPLE@", SAMPLE).replace("@STATE@", state)
+        with open(events, "w") as handle:
+            handle.write(text)
+        server, display = start_x_server(folder)
+        environment = dict(os.environ, DISPLAY=display,
+                           PV_PLUGIN_PATH=os.path.dirname(os.path.abspath(PLUGIN)))
+        client = subprocess.Popen([PARAVIEW, "--dr", "--test-script=" + events, "--exit"],
+                                  env=environment, stdout=subprocess.PIPE,
+                                  stderr=subprocess.STDOUT, text=True, start_new_session=True)
+        try:
+            deadline = time.time() + 240
+            while not os.path.exists(state) and client.poll() is None and time.time() < deadline:
+                time.sleep(0.2)
+            if os.path.exists(state):
+                time.sleep(1.5)  # the client pauses 4 s after saving its state
+                xwd_to_png(os.path.join(folder, "Xvfb_screen0"), WINDOW_SCREENSHOT)
+            output, _ = client.communicate(timeout=max(10, deadline - time.time()))
+        except subprocess.TimeoutExpired:
+            os.killpg(client.pid, signal.SIGKILL)
+            output, _ = client.communicate()
+            self.fail("the ParaView client did not finish within 240 s:\n" + output[-3000:])
+        finally:
+            server.kill()
+            server.wait()
+        shutil.rmtree(folder)
+        problems = [line for line in output.splitlines()
+                    if "critical" in line or "Couldn't find" in line or "ERR|" in line]
+        self.assertEqual(client.returncode, 0, "\n".join(problems) or output[-3000:])
+        self.assertIn("Success =  true", output)
+        width, height, colours = png_pixels(WINDOW_SCREENSHOT)
+        self.assertTrue(400 < width <= 1400 and 300 < height <= 900, (width, height))
+        self.assertGreater(len(colours), 20, "the window screenshot is blank")
 
 
 if __name__ == "__main__":
