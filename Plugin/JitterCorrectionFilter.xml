@@ -39,8 +39,7 @@
                             default_values="1.0">
         <DoubleRangeDomain name="range" min="0.001" max="20"/>
         <Documentation>
-          Speed (m/s) above which the movement of a joint between two
-          consecutive poses starts an artifact. Must be greater than 0.
+          Speed in m/s above which a joint's move between two consecutive poses starts an artifact (greater than 0).
         </Documentation>
       </DoubleVectorProperty>
 
@@ -50,9 +49,7 @@
                             default_values="5">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          How far after a fast movement to look for the joint coming back, in the window
-          unit: a whole number of poses, or a duration. A window shorter than 2 poses holds
-          the previous position instead of interpolating.
+          How far after a fast move to look for the joint coming back, in Window Unit (poses, s or ms; below 2 poses the joint is held).
         </Documentation>
       </DoubleVectorProperty>
 
@@ -66,8 +63,7 @@
           <Entry value="2" text="Milliseconds"/>
         </EnumerationDomain>
         <Documentation>
-          Unit of the window: poses, or seconds or milliseconds (then the number of poses
-          follows the timestamps, pose by pose, for a variable frame rate).
+          Unit of Window: poses, seconds or milliseconds (a duration becomes a number of poses from the timestamps).
         </Documentation>
       </IntVectorProperty>
 
@@ -83,10 +79,7 @@
           <Entry value="4" text="Akima"/>
         </EnumerationDomain>
         <Documentation>
-          How the poses of an artifact are re-estimated. Default: the straight line between
-          the pose before the artifact and the pose that ends it. Linear, Cubic (spline with
-          not-a-knot ends), PCHIP (monotone, never overshoots) and Akima: every corrected
-          pose is estimated again from all the joint's remaining poses.
+          How corrected poses are estimated, in the input's length unit: Default, the straight line across the artifact; Linear, Cubic, PCHIP or Akima, from all the joint's other poses.
         </Documentation>
       </IntVectorProperty>
 
@@ -96,8 +89,7 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Correct twitches (fast movements that come back within the window). When off, a
-          twitch is left as it is and labelled "detected" (4).
+          Whether twitches (fast moves that come back within the window) are corrected (on/off); when off they are labelled detected.
         </Documentation>
       </IntVectorProperty>
 
@@ -107,8 +99,7 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Correct jumps (fast movements that do not come back within the window). When off,
-          a jump is left as it is and labelled "detected" (4).
+          Whether jumps (fast moves that do not come back within the window) are corrected (on/off); when off they are labelled detected.
         </Documentation>
       </IntVectorProperty>
 
@@ -123,8 +114,7 @@
           <Entry value="3" text="Millimeters"/>
         </EnumerationDomain>
         <Documentation>
-          Unit of the input coordinates, so that the threshold stays in m/s. Auto takes the
-          input's LengthUnit field data (m, cm or mm) when present, metres otherwise.
+          Unit of the input coordinates (m, cm or mm; Auto reads the input's LengthUnit field data, else m), so that the threshold stays in m/s.
         </Documentation>
       </IntVectorProperty>
 
@@ -134,9 +124,7 @@
                          default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Treat a joint at exactly (0, 0, 0) as missing, as some systems write an untracked
-          marker. A joint with a NaN coordinate is always missing. Missing poses are left
-          as they are and never used to detect or interpolate.
+          Whether a joint at exactly (0, 0, 0) is a missing sample (on/off); a NaN coordinate always is, and missing samples are left as they are.
         </Documentation>
       </IntVectorProperty>
 

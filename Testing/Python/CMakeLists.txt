@@ -62,4 +62,11 @@ add_test(NAME gui.paraview_window
     "${JITTER_PARAVIEW}" "${plugin}" "${PROJECT_SOURCE_DIR}/Testing/Data/sample_recording.tsv"
     "${CMAKE_CURRENT_BINARY_DIR}/paraview-view.png" "${CMAKE_CURRENT_BINARY_DIR}/paraview-window.png")
 set_tests_properties(gui.paraview_window PROPERTIES TIMEOUT 600)
+
+# The documented pictures script: the line chart and the 3D view, as PNGs.
+add_test(NAME pictures.make_pictures
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_pictures.py"
+    "${JITTER_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Utilities/make_pictures.py" "${plugin}"
+    "${CMAKE_CURRENT_BINARY_DIR}/pictures")
+set_tests_properties(pictures.make_pictures PROPERTIES TIMEOUT 600)
 endif ()

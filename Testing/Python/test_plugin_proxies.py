@@ -49,11 +49,17 @@ class Proxies(unittest.TestCase):
         proxy = self.corrector.SMProxy
         names = ["VelocityThreshold", "Window", "WindowUnit", "InterpolationMethod",
                  "CorrectTwitches", "CorrectJumps", "LengthUnit", "TreatZerosAsMissing"]
+        units = {"VelocityThreshold": "m/s", "Window": "poses, s or ms",
+                 "WindowUnit": "seconds or milliseconds", "InterpolationMethod": "length unit",
+                 "CorrectTwitches": "on/off", "CorrectJumps": "on/off",
+                 "LengthUnit": "m, cm or mm", "TreatZerosAsMissing": "on/off"}
         for name in names:
             documentation = proxy.GetProperty(name).GetDocumentation()
             self.assertIsNotNone(documentation, name)
-            self.assertGreater(len(documentation.GetDescription().strip()), 20, name)
-        self.assertIn("m/s", proxy.GetProperty("VelocityThreshold").GetDocumentation().GetDescription())
+            text = documentation.GetDescription().strip()
+            self.assertGreater(len(text), 20, name)
+            self.assertNotIn("\n", text, name + ": one line")  # a tooltip, not a paragraph
+            self.assertIn(units[name], text, name + ": states its unit")
 
     def test_shown_in_the_temporal_menu(self):
         prototype = servermanager.ProxyManager().SMProxyManager.GetPrototypeProxy(

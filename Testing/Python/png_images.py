@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""A whole X screen as a PNG, from the framebuffer an Xvfb started with `-fbdir` keeps in
-a file (XWD format), with Python's standard library only."""
+"""PNG files for the GUI and picture tests, with Python's standard library only: a whole
+X screen as a PNG, from the framebuffer an Xvfb started with `-fbdir` keeps in a file (XWD
+format), and the size and colours of a PNG."""
 import struct
 import zlib
 
@@ -54,3 +55,47 @@ def xwd_to_png(xwd_path, png_path):
                      chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)) +
                      chunk(b"IDAT", zlib.compress(b"".join(rows), 6)) + chunk(b"IEND", b""))
     return width, height
+
+
+def png_pixels(path):
+    """(width, height, set of distinct RGB triples) of an 8-bit RGB or RGBA PNG."""
+    with open(path, "rb") as handle:
+        data = handle.read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    offset, chunks, header = 8, [], None
+    while offset < len(data):
+        length, kind = struct.unpack(">I4s", data[offset:offset + 8])
+        body = data[offset + 8:offset + 8 + length]
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            chunks.append(body)
+        offset += 12 + length
+    width, height, depth, color = header[0], header[1], header[2], header[3]
+    channels = {2: 3, 6: 4}[color]
+    raw = zlib.decompress(b"".join(chunks))
+    stride = width * channels
+    colours, previous, position = set(), bytearray(stride), 0
+    for _ in range(height):
+        kind = raw[position]
+        line = bytearray(raw[position + 1:position + 1 + stride])
+        position += 1 + stride
+        for i in range(stride):  # undo the PNG row filters
+            left = line[i - channels] if i >= channels else 0
+            up = previous[i]
+            corner = previous[i - channels] if i >= channels else 0
+            if kind == 1:
+                line[i] = (line[i] + left) & 255
+            elif kind == 2:
+                line[i] = (line[i] + up) & 255
+            elif kind == 3:
+                line[i] = (line[i] + (left + up) // 2) & 255
+            elif kind == 4:
+                p = left + up - corner
+                pa, pb, pc = abs(p - left), abs(p - up), abs(p - corner)
+                line[i] = (line[i] + (left if pa <= pb and pa <= pc else up if pb <= pc else corner)) & 255
+        for x in range(0, stride, channels * 7):
+            colours.add(bytes(line[x:x + 3]))
+        previous = line
+    assert depth == 8
+    return width, height, colours

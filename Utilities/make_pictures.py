@@ -1,0 +1,186 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Pictures of a correction, rendered by ParaView: for one joint of a recording,
+
+- <OUT>/trajectory.png: a line chart of one coordinate of the joint (or its speed) over
+  time, the input in grey and the corrected trajectory in blue, with the input samples
+  that were corrected marked in red;
+- <OUT>/skeleton.png: the skeleton in 3D at a pose where that joint was corrected: the
+  input in dark grey, the corrected skeleton coloured by ArtifactType, with its legend.
+
+    xvfb-run -a pvpython Utilities/make_pictures.py --plugin PLUGIN [--recording FILE]
+        [--joint NAME] [--axis X|Y|Z|speed] [--pose N] [--out FOLDER]
+
+Defaults: the committed sample recording, its Head joint, the Y axis, the first pose where
+the joint was corrected, and Documentation/Images. The filter runs with its default
+properties. `bash Utilities/make-pictures.sh` makes the README's pictures with this.
+"""
+import argparse
+import math
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+AXES = {"x": 0, "y": 1, "z": 2}
+INPUT_GREY = [0.55, 0.55, 0.55]
+CORRECTED_BLUE = [0.0, 0.45, 0.70]
+ARTIFACT_RED = [0.84, 0.22, 0.0]
+INPUT_SHADOW = [0.12, 0.12, 0.14]  # the input skeleton, behind the corrected one
+
+
+def parse_arguments(argv):
+    parser = argparse.ArgumentParser(prog="pvpython make_pictures.py", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--plugin", required=True, help="the JitterCorrection plugin")
+    parser.add_argument("--recording",
+                        default=os.path.join(ROOT, "Testing", "Data", "sample_recording.tsv"))
+    parser.add_argument("--joint", default="Head")
+    parser.add_argument("--axis", default="y", type=str.lower, choices=["x", "y", "z", "speed"])
+    parser.add_argument("--pose", type=int, help="pose of the 3D view (default: the first "
+                        "pose where the joint was corrected)")
+    parser.add_argument("--out", default=os.path.join(ROOT, "Documentation", "Images"))
+    return parser.parse_args(argv)
+
+
+def over_time(simple, servermanager, source, joint_index):
+    """Every time step of one point of `source`, as a table (one row per pose)."""
+    selection = simple.IDSelectionSource(IDs=[0, joint_index], FieldType="POINT")
+    extract = simple.PlotSelectionOverTime(Input=source, Selection=selection,
+                                           OnlyReportSelectionStatistics=0)
+    extract.UpdatePipeline()
+    table = servermanager.Fetch(extract).GetBlock(0)
+    for proxy in (extract, selection):
+        simple.Delete(proxy)
+    return table
+
+
+def column(table, name):
+    array = table.GetColumnByName(name)
+    if array is None:
+        raise SystemExit("make_pictures: the output has no column %s" % name)
+    return array
+
+
+def series(table, axis, metres_per_unit):
+    """Times and the chosen coordinate (m) or speed (m/s) of the joint, NaN where missing."""
+    times = column(table, "Time")
+    points = column(table, "Point Coordinates")
+    t = [times.GetValue(i) for i in range(times.GetNumberOfTuples())]
+    xyz = [points.GetTuple3(i) for i in range(points.GetNumberOfTuples())]
+    if axis != "speed":
+        return t, [p[AXES[axis]] * metres_per_unit for p in xyz]
+    speeds = [0.0]
+    for i in range(1, len(t)):
+        step = math.dist(xyz[i], xyz[i - 1]) * metres_per_unit
+        speeds.append(step / (t[i] - t[i - 1]))
+    return t, speeds
+
+
+def chart_table(times, raw, corrected, labels):
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkCommonDataModel import vtkTable
+    table = vtkTable()
+    for name, values in (("time", times), ("input", raw), ("corrected", corrected),
+                         ("corrected samples (input)",
+                          [v if label else float("nan") for v, label in zip(raw, labels)])):
+        array = vtkDoubleArray()
+        array.SetName(name)
+        for v in values:
+            array.InsertNextValue(v)
+        table.AddColumn(array)
+    return table
+
+
+def main(argv):
+    options = parse_arguments(argv)
+    from paraview import servermanager, simple
+    simple.LoadPlugin(options.plugin, ns=vars(simple))
+    os.makedirs(options.out, exist_ok=True)
+
+    reader = simple.JointSequenceReader(FileName=options.recording)
+    corrector = simple.JitterCorrection(Input=reader)
+    times = list(reader.TimestepValues)
+    corrector.UpdatePipeline(times[0])
+    first = servermanager.Fetch(corrector)
+    names = first.GetPointData().GetAbstractArray("JointName")
+    joints = [names.GetValue(j) for j in range(names.GetNumberOfValues())]
+    if options.joint not in joints:
+        raise SystemExit("make_pictures: no joint %s in %s (joints: %s)"
+                         % (options.joint, options.recording, ", ".join(joints)))
+    joint = joints.index(options.joint)
+    unit = first.GetFieldData().GetAbstractArray("LengthUnit")
+    metres_per_unit = {"m": 1.0, "cm": 0.01, "mm": 0.001}.get(unit.GetValue(0) if unit else "m")
+
+    raw_table = over_time(simple, servermanager, reader, joint)
+    corrected_table = over_time(simple, servermanager, corrector, joint)
+    labels_array = column(corrected_table, "ArtifactType")
+    labels = [int(labels_array.GetValue(i)) for i in range(labels_array.GetNumberOfTuples())]
+    t, raw = series(raw_table, options.axis, metres_per_unit)
+    _, corrected = series(corrected_table, options.axis, metres_per_unit)
+
+    # The line chart.
+    producer = simple.TrivialProducer()
+    producer.GetClientSideObject().SetOutput(chart_table(t, raw, corrected, labels))
+    chart = simple.CreateView("XYChartView")
+    chart.ViewSize = [1000, 420]
+    quantity = "speed (m/s)" if options.axis == "speed" else "%s (m)" % options.axis.upper()
+    chart.ChartTitle = "%s, %s: input and corrected" % (options.joint, quantity)
+    chart.BottomAxisTitle = "time (s)"
+    chart.LeftAxisTitle = quantity
+    chart.LegendLocation = "TopRight"
+    line = simple.Show(producer, chart)
+    line.UseIndexForXAxis = 0
+    line.XArrayName = "time"
+    marked = "corrected samples (input)"
+    line.SeriesVisibility = ["input", "corrected", marked]
+    line.SeriesColor = (["input"] + [str(c) for c in INPUT_GREY] +
+                        ["corrected"] + [str(c) for c in CORRECTED_BLUE] +
+                        [marked] + [str(c) for c in ARTIFACT_RED])
+    line.SeriesLineThickness = ["input", "2", "corrected", "2", marked, "1"]
+    line.SeriesLineStyle = ["input", "1", "corrected", "1", marked, "0"]
+    line.SeriesMarkerStyle = ["input", "0", "corrected", "0", marked, "4"]
+    line.SeriesMarkerSize = [marked, "9"]
+    simple.Render(chart)
+    trajectory = os.path.join(options.out, "trajectory.png")
+    simple.SaveScreenshot(trajectory, chart, ImageResolution=[1000, 420])
+
+    # The skeleton at a corrected pose.
+    pose = options.pose
+    if pose is None:
+        pose = next((p for p, label in enumerate(labels) if label in (1, 2)), 0)
+    if not 0 <= pose < len(times):
+        raise SystemExit("make_pictures: --pose must be in 0..%d" % (len(times) - 1))
+    view = simple.CreateView("RenderView")
+    view.ViewSize = [700, 600]
+    view.ViewTime = times[pose]
+    view.OrientationAxesVisibility = 0
+    ghost = simple.Show(reader, view)
+    simple.ColorBy(ghost, ("POINTS", None))
+    ghost.DiffuseColor = INPUT_SHADOW
+    ghost.AmbientColor = INPUT_SHADOW
+    ghost.LineWidth = 2.0
+    ghost.PointSize = 7.0
+    ghost.RenderPointsAsSpheres = 1
+    ghost.Position = [0.0, 0.0, 0.05]  # just behind, so that where both agree it stays hidden
+    skeleton = simple.Show(corrector, view)  # coloured by ArtifactType, as in ParaView
+    simple.ColorBy(skeleton, ("POINTS", "ArtifactType"))
+    skeleton.SetScalarBarVisibility(view, True)
+    bar = simple.GetScalarBar(simple.GetColorTransferFunction("ArtifactType"), view)
+    bar.Title = "ArtifactType"
+    bar.ComponentTitle = ""
+    text = simple.Text(Text="%s at pose %d (t = %.3f s): input dark, corrected coloured"
+                       % (os.path.basename(options.recording), pose, times[pose]))
+    caption = simple.Show(text, view)
+    caption.FontSize = 14
+    caption.WindowLocation = "Upper Center"
+    view.CameraPosition = [0, 0, -10]  # Kinect looks along +z: face the subject
+    view.CameraViewUp = [0, 1, 0]
+    simple.ResetCamera(view)
+    simple.Render(view)
+    picture = os.path.join(options.out, "skeleton.png")
+    simple.SaveScreenshot(picture, view, ImageResolution=[700, 600])
+    print(trajectory)
+    print(picture)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
