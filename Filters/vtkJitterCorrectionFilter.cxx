@@ -6,6 +6,7 @@
 #include "JointTable.h"
 #include "ProcessGroup.h"
 #include "TimeSteps.h"
+#include "vtkJointRecordingKeys.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkCellData.h"
@@ -96,7 +97,14 @@ struct vtkJitterCorrectionFilter::Internals
   double LastPulledTime = 0.0;
   std::string InputError;
   vtkIdType Joints = 0;
-  std::vector<double> Positions;
+  bool WholeRecordingTaken = false; // every step came with the first (vtkJointRecordingKeys)
+  // Pose-major, 3 per joint; an array, so that the corrected recording can be handed on
+  // whole to the writer (vtkJointRecordingKeys) without a copy.
+  vtkSmartPointer<vtkDoubleArray> Positions;
+  double* PositionData() const
+  {
+    return this->Positions ? this->Positions->GetPointer(0) : nullptr;
+  }
   vtkSmartPointer<vtkPolyData> Structure; // first step: cells, cell and field data
   std::string UnitFromData;               // the input's LengthUnit field array, if any
   struct PointArray
@@ -119,12 +127,20 @@ struct vtkJitterCorrectionFilter::Internals
   // figures of every process's joints, with their indices in the whole recording.
   bool Settled = false; // result or error known for the kept input and the properties
   vtkMTimeType SettledMTime = 0;
-  std::vector<jitter::Event> Events; // in pose order, then joint order
-  std::vector<std::string> Names;    // of every joint of the recording
+  std::vector<jitter::Event> Events;    // in pose order, then joint order
+  std::vector<std::string> Names;       // of every joint of the recording
+  vtkSmartPointer<vtkTable> EventTable; // what output port 1 shows
+  vtkIdType JointOffset = 0;            // of this process's first joint in the recording
   jitter::Counts Totals;
 
   // Positions hold the input again.
-  void RestoreInput() { this->Undo.Restore(this->Positions.data()); }
+  void RestoreInput()
+  {
+    if (this->Positions)
+    {
+      this->Undo.Restore(this->PositionData());
+    }
+  }
 
   void ForgetInput()
   {
@@ -132,8 +148,8 @@ struct vtkJitterCorrectionFilter::Internals
     this->InputReady = false;
     this->NextStep = 0;
     this->InputError.clear();
-    this->Positions.clear();
-    this->Positions.shrink_to_fit();
+    this->WholeRecordingTaken = false;
+    this->Positions = nullptr; // a new array next time: a consumer may still hold this one
     this->Undo = jitter::UndoLog();
     this->Events.clear();
     this->Labels.clear();
@@ -192,7 +208,15 @@ struct vtkJitterCorrectionFilter::Internals
         return false;
       }
       this->Joints = points;
-      this->Positions.assign(poses * static_cast<std::size_t>(points) * 3, 0.0);
+      const auto samples = static_cast<vtkIdType>(poses) * points;
+      this->Positions = vtkSmartPointer<vtkDoubleArray>::New();
+      this->Positions->SetNumberOfComponents(3);
+      this->Positions->SetNumberOfTuples(samples);
+      if (this->Positions->GetNumberOfTuples() != samples)
+      {
+        this->FailInput("not enough memory to keep the recording");
+        return false;
+      }
       this->Structure = vtkSmartPointer<vtkPolyData>::New();
       if (!input)
       {
@@ -228,7 +252,29 @@ struct vtkJitterCorrectionFilter::Internals
       return true;
     }
 
-    double* target = this->Positions.data() + step * static_cast<std::size_t>(points) * 3;
+    // The whole recording may come with the first step: then it is taken at once.
+    int first = 0;
+    int total = 0;
+    if (step == 0)
+    {
+      if (vtkDoubleArray* all =
+            vtkJointRecordingKeys::Find(input, static_cast<long long>(poses), points, first, total))
+      {
+        const double* source = all->GetPointer(0);
+        double* target = this->PositionData();
+        const auto stride = static_cast<std::size_t>(total) * 3;
+        const auto width = static_cast<std::size_t>(points) * 3;
+        for (std::size_t p = 0; p < poses; ++p)
+        {
+          std::copy_n(
+            source + p * stride + static_cast<std::size_t>(first) * 3, width, target + p * width);
+        }
+        this->WholeRecordingTaken = true;
+        return true;
+      }
+    }
+
+    double* target = this->PositionData() + step * static_cast<std::size_t>(points) * 3;
     vtkDataArray* coordinates = input->GetPoints()->GetData();
     if (auto* doubles = vtkDoubleArray::SafeDownCast(coordinates))
     {
@@ -421,7 +467,7 @@ int vtkJitterCorrectionFilter::RequestData(
   if (internal.Pulling)
   {
     const std::size_t step = internal.NextStep;
-    if (internal.Gather(input, step, group != nullptr) &&
+    if (internal.Gather(input, step, group != nullptr) && !internal.WholeRecordingTaken &&
         ++internal.NextStep < internal.Times.size())
     {
       request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
@@ -445,6 +491,12 @@ int vtkJitterCorrectionFilter::RequestData(
     this->Share(group);
     internal.Settled = true;
     internal.SettledMTime = this->GetMTime();
+    // The table does not change with time: made once, then handed out by reference.
+    internal.EventTable = vtkSmartPointer<vtkTable>::New();
+    if (internal.InputError.empty() && internal.ResultError.empty())
+    {
+      this->FillEvents(internal.EventTable);
+    }
   }
   if (!internal.InputError.empty())
   {
@@ -465,7 +517,10 @@ int vtkJitterCorrectionFilter::RequestData(
     requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
   this->FillOutput(jitter::StepAtTime(internal.Times, requested), output);
-  this->FillEvents(vtkTable::GetData(outputVector, 1));
+  if (vtkTable* events = vtkTable::GetData(outputVector, 1))
+  {
+    events->ShallowCopy(internal.EventTable);
+  }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requested);
   return 1;
 }
@@ -547,7 +602,7 @@ void vtkJitterCorrectionFilter::Correct()
     vtkSMPTools::For(0, internal.Joints, grain,
       [&](vtkIdType begin, vtkIdType end)
       {
-        const jitter::Counts c = correction.Run(internal.Positions.data(), internal.Labels.data(),
+        const jitter::Counts c = correction.Run(internal.PositionData(), internal.Labels.data(),
           internal.Missing.data(), static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
           &undo.Local(), &events.Local());
         jitter::Counts& total = counts.Local();
@@ -584,7 +639,7 @@ void vtkJitterCorrectionFilter::Correct()
     // Whatever was changed before memory ran out is put back: the kept input stays whole.
     for (jitter::UndoLog& entries : undo)
     {
-      entries.Restore(internal.Positions.data());
+      entries.Restore(internal.PositionData());
     }
     internal.RestoreInput();
     internal.ResultError = "not enough memory to correct the recording";
@@ -601,6 +656,7 @@ void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
     if (!failed)
     {
       internal.Names = internal.LocalNames(0);
+      internal.JointOffset = 0;
     }
     return;
   }
@@ -622,6 +678,7 @@ void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
 
   const std::vector<vtkIdType> joints = jitter::parallel::AllGather(group, internal.Joints);
   const vtkIdType offset = jitter::parallel::Offset(group, joints);
+  internal.JointOffset = offset;
   internal.Names = jitter::parallel::AllGather(group, internal.LocalNames(offset));
 
   vtkIdType totals[3] = { static_cast<vtkIdType>(internal.Totals.Twitches),
@@ -669,7 +726,7 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(joints);
-  std::copy_n(internal.Positions.data() + first * 3, joints * 3, coordinates->GetPointer(0));
+  std::copy_n(internal.PositionData() + first * 3, joints * 3, coordinates->GetPointer(0));
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coordinates);
   output->SetPoints(points);
@@ -704,7 +761,7 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   // Speeds are derived per step on request: keeping them for every sample would cost as
   // much memory as the coordinates.
   jitter::ComputeSpeeds(internal.Times.data(), static_cast<std::size_t>(joints),
-    internal.Positions.data(), internal.Missing.data(), internal.MetresPerUnit, step,
+    internal.PositionData(), internal.Missing.data(), internal.MetresPerUnit, step,
     speeds->GetPointer(0));
   pd->AddArray(speeds);
   auto missing = vtkSmartPointer<vtkUnsignedCharArray>::New();
@@ -720,6 +777,13 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   fd->AddArray(CountArray("NumberOfTwitches", totals.Twitches));
   fd->AddArray(CountArray("NumberOfJumps", totals.Jumps));
   fd->AddArray(CountArray("NumberOfCorrectedPoints", totals.CorrectedPoints));
+  // Every corrected step, for a consumer that needs them all (the writer).
+  if (internal.Positions)
+  {
+    vtkJointRecordingKeys::Attach(output, internal.Positions,
+      static_cast<int>(internal.JointOffset), static_cast<int>(internal.JointOffset + joints),
+      static_cast<int>(internal.Names.size()));
+  }
 }
 
 //------------------------------------------------------------------------------

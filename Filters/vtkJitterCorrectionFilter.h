@@ -5,10 +5,12 @@
  *
  * The input is a temporal vtkPolyData: one time step per pose (TIME_STEPS holds the
  * timestamps, in seconds) and the same points at every step, point j being joint j.
- * On its first request the filter pulls every time step from upstream once, corrects the
- * whole recording, and keeps the result; any later time request is answered from that
- * result without executing upstream again. A property change recomputes from the kept
- * input; a change upstream pulls the input again.
+ * On its first request the filter pulls every time step from upstream once (in a single
+ * execution when upstream hands the whole recording over with the first step, as
+ * vtkJointSequenceReader does), corrects the whole recording, and keeps the result; any
+ * later time request is answered from that result without executing upstream again. Its
+ * outputs carry the corrected recording the same way, for vtkJointSequenceWriter. A property change
+ * recomputes from the kept input; a change upstream pulls the input again.
  *
  * Each output step is the input step's structure (cells, point, cell and field arrays)
  * with corrected point coordinates, plus the point arrays `ArtifactType` (unsigned char:

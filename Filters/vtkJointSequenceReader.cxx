@@ -5,6 +5,7 @@
 #include "JointTableParser.h"
 #include "Skeleton.h"
 #include "TimeSteps.h"
+#include "vtkJointRecordingKeys.h"
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
@@ -29,7 +30,10 @@ vtkStandardNewMacro(vtkJointSequenceReader);
 struct vtkJointSequenceReader::Internals
 {
   bool Loaded = false;
-  jitter::JointTable Table;
+  jitter::JointTable Table; // its positions moved to Positions
+  // Every time step, also given whole to the consumers that need them all at once
+  // (vtkJointRecordingKeys), so they take the recording in one execution.
+  vtkSmartPointer<vtkDoubleArray> Positions;
   std::vector<std::pair<std::size_t, std::size_t>> Bones; // joint indices of the file
 
   // The piece last asked for: a contiguous block of joints [FirstJoint, EndJoint).
@@ -158,6 +162,7 @@ int vtkJointSequenceReader::RequestInformation(
   internal.Loaded = false;
   internal.Table = jitter::JointTable();
   internal.Bones.clear();
+  internal.Positions = nullptr;
   internal.Piece = -1;
   this->SetErrorCode(vtkErrorCode::NoError);
   // A bad file is reported once, clearly, and gives an empty output; the pipeline itself
@@ -185,7 +190,21 @@ int vtkJointSequenceReader::RequestInformation(
     this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
     return 1;
   }
-  const jitter::JointTable& table = internal.Table;
+  jitter::JointTable& table = internal.Table;
+  const auto samples = static_cast<vtkIdType>(table.Poses() * table.Joints());
+  internal.Positions = vtkSmartPointer<vtkDoubleArray>::New();
+  internal.Positions->SetNumberOfComponents(3);
+  internal.Positions->SetNumberOfTuples(samples);
+  if (internal.Positions->GetNumberOfTuples() != samples) // the allocation failed
+  {
+    internal.Positions = nullptr;
+    internal.Table = jitter::JointTable();
+    vtkErrorMacro(<< this->FileName << ": not enough memory to read the file");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+    return 1;
+  }
+  std::copy(table.Positions.begin(), table.Positions.end(), internal.Positions->GetPointer(0));
+  std::vector<double>().swap(table.Positions); // kept once, in the array
 
   internal.LengthUnit = vtkSmartPointer<vtkStringArray>::New();
   internal.LengthUnit->SetName("LengthUnit");
@@ -243,7 +262,7 @@ int vtkJointSequenceReader::RequestData(
   auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(joints);
-  std::copy_n(table.Positions.data() + (step * table.Joints() + internal.FirstJoint) * 3,
+  std::copy_n(internal.Positions->GetPointer(0) + (step * table.Joints() + internal.FirstJoint) * 3,
     joints * 3, coordinates->GetPointer(0));
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coordinates);
@@ -257,6 +276,8 @@ int vtkJointSequenceReader::RequestData(
   output->GetPointData()->AddArray(internal.PieceNames);
   output->GetFieldData()->AddArray(internal.LengthUnit);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), table.Times[step]);
+  vtkJointRecordingKeys::Attach(output, internal.Positions, static_cast<int>(internal.FirstJoint),
+    static_cast<int>(internal.EndJoint), static_cast<int>(table.Joints()));
   return 1;
 }
 

@@ -12,7 +12,9 @@
  * `LengthUnit` ("m" unless the file says otherwise), and announces the timestamps as
  * TIME_STEPS. It honours piece requests: piece r of N holds the r-th of N contiguous
  * blocks of joints (bones whose ends fall in different pieces are left out), so that MPI
- * processes each read and correct a share of the joints. A malformed file is an error naming the
+ * processes each read and correct a share of the joints. Every output also carries the
+ * whole recording, by reference, for consumers that need every time step at once
+ * (vtkJitterCorrectionFilter, vtkJointSequenceWriter). A malformed file is an error naming the
  * file and the line; the output is then empty and GetErrorCode() is not vtkErrorCode::NoError.
  */
 #ifndef vtkJointSequenceReader_h

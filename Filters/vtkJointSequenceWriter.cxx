@@ -5,8 +5,10 @@
 #include "JointTable.h"
 #include "JointTableWriter.h"
 #include "ProcessGroup.h"
+#include "vtkJointRecordingKeys.h"
 
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -229,6 +231,25 @@ int vtkJointSequenceWriter::RequestData(
     }
   }
 
+  // In one process, a recording that comes whole with its first step is written at once.
+  int first = 0;
+  int total = 0;
+  vtkDoubleArray* whole =
+    !group && step == 0 && problem.empty()
+      ? vtkJointRecordingKeys::Find(input, static_cast<long long>(steps), points, first, total)
+      : nullptr;
+  if (whole)
+  {
+    const int written = this->WriteWhole(whole, first, total);
+    if (written != 1 && this->GetErrorCode() == vtkErrorCode::NoError)
+    {
+      this->SetErrorCode(vtkErrorCode::UnknownError);
+    }
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    internal.Reset();
+    return 1;
+  }
+
   if (group)
   {
     group->GatherV(internal.Sent.data(), internal.Received.data(),
@@ -269,6 +290,28 @@ int vtkJointSequenceWriter::RequestData(
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   internal.Reset();
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkJointSequenceWriter::WriteWhole(vtkDoubleArray* positions, int first, int total)
+{
+  Internals& internal = *this->Internal;
+  const std::size_t steps = std::max<std::size_t>(internal.Times.size(), 1);
+  const std::size_t width = internal.Joints * 3;
+  const double* all = positions->GetPointer(0);
+  for (std::size_t step = 0; step < steps; ++step)
+  {
+    const double* row =
+      all + (step * static_cast<std::size_t>(total) + static_cast<std::size_t>(first)) * 3;
+    internal.Received.assign(1, 1.0); // the status, as a gathered step has it
+    internal.Received.insert(internal.Received.end(), row, row + width);
+    const int decision = this->WriteStep(step, steps);
+    if (decision != 0)
+    {
+      return decision;
+    }
+  }
+  return 2; // not reached: the last step ends with 1 or 2
 }
 
 //------------------------------------------------------------------------------

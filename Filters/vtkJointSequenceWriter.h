@@ -8,7 +8,9 @@
  * from the point array `JointName` (Joint<i> without it), the unit from the field array
  * `LengthUnit`. Every number is written as the shortest text that reads back to the same
  * double. The table goes to a temporary file that replaces FileName only once it is
- * complete, so a failure never leaves a half-written or clobbered file.
+ * complete, so a failure never leaves a half-written or clobbered file. Every time step
+ * is asked for in turn, unless the input hands the whole recording over with the first
+ * (vtkJointSequenceReader and vtkJitterCorrectionFilter do): then one execution suffices.
  *
  * Distributed (Piece r of NumberOfPieces N on process r of the Controller's N, as ParaView
  * sets it on every process): each process asks for its piece, the pieces of every time
@@ -25,6 +27,7 @@
 #include <cstddef>
 #include <memory>
 
+class vtkDoubleArray;
 class vtkMultiProcessController;
 
 class JITTERCORRECTIONFILTERS_EXPORT vtkJointSequenceWriter : public vtkWriter
@@ -81,6 +84,9 @@ protected:
 private:
   // Writes the gathered step (on the first process); 0 go on, 1 done, 2 failed.
   int WriteStep(std::size_t step, std::size_t steps);
+  // Writes every step of a recording that came whole (vtkJointRecordingKeys); 1 done,
+  // 2 failed.
+  int WriteWhole(vtkDoubleArray* positions, int first, int total);
 
   vtkJointSequenceWriter(const vtkJointSequenceWriter&) = delete;
   void operator=(const vtkJointSequenceWriter&) = delete;

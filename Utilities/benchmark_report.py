@@ -92,8 +92,10 @@ def main():
     rows.append("| pipeline, first full update of the hour, reader included | %.2f s |"
                 % first["first_update_s"])
     rows.append("| ... of which parsing (reader's RequestInformation) | %.2f s |" % first["parse_s"])
-    rows.append("| ... of which %d upstream passes, one per time step | %.2f s |"
-                % (first["upstream_passes"], first["passes_s"]))
+    rows.append("| ... of which %d upstream pass%s and taking the recording in (the reader hands "
+                "every time step over with the first) | %.2f s |"
+                % (first["upstream_passes"], "" if first["upstream_passes"] == 1 else "es",
+                   first["passes_s"]))
     rows.append("| ... of which the correction | %.2f s |" % first["correction_s"])
     later = runs["PipelineLaterTimeRequest/real_time"]
     rows.append("| pipeline, one more time request once corrected (%d upstream passes, %d corrections) "

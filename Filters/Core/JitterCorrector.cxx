@@ -301,6 +301,9 @@ private:
         group[g].KnotXyz.clear();
         group[g].QueryTimes.clear();
         group[g].QueryPoses.clear();
+        // Room for every pose at once: growing by doubling would copy them over and over.
+        group[g].KnotTimes.reserve(this->Poses);
+        group[g].KnotXyz.reserve(3 * this->Poses);
       }
       for (std::size_t p = 0; p < this->Poses; ++p)
       {
@@ -318,7 +321,10 @@ private:
           {
             const double* xyz = this->At(p, j);
             samples.KnotTimes.push_back(this->Times[p]);
-            samples.KnotXyz.insert(samples.KnotXyz.end(), xyz, xyz + 3);
+            // Three appends, not one ranged insert: that is a library call per knot.
+            samples.KnotXyz.push_back(xyz[0]);
+            samples.KnotXyz.push_back(xyz[1]);
+            samples.KnotXyz.push_back(xyz[2]);
           }
         }
       }

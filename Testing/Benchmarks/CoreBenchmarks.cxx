@@ -45,6 +45,13 @@ void CorrectInPlace(benchmark::State& state, jitter::Method method)
   std::vector<double> positions(table.Positions);
   std::vector<std::uint8_t> labels(poses * Joints), missing(poses * Joints);
   jitter::UndoLog undo;
+  // One untimed run first: the figures are those of a filter correcting again (its undo
+  // blocks and scratch memory already there), not of the first touch of fresh pages, which
+  // a single timed run of the 1M-pose recording would otherwise mostly measure.
+  {
+    const jitter::InPlaceCorrection warmUp(table.Times.data(), poses, Joints, parameters);
+    warmUp.Run(positions.data(), labels.data(), missing.data(), 0, Joints, &undo);
+  }
   for (auto _ : state)
   {
     state.PauseTiming();

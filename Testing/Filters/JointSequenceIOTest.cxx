@@ -354,3 +354,68 @@ TEST(JointSequenceWriter, FailureLeavesNoFileAndKeepsAnExistingOne)
 }
 
 } // namespace
+
+namespace
+{
+// Counts the executions of an algorithm (its RequestData passes).
+class ExecutionCounter : public vtkCommand
+{
+public:
+  static ExecutionCounter* New() { return new ExecutionCounter; }
+  void Execute(vtkObject*, unsigned long, void*) override { ++this->Count; }
+  int Count = 0;
+};
+} // namespace
+
+TEST(JointSequenceIO, TheWholeRecordingPassesInOneExecution)
+{
+  // The reader gives every pose with the first, the filter takes them at once and hands
+  // the corrected recording on whole: writing 400 poses runs the reader and the filter
+  // once each, and the table is the one written pose by pose.
+  TemporaryFolder folder;
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(GoldenInput().c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkJointSequenceWriter> writer;
+  writer->SetInputConnection(filter->GetOutputPort());
+  writer->SetFileName(folder.File("whole.tsv").c_str());
+  vtkNew<ExecutionCounter> readerRuns;
+  vtkNew<ExecutionCounter> filterRuns;
+  reader->AddObserver(vtkCommand::StartEvent, readerRuns);
+  filter->AddObserver(vtkCommand::StartEvent, filterRuns);
+  ASSERT_EQ(writer->Write(), 1);
+  EXPECT_EQ(readerRuns->Count, 1);
+  EXPECT_EQ(filterRuns->Count, 1);
+
+  // The same correction from a source that gives one pose per execution.
+  const Recording input = ReadAll(GoldenInput());
+  vtkNew<jitter_testing::CountingJointSource> source;
+  source->Joints = input.Names.size();
+  source->Times = input.Times;
+  source->Positions = input.Positions;
+  vtkNew<vtkJitterCorrectionFilter> stepwise;
+  stepwise->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkJointSequenceWriter> stepwiseWriter;
+  stepwiseWriter->SetInputConnection(stepwise->GetOutputPort());
+  stepwiseWriter->SetFileName(folder.File("stepwise.tsv").c_str());
+  ASSERT_EQ(stepwiseWriter->Write(), 1);
+  EXPECT_EQ(source->Executions, 400);
+  const Recording whole = ReadAll(folder.File("whole.tsv"));
+  const Recording steps = ReadAll(folder.File("stepwise.tsv"));
+  ASSERT_EQ(whole.Positions.size(), steps.Positions.size());
+  EXPECT_EQ(
+    0, std::memcmp(whole.Positions.data(), steps.Positions.data(), whole.Positions.size() * 8));
+
+  // A writer fed one pose per execution writes the same table as one fed whole.
+  vtkNew<jitter_testing::CountingJointSource> raw;
+  raw->Joints = input.Names.size();
+  raw->Times = input.Times;
+  raw->Positions = input.Positions;
+  vtkNew<vtkJointSequenceWriter> rawWriter;
+  rawWriter->SetInputConnection(raw->GetOutputPort());
+  rawWriter->SetFileName(folder.File("raw.tsv").c_str());
+  ASSERT_EQ(rawWriter->Write(), 1);
+  EXPECT_EQ(raw->Executions, 400);
+  EXPECT_EQ(ReadAll(folder.File("raw.tsv")).Positions, input.Positions);
+}

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkJointRecordingKeys
+ * @brief   The whole recording beside one time step, between the module's classes.
+ *
+ * A temporal source of joints (vtkJointSequenceReader) that holds every time step anyway
+ * puts them in the information of each output data object it makes, so that a consumer
+ * that needs every step (vtkJitterCorrectionFilter, vtkJointSequenceWriter) takes them in
+ * one execution instead of one execution per step. The producer promises that, apart from
+ * the point coordinates, its output is the same at every time step.
+ *
+ * - POSITIONS(): a vtkDoubleArray of 3 components, T x J tuples, pose-major: tuple
+ *   p * J + j is joint j at time step p (the T steps announced as TIME_STEPS).
+ * - JOINTS(): three integers: the first joint of the output and the one after its last
+ *   (the output's points are those joints, in order), and J.
+ *
+ * The array is the producer's: read it during the request, do not keep or change it.
+ */
+#ifndef vtkJointRecordingKeys_h
+#define vtkJointRecordingKeys_h
+
+#include "JitterCorrectionFiltersModule.h"
+
+class vtkDataObject;
+class vtkDataArray;
+class vtkDoubleArray;
+class vtkInformationIntegerVectorKey;
+class vtkInformationObjectBaseKey;
+
+class JITTERCORRECTIONFILTERS_EXPORT vtkJointRecordingKeys
+{
+public:
+  static vtkInformationObjectBaseKey* POSITIONS();
+  static vtkInformationIntegerVectorKey* JOINTS();
+
+  // Attaches the whole recording to `data`: joints [first, end) of `total`.
+  static void Attach(vtkDataObject* data, vtkDoubleArray* positions, int first, int end, int total);
+
+  // The whole recording attached to `data`, if it holds `steps` time steps of the data's
+  // `points` points; null otherwise. `first` and `total` say which joints the points are.
+  static vtkDoubleArray* Find(
+    vtkDataObject* data, long long steps, long long points, int& first, int& total);
+};
+
+#endif
