@@ -3,6 +3,7 @@
 
 #include "vtkCommunicator.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkMultiProcessController.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -42,16 +43,12 @@ vtkMultiProcessController* DistributedGroup(
   return controller;
 }
 
-vtkMultiProcessController* DistributedGroup(
-  vtkMultiProcessController* controller, vtkInformation* info)
+void RequestedPiece(vtkInformation* info, int& piece, int& pieces)
 {
-  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
-  {
-    return nullptr;
-  }
-  return DistributedGroup(controller,
-    info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()),
-    info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
+  vtkInformationIntegerKey* pieceKey = vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER();
+  vtkInformationIntegerKey* piecesKey = vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES();
+  piece = info && info->Has(pieceKey) ? info->Get(pieceKey) : 0;
+  pieces = info && info->Has(piecesKey) ? info->Get(piecesKey) : 1;
 }
 
 std::vector<vtkIdType> AllGather(vtkMultiProcessController* group, vtkIdType local)

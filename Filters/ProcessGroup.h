@@ -18,13 +18,15 @@ namespace jitter
 namespace parallel
 {
 
-// The controller through which the processes share their results, or null when the
-// request in `info` (UPDATE_PIECE_NUMBER and UPDATE_NUMBER_OF_PIECES) is not one piece per
-// process of `controller`: a serial run, or pieces streamed one after another.
-vtkMultiProcessController* DistributedGroup(
-  vtkMultiProcessController* controller, vtkInformation* info);
+// The controller through which the processes share their results, or null when piece
+// `piece` of `pieces` is not one piece per process of `controller`: a serial run, or
+// pieces streamed one after another.
 vtkMultiProcessController* DistributedGroup(
   vtkMultiProcessController* controller, int piece, int pieces);
+
+// The piece an output is asked for: (UPDATE_PIECE_NUMBER, UPDATE_NUMBER_OF_PIECES), or
+// (0, 1) when the request names none.
+void RequestedPiece(vtkInformation* info, int& piece, int& pieces);
 
 // Every process's value, in rank order.
 std::vector<vtkIdType> AllGather(vtkMultiProcessController* group, vtkIdType local);

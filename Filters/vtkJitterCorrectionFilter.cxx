@@ -404,13 +404,9 @@ int vtkJitterCorrectionFilter::RequestUpdateExtent(
   // The executive has passed the piece request on upstream; a different piece is a
   // different input.
   const int port = std::max(0, request->Get(vtkExecutive::FROM_OUTPUT_PORT()));
-  vtkInformation* outInfo = outputVector->GetInformationObject(port);
-  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-                      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-                      : 0;
-  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-                       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-                       : 1;
+  int piece = 0;
+  int pieces = 1;
+  jitter::parallel::RequestedPiece(outputVector->GetInformationObject(port), piece, pieces);
   if (piece != internal.Piece || pieces != internal.Pieces)
   {
     internal.ForgetInput();

@@ -3,6 +3,7 @@
 
 #include "JitterError.h"
 #include "JointTableParser.h"
+#include "ProcessGroup.h"
 #include "Skeleton.h"
 #include "TimeSteps.h"
 #include "vtkJointRecordingKeys.h"
@@ -250,12 +251,9 @@ int vtkJointSequenceReader::RequestData(
       table.Times, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
   }
 
-  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-                      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-                      : 0;
-  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-                       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-                       : 1;
+  int piece = 0;
+  int pieces = 1;
+  jitter::parallel::RequestedPiece(outInfo, piece, pieces);
   internal.SelectPiece(piece, pieces);
 
   const auto joints = static_cast<vtkIdType>(internal.EndJoint - internal.FirstJoint);

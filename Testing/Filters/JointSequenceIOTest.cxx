@@ -390,10 +390,15 @@ TEST(JointSequenceIO, TheWholeRecordingPassesInOneExecution)
 
   // The same correction from a source that gives one pose per execution.
   const Recording input = ReadAll(GoldenInput());
-  vtkNew<jitter_testing::CountingJointSource> source;
-  source->Joints = input.Names.size();
-  source->Times = input.Times;
-  source->Positions = input.Positions;
+  auto posePerExecution = [&input]
+  {
+    auto s = vtkSmartPointer<jitter_testing::CountingJointSource>::New();
+    s->Joints = input.Names.size();
+    s->Times = input.Times;
+    s->Positions = input.Positions;
+    return s;
+  };
+  const auto source = posePerExecution();
   vtkNew<vtkJitterCorrectionFilter> stepwise;
   stepwise->SetInputConnection(source->GetOutputPort());
   vtkNew<vtkJointSequenceWriter> stepwiseWriter;
@@ -408,10 +413,7 @@ TEST(JointSequenceIO, TheWholeRecordingPassesInOneExecution)
     0, std::memcmp(whole.Positions.data(), steps.Positions.data(), whole.Positions.size() * 8));
 
   // A writer fed one pose per execution writes the same table as one fed whole.
-  vtkNew<jitter_testing::CountingJointSource> raw;
-  raw->Joints = input.Names.size();
-  raw->Times = input.Times;
-  raw->Positions = input.Positions;
+  const auto raw = posePerExecution();
   vtkNew<vtkJointSequenceWriter> rawWriter;
   rawWriter->SetInputConnection(raw->GetOutputPort());
   rawWriter->SetFileName(folder.File("raw.tsv").c_str());
