@@ -297,50 +297,53 @@ int vtkJointSequenceWriter::WriteWhole(vtkDoubleArray* positions, int first, int
 {
   Internals& internal = *this->Internal;
   const std::size_t steps = std::max<std::size_t>(internal.Times.size(), 1);
-  const std::size_t width = internal.Joints * 3;
   const double* all = positions->GetPointer(0);
-  for (std::size_t step = 0; step < steps; ++step)
+  int decision = 0;
+  for (std::size_t step = 0; decision == 0; ++step)
   {
     const double* row =
       all + (step * static_cast<std::size_t>(total) + static_cast<std::size_t>(first)) * 3;
-    internal.Received.assign(1, 1.0); // the status, as a gathered step has it
-    internal.Received.insert(internal.Received.end(), row, row + width);
-    const int decision = this->WriteStep(step, steps);
-    if (decision != 0)
-    {
-      return decision;
-    }
+    decision = this->WriteRow(step, steps, row, internal.Joints * 3);
   }
-  return 2; // not reached: the last step ends with 1 or 2
+  return decision;
 }
 
 //------------------------------------------------------------------------------
 int vtkJointSequenceWriter::WriteStep(std::size_t step, std::size_t steps)
 {
   Internals& internal = *this->Internal;
+  // Every process's piece, in rank order, is one row: a status, then its coordinates.
+  internal.Row.clear();
+  for (std::size_t p = 0; p < internal.Lengths.size(); ++p)
+  {
+    const double* piece = internal.Received.data() + internal.Offsets[p];
+    if (piece[0] != 1.0)
+    {
+      if (p > 0)
+      {
+        vtkErrorMacro(<< (this->FileName ? this->FileName : "") << ": process " << p
+                      << " could not give time step " << step
+                      << " (see its error); nothing is written");
+      }
+      internal.File.reset();
+      return 2;
+    }
+    internal.Row.insert(internal.Row.end(), piece + 1, piece + internal.Lengths[p]);
+  }
+  return this->WriteRow(step, steps, internal.Row.data(), internal.Row.size());
+}
+
+//------------------------------------------------------------------------------
+int vtkJointSequenceWriter::WriteRow(
+  std::size_t step, std::size_t steps, const double* row, std::size_t count)
+{
+  Internals& internal = *this->Internal;
   const std::string file = this->FileName ? this->FileName : "";
   try
   {
-    // Every process's piece, in rank order, is one row: a status, then its coordinates.
-    internal.Row.clear();
-    for (std::size_t p = 0; p < internal.Lengths.size(); ++p)
-    {
-      const double* piece = internal.Received.data() + internal.Offsets[p];
-      if (piece[0] != 1.0)
-      {
-        if (p > 0)
-        {
-          vtkErrorMacro(<< file << ": process " << p << " could not give time step " << step
-                        << " (see its error); nothing is written");
-        }
-        internal.File.reset();
-        return 2;
-      }
-      internal.Row.insert(internal.Row.end(), piece + 1, piece + internal.Lengths[p]);
-    }
     if (step == 0)
     {
-      if (internal.Row.empty())
+      if (count == 0)
       {
         vtkErrorMacro(<< file << ": nothing to write, the input has no points");
         this->SetErrorCode(vtkErrorCode::UnknownError);
@@ -349,8 +352,7 @@ int vtkJointSequenceWriter::WriteStep(std::size_t step, std::size_t steps)
       internal.File = std::make_unique<jitter::TableFileWriter>(file);
       internal.File->WriteHeader(internal.Description, jitter::DelimiterForPath(file));
     }
-    internal.File->WriteRow(internal.Times.empty() ? 0.0 : internal.Times[step],
-      internal.Row.data(), internal.Row.size());
+    internal.File->WriteRow(internal.Times.empty() ? 0.0 : internal.Times[step], row, count);
     if (step + 1 < steps)
     {
       return 0;

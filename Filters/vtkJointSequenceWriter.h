@@ -84,6 +84,9 @@ protected:
 private:
   // Writes the gathered step (on the first process); 0 go on, 1 done, 2 failed.
   int WriteStep(std::size_t step, std::size_t steps);
+  // Writes one row of `count` coordinates (the header before the first, the file made
+  // whole after the last); 0 go on, 1 done, 2 failed.
+  int WriteRow(std::size_t step, std::size_t steps, const double* row, std::size_t count);
   // Writes every step of a recording that came whole (vtkJointRecordingKeys); 1 done,
   // 2 failed.
   int WriteWhole(vtkDoubleArray* positions, int first, int total);
