@@ -116,7 +116,6 @@ struct vtkJitterCorrectionFilter::Internals
 
   // The correction of the whole recording, made in place in Positions: Undo holds the
   // originals of the changed samples, so no second copy of the recording is kept.
-  bool ResultReady = false;
   std::string ResultError;
   std::vector<std::uint8_t> Labels;
   std::vector<std::uint8_t> Missing;
@@ -157,7 +156,6 @@ struct vtkJitterCorrectionFilter::Internals
     this->PointArrays.clear();
     this->Structure = nullptr;
     this->UnitFromData.clear();
-    this->ResultReady = false;
     this->Settled = false;
   }
 
@@ -472,13 +470,11 @@ int vtkJitterCorrectionFilter::RequestData(
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
     internal.Pulling = false;
     internal.InputReady = internal.InputError.empty();
-    internal.ResultReady = false;
     internal.Settled = false;
   }
 
   if (!internal.Settled || this->GetMTime() > internal.SettledMTime)
   {
-    internal.ResultReady = false;
     internal.ResultError.clear();
     if (internal.InputError.empty())
     {
@@ -525,7 +521,6 @@ int vtkJitterCorrectionFilter::RequestData(
 void vtkJitterCorrectionFilter::Correct()
 {
   Internals& internal = *this->Internal;
-  internal.ResultReady = false;
   internal.ResultError.clear();
 
   jitter::Parameters parameters;
@@ -623,7 +618,6 @@ void vtkJitterCorrectionFilter::Correct()
       internal.Events.insert(internal.Events.end(), list.begin(), list.end());
     }
     SortEvents(internal.Events);
-    internal.ResultReady = true;
     ++this->NumberOfCorrections;
   }
   catch (const jitter::Error& error)
@@ -667,7 +661,6 @@ void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
       internal.ResultError =
         "process " + std::to_string(firstFailure) +
         " could not correct its joints (see its error), so the recording is left uncorrected";
-      internal.ResultReady = false;
     }
     return;
   }
