@@ -9,6 +9,7 @@ add_library(JitterCorrectionCore STATIC
   JointTableWriter.cxx
   Interpolants.cxx
   QualisysTsvParser.cxx
+  Reinterpolation.cxx
   Skeleton.cxx
   TableText.cxx
   TrcParser.cxx

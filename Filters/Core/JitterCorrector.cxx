@@ -4,6 +4,7 @@
 #include "EffectiveWindow.h"
 #include "Interpolants.h"
 #include "JitterError.h"
+#include "Reinterpolation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -255,7 +256,8 @@ private:
   }
 
   // Every twitch or jump sample of a joint is estimated again, per axis, from all the
-  // joint's remaining samples (untouched, held, detected; never missing ones).
+  // joint's remaining samples (untouched, held, detected; never missing ones). Joints
+  // without corrections are left out.
   void Reinterpolate(std::size_t begin, std::size_t end)
   {
     Interpolant kind = Interpolant::Linear;
@@ -273,129 +275,16 @@ private:
       default:
         break;
     }
-    // Only joints with corrected samples, a few at a time: their samples are gathered in
-    // one pass over the poses, reading each pose's few joints together rather than
-    // striding through the whole recording once per joint and axis.
-    std::vector<std::size_t> pending;
+    std::vector<std::size_t> corrected;
     for (std::size_t j = begin; j < end; ++j)
     {
       if (this->HasCorrections[j - begin])
       {
-        pending.push_back(j);
+        corrected.push_back(j);
       }
     }
-    constexpr std::size_t Group = 8;
-    struct Samples
-    {
-      std::vector<double> KnotTimes, KnotXyz, QueryTimes, Values, Estimates;
-      std::vector<std::size_t> QueryPoses;
-    };
-    std::vector<Samples> group(Group);
-    InterpolationWorkspace workspace;
-    for (std::size_t first = 0; first < pending.size(); first += Group)
-    {
-      const std::size_t count = std::min(Group, pending.size() - first);
-      for (std::size_t g = 0; g < count; ++g)
-      {
-        group[g].KnotTimes.clear();
-        group[g].KnotXyz.clear();
-        group[g].QueryTimes.clear();
-        group[g].QueryPoses.clear();
-        // Room for every pose at once: growing by doubling would copy them over and over.
-        group[g].KnotTimes.reserve(this->Poses);
-        group[g].KnotXyz.reserve(3 * this->Poses);
-      }
-      for (std::size_t p = 0; p < this->Poses; ++p)
-      {
-        for (std::size_t g = 0; g < count; ++g)
-        {
-          const std::size_t j = pending[first + g];
-          const std::size_t i = p * this->Joints + j;
-          Samples& samples = group[g];
-          if (IsCorrected(this->Labels[i]))
-          {
-            samples.QueryPoses.push_back(p);
-            samples.QueryTimes.push_back(this->Times[p]);
-          }
-          else if (!this->Missing[i])
-          {
-            const double* xyz = this->At(p, j);
-            samples.KnotTimes.push_back(this->Times[p]);
-            // Three appends, not one ranged insert: that is a library call per knot.
-            samples.KnotXyz.push_back(xyz[0]);
-            samples.KnotXyz.push_back(xyz[1]);
-            samples.KnotXyz.push_back(xyz[2]);
-          }
-        }
-      }
-      for (std::size_t g = 0; g < count; ++g)
-      {
-        this->Reestimate(kind, group[g].KnotTimes, group[g].KnotXyz, group[g].QueryTimes,
-          group[g].Values, group[g].Estimates, workspace);
-      }
-      // Written back pose by pose too, for the same reason as the gathering.
-      std::size_t cursor[Group] = {};
-      for (std::size_t g = 0; g < count; ++g)
-      {
-        if (group[g].Estimates.empty())
-        {
-          cursor[g] = group[g].QueryPoses.size(); // nothing estimated: keep the line
-        }
-      }
-      for (std::size_t p = 0; p < this->Poses; ++p)
-      {
-        for (std::size_t g = 0; g < count; ++g)
-        {
-          const Samples& samples = group[g];
-          if (cursor[g] == samples.QueryPoses.size() || samples.QueryPoses[cursor[g]] != p)
-          {
-            continue;
-          }
-          const std::size_t m = samples.QueryPoses.size();
-          double* target = this->At(p, pending[first + g]);
-          for (std::size_t axis = 0; axis < 3; ++axis)
-          {
-            // Knots closer in time than double precision can resolve can make a spline
-            // overflow; such a sample keeps its straight-line estimate, which cannot.
-            const double estimate = samples.Estimates[axis * m + cursor[g]];
-            if (std::isfinite(estimate))
-            {
-              target[axis] = estimate;
-            }
-          }
-          ++cursor[g];
-        }
-      }
-    }
-  }
-
-  // Estimates of the queries, axis by axis (all X, then all Y, then all Z); empty when the
-  // knots do not bracket the queries.
-  static void Reestimate(Interpolant kind, const std::vector<double>& knotTimes,
-    const std::vector<double>& knotXyz, const std::vector<double>& queryTimes,
-    std::vector<double>& values, std::vector<double>& estimates, InterpolationWorkspace& workspace)
-  {
-    const std::size_t knots = knotTimes.size();
-    const std::size_t m = queryTimes.size();
-    estimates.clear();
-    // Detection only corrects between two valid samples it leaves alone, so the knots
-    // always bracket the queries; the check keeps a broken invariant from extrapolating.
-    if (m == 0 || knots < 2 || queryTimes.front() < knotTimes.front() ||
-        queryTimes.back() > knotTimes.back())
-    {
-      return;
-    }
-    values.resize(3 * knots);
-    estimates.resize(3 * m);
-    for (std::size_t k = 0; k < knots; ++k)
-    {
-      values[k] = knotXyz[3 * k];
-      values[knots + k] = knotXyz[3 * k + 1];
-      values[2 * knots + k] = knotXyz[3 * k + 2];
-    }
-    const double* const y[3] = { values.data(), values.data() + knots, values.data() + 2 * knots };
-    double* const out[3] = { estimates.data(), estimates.data() + m, estimates.data() + 2 * m };
-    InterpolateAxes(kind, knotTimes.data(), y, knots, queryTimes.data(), out, m, workspace);
+    jitter::Reinterpolate(kind, this->Times, this->Poses, this->Joints, this->Positions,
+      this->Labels, this->Missing, corrected);
   }
 
   const double* Times;

@@ -5,6 +5,7 @@ add_executable(JitterCoreTests
   GoldenCasesTest.cxx
   InterpolantsTest.cxx
   MissingDataTest.cxx
+  ReinterpolationTest.cxx
   JointTableTest.cxx)
 target_link_libraries(JitterCoreTests PRIVATE
   JitterCorrectionCore JitterTestCommon jitter_warnings GTest::gtest_main)

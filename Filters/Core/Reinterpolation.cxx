@@ -1,0 +1,651 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Reinterpolation.h"
+
+#include "HermiteFormulas.h"
+#include "JitterTypes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+namespace jitter
+{
+namespace
+{
+
+using namespace formulas;
+using Index = std::ptrdiff_t;
+
+// The number of knots is known only once the pass is over.
+constexpr std::size_t Unbounded = std::numeric_limits<std::size_t>::max();
+
+inline bool IsQuery(std::uint8_t label)
+{
+  return label == static_cast<std::uint8_t>(Label::Twitch) ||
+         label == static_cast<std::uint8_t>(Label::Jump);
+}
+
+struct Recording
+{
+  const double* Times;
+  std::size_t Joints;
+  double* Positions;
+  const std::uint8_t* Labels;
+
+  const double* At(std::size_t pose, std::size_t joint) const
+  {
+    return this->Positions + (pose * this->Joints + joint) * 3;
+  }
+};
+
+// The last Size knots of one joint (their poses), and whether the interval that each
+// starts holds samples to estimate.
+template<std::size_t Size>
+class KnotRing
+{
+  static_assert((Size & (Size - 1)) == 0, "the ring's size is a power of two");
+
+public:
+  static constexpr std::size_t Capacity = Size;
+  std::size_t Count() const { return this->Seen; }
+  std::size_t Pose(std::size_t knot) const { return this->Poses[knot & (Size - 1)]; }
+  bool HasQueries(std::size_t knot) const { return this->Flags[knot & (Size - 1)]; }
+  void Add(std::size_t pose)
+  {
+    this->Poses[this->Seen & (Size - 1)] = pose;
+    this->Flags[this->Seen & (Size - 1)] = false;
+    ++this->Seen;
+  }
+  // A sample to estimate after the newest knot; one before any knot has nothing to its left.
+  void MarkQuery()
+  {
+    if (this->Seen > 0)
+    {
+      this->Flags[(this->Seen - 1) & (Size - 1)] = true;
+    }
+  }
+
+private:
+  std::size_t Seen = 0;
+  std::size_t Poses[Size];
+  bool Flags[Size];
+};
+
+// Writes value(axis, query - left knot's time) to the samples between two knots (each one
+// to estimate or missing).
+template<typename Value>
+void WriteInterval(const Recording& recording, std::size_t joint, std::size_t leftPose,
+  std::size_t rightPose, Value value)
+{
+  const double x0 = recording.Times[leftPose];
+  for (std::size_t q = leftPose + 1; q < rightPose; ++q)
+  {
+    if (!IsQuery(recording.Labels[q * recording.Joints + joint]))
+    {
+      continue;
+    }
+    const double dx = recording.Times[q] - x0;
+    double* target = recording.Positions + (q * recording.Joints + joint) * 3;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double estimate = value(a, dx);
+      if (std::isfinite(estimate))
+      {
+        target[a] = estimate;
+      }
+    }
+  }
+}
+
+// Reads one joint's knots by their index in the joint's knot sequence.
+template<typename Ring>
+struct KnotReader
+{
+  const Recording& Data;
+  const Ring& Knots;
+  std::size_t Joint;
+
+  double X(std::size_t knot) const { return this->Data.Times[this->Knots.Pose(knot)]; }
+  double Y(std::size_t knot, int a) const
+  {
+    return this->Data.At(this->Knots.Pose(knot), this->Joint)[a];
+  }
+  double SlopeOf(std::size_t knot, int a) const
+  {
+    return Slope(this->X(knot), this->X(knot + 1), this->Y(knot, a), this->Y(knot + 1, a));
+  }
+  void Line(std::size_t k) const
+  {
+    WriteInterval(this->Data, this->Joint, this->Knots.Pose(k), this->Knots.Pose(k + 1),
+      [&](int a, double dx) { return LinearValue(X(k), X(k + 1), Y(k, a), Y(k + 1, a), dx); });
+  }
+  // The Hermite piece of interval k from the derivatives at its ends, per axis.
+  void Hermite(std::size_t k, const double* left, const double* right) const
+  {
+    WriteInterval(this->Data, this->Joint, this->Knots.Pose(k), this->Knots.Pose(k + 1),
+      [&](int a, double dx)
+      { return HermiteValue(X(k + 1) - X(k), Y(k, a), left[a], right[a], SlopeOf(k, a), dx); });
+  }
+};
+
+// Akima's threshold: the largest weight sum of each axis over all the joint's knots, the
+// slopes continued two intervals beyond each end.
+class AkimaLargestStream
+{
+public:
+  explicit AkimaLargestStream(std::size_t joint)
+    : Joint(joint)
+  {
+  }
+
+  void Query() {}
+
+  void Knot(const Recording& data, std::size_t pose)
+  {
+    if (this->Seen > 0)
+    {
+      const double x0 = data.Times[this->Last];
+      const double x1 = data.Times[pose];
+      const double* y0 = data.At(this->Last, this->Joint);
+      const double* y1 = data.At(pose, this->Joint);
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Push(a, Slope(x0, x1, y0[a], y1[a]));
+      }
+    }
+    this->Last = pose;
+    ++this->Seen;
+    if (this->Seen == 3)
+    {
+      // Slopes 0 and 1 are known: continue them to slopes -1 and -2.
+      for (int a = 0; a < 3; ++a)
+      {
+        double* h = this->History[a];
+        h[1] = AkimaOutward(h[2], h[3]);
+        h[0] = AkimaOutward(h[1], h[2]);
+        this->Weigh(a);
+      }
+    }
+    else if (this->Seen > 3)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Weigh(a);
+      }
+    }
+  }
+
+  void Finish(const Recording&)
+  {
+    if (this->Seen < 3)
+    {
+      return;
+    }
+    for (int step = 0; step < 2; ++step)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Push(a, AkimaOutward(this->History[a][3], this->History[a][2]));
+        this->Weigh(a);
+      }
+    }
+  }
+
+  const double* Largest() const { return this->Maximum; }
+
+private:
+  // History[a] holds the four slopes around the knot being weighed, oldest first.
+  void Push(int a, double slope)
+  {
+    double* h = this->History[a];
+    h[0] = h[1];
+    h[1] = h[2];
+    h[2] = h[3];
+    h[3] = slope;
+  }
+  void Weigh(int a)
+  {
+    const double* h = this->History[a];
+    this->Maximum[a] = std::fmax(this->Maximum[a], AkimaWeights(h[0], h[1], h[2], h[3]));
+  }
+
+  std::size_t Joint;
+  std::size_t Seen = 0;
+  std::size_t Last = 0;
+  double History[3][4] = {};
+  double Maximum[3] = { 0.0, 0.0, 0.0 };
+};
+
+// Linear, PCHIP and Akima: the estimates of an interval depend on its two knots and on
+// `Ahead` knots after and as many before it, so each is evaluated as soon as those have
+// come, and only the last few knots are kept.
+template<Interpolant Kind>
+class LocalStream
+{
+  static constexpr std::size_t Ahead = Kind == Interpolant::Linear  ? 0
+                                       : Kind == Interpolant::Pchip ? 1
+                                                                    : 2;
+  using Ring = KnotRing<8>;
+
+public:
+  LocalStream(std::size_t joint, const double* largest)
+    : Joint(joint)
+  {
+    if (largest)
+    {
+      std::copy_n(largest, 3, this->Largest);
+    }
+  }
+
+  void Query() { this->Knots.MarkQuery(); }
+
+  void Knot(const Recording& data, std::size_t pose)
+  {
+    this->Knots.Add(pose);
+    while (this->Next + 2 + Ahead <= this->Knots.Count())
+    {
+      if (this->Knots.HasQueries(this->Next))
+      {
+        this->Evaluate(data, this->Next, Unbounded);
+      }
+      ++this->Next;
+    }
+  }
+
+  void Finish(const Recording& data)
+  {
+    const std::size_t total = this->Knots.Count();
+    for (; this->Next + 1 < total; ++this->Next)
+    {
+      if (this->Knots.HasQueries(this->Next))
+      {
+        this->Evaluate(data, this->Next, total);
+      }
+    }
+  }
+
+private:
+  // Interval k, of `total` knots (Unbounded while more are to come).
+  void Evaluate(const Recording& data, std::size_t k, std::size_t total) const
+  {
+    const KnotReader<Ring> knots{ data, this->Knots, this->Joint };
+    if (Kind == Interpolant::Linear || total < 3)
+    {
+      knots.Line(k);
+      return;
+    }
+    double left[3];
+    double right[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      if (Kind == Interpolant::Pchip)
+      {
+        left[a] = PchipAt(knots, k, total, a);
+        right[a] = PchipAt(knots, k + 1, total, a);
+      }
+      else
+      {
+        this->AkimaAt(knots, k, total, a, left[a], right[a]);
+      }
+    }
+    knots.Hermite(k, left, right);
+  }
+
+  static double PchipAt(const KnotReader<Ring>& knots, std::size_t i, std::size_t total, int a)
+  {
+    if (i == 0)
+    {
+      return PchipEdge(
+        knots.X(1) - knots.X(0), knots.X(2) - knots.X(1), knots.SlopeOf(0, a), knots.SlopeOf(1, a));
+    }
+    if (i + 1 == total)
+    {
+      const std::size_t n = total;
+      return PchipEdge(knots.X(n - 1) - knots.X(n - 2), knots.X(n - 2) - knots.X(n - 3),
+        knots.SlopeOf(n - 2, a), knots.SlopeOf(n - 3, a));
+    }
+    return PchipInterior(knots.X(i) - knots.X(i - 1), knots.X(i + 1) - knots.X(i),
+      knots.SlopeOf(i - 1, a), knots.SlopeOf(i, a));
+  }
+
+  // Akima's derivatives at knots k and k + 1, from the slopes of intervals k-2 .. k+2,
+  // continued beyond the ends as the whole-array interpolant does.
+  void AkimaAt(const KnotReader<Ring>& knots, std::size_t k, std::size_t total, int a, double& left,
+    double& right) const
+  {
+    const Index lo = static_cast<Index>(k) - 2;
+    const Index hi = static_cast<Index>(k) + 2;
+    const Index last = total == Unbounded ? hi : static_cast<Index>(total) - 2; // last slope
+    double s[5];
+    auto at = [&](Index i) -> double& { return s[i - lo]; };
+    for (Index i = std::max<Index>(lo, 0); i <= std::min(hi, last); ++i)
+    {
+      at(i) = knots.SlopeOf(static_cast<std::size_t>(i), a);
+    }
+    if (lo <= -1)
+    {
+      at(-1) = AkimaOutward(at(0), at(1));
+    }
+    if (lo <= -2)
+    {
+      at(-2) = AkimaOutward(at(-1), at(0));
+    }
+    if (hi >= last + 1)
+    {
+      at(last + 1) = AkimaOutward(at(last), at(last - 1));
+    }
+    if (hi >= last + 2)
+    {
+      at(last + 2) = AkimaOutward(at(last + 1), at(last));
+    }
+    left = AkimaDerivative(s[0], s[1], s[2], s[3], this->Largest[a]);
+    right = AkimaDerivative(s[1], s[2], s[3], s[4], this->Largest[a]);
+  }
+
+  std::size_t Joint;
+  double Largest[3] = { 0.0, 0.0, 0.0 };
+  Ring Knots;
+  std::size_t Next = 0; // the first interval not evaluated yet
+};
+
+// The not-a-knot spline. Its tridiagonal system (one row per knot) is eliminated as the
+// knots come, exactly as the whole solve does; what is left per artifact is the
+// back-substitution, s[i] = (r[i] - Super[i] s[i+1]) / pivot[i], from the newest row down.
+// Each step multiplies what the unknown rest contributes by Super[i] / pivot[i], which is
+// below 1/2 from row 2 on (the pivots grow with the diagonal), so an interval is evaluated
+// once that factor, multiplied over the rows after it, is below 2^-60; near the end of the
+// recording the back-substitution starts at the last row, as the whole solve's does.
+class SplineStream
+{
+  using Ring = KnotRing<64>;
+  static constexpr std::size_t Mask = Ring::Capacity - 1;
+
+public:
+  SplineStream(std::size_t joint, const double*)
+    : Joint(joint)
+  {
+  }
+
+  void Query() { this->Knots.MarkQuery(); }
+
+  void Knot(const Recording& data, std::size_t pose)
+  {
+    this->Knots.Add(pose);
+    const std::size_t count = this->Knots.Count();
+    const KnotReader<Ring> knots{ data, this->Knots, this->Joint };
+    if (count >= 2)
+    {
+      // The slope of the newest interval, kept for the next row too.
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Slopes[0][a] = this->Slopes[1][a];
+        this->Slopes[1][a] = knots.SlopeOf(count - 2, a);
+      }
+    }
+    if (count == 3)
+    {
+      SplineRow first[3];
+      SplineRow second[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        first[a] = SplineFirstRow(
+          knots.X(0), knots.X(1), knots.X(2), this->Slopes[0][a], this->Slopes[1][a]);
+        second[a] = SplineInteriorRow(
+          knots.X(0), knots.X(1), knots.X(2), this->Slopes[0][a], this->Slopes[1][a]);
+      }
+      this->Eliminate(0, first);
+      this->Eliminate(1, second);
+    }
+    else if (count > 3)
+    {
+      const std::size_t i = count - 2;
+      SplineRow row[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        row[a] = SplineInteriorRow(
+          knots.X(i - 1), knots.X(i), knots.X(i + 1), this->Slopes[0][a], this->Slopes[1][a]);
+      }
+      this->Eliminate(i, row);
+    }
+    // Evaluate what no longer depends on the rest; the ring must not drop the knots of an
+    // interval still to evaluate.
+    while (this->Next + 1 < count)
+    {
+      if (this->Knots.HasQueries(this->Next))
+      {
+        if (count < this->Next + Ring::Capacity && !this->Settled(this->Next))
+        {
+          break;
+        }
+        this->Evaluate(knots, this->Next, this->Rows - 1);
+      }
+      ++this->Next;
+    }
+  }
+
+  void Finish(const Recording& data)
+  {
+    const std::size_t total = this->Knots.Count();
+    const KnotReader<Ring> knots{ data, this->Knots, this->Joint };
+    if (total >= 4)
+    {
+      SplineRow last[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        last[a] = SplineLastRow(knots.X(total - 3), knots.X(total - 2), knots.X(total - 1),
+          this->Slopes[0][a], this->Slopes[1][a]);
+      }
+      this->Eliminate(total - 1, last);
+    }
+    for (; this->Next + 1 < total; ++this->Next)
+    {
+      if (!this->Knots.HasQueries(this->Next))
+      {
+        continue;
+      }
+      if (total >= 4)
+      {
+        this->Evaluate(knots, this->Next, total - 1);
+      }
+      else if (total == 3)
+      {
+        // Three knots: the parabola through them.
+        double d[3][3];
+        for (int a = 0; a < 3; ++a)
+        {
+          ParabolaDerivatives(
+            knots.X(0), knots.X(1), knots.X(2), knots.SlopeOf(0, a), knots.SlopeOf(1, a), d[a]);
+        }
+        const std::size_t k = this->Next;
+        const double left[3] = { d[0][k], d[1][k], d[2][k] };
+        const double right[3] = { d[0][k + 1], d[1][k + 1], d[2][k + 1] };
+        knots.Hermite(k, left, right);
+      }
+      else
+      {
+        knots.Line(this->Next);
+      }
+    }
+  }
+
+private:
+  void Eliminate(std::size_t i, const SplineRow* row)
+  {
+    const std::size_t slot = i & Mask;
+    if (i == 0)
+    {
+      this->PivotInverse[slot] = 1.0 / row[0].Diagonal;
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Right[slot][a] = row[a].Right;
+      }
+    }
+    else
+    {
+      const std::size_t previous = (i - 1) & Mask;
+      const double factor = row[0].Sub * this->PivotInverse[previous];
+      const double pivot = row[0].Diagonal - factor * this->Super[previous];
+      this->PivotInverse[slot] = 1.0 / pivot;
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Right[slot][a] = row[a].Right - factor * this->Right[previous][a];
+      }
+    }
+    this->Super[slot] = row[0].Super;
+    this->Rows = i + 1;
+  }
+
+  double Ratio(std::size_t row) const
+  {
+    return std::fabs(this->Super[row & Mask] * this->PivotInverse[row & Mask]);
+  }
+
+  // Whether the rows eliminated so far decide the derivatives of interval k to within
+  // 2^-60 of the next one's. Only once the recording has at least four knots: with three
+  // the spline is a parabola, found at the end.
+  bool Settled(std::size_t k)
+  {
+    static const double Negligible = std::ldexp(1.0, -60);
+    const std::size_t newest = this->Rows - 1;
+    if (this->Rows < 3 || newest < k + 1)
+    {
+      return false;
+    }
+    if (this->ProductOf != k)
+    {
+      this->ProductOf = k;
+      this->Product = k == 0 ? std::fmax(1.0, this->Ratio(0)) : 1.0;
+      this->ProductTo = k;
+    }
+    for (; this->ProductTo < newest; ++this->ProductTo)
+    {
+      this->Product *= this->Ratio(this->ProductTo + 1);
+    }
+    return this->Product <= Negligible;
+  }
+
+  // Interval k from the back-substitution started at row `from` (its next derivative
+  // taken as 0 unless `from` is the last row, whose Super is 0).
+  void Evaluate(const KnotReader<Ring>& knots, std::size_t k, std::size_t from) const
+  {
+    double s[3];
+    double next[3];
+    const double pivotInverse = this->PivotInverse[from & Mask];
+    for (int a = 0; a < 3; ++a)
+    {
+      s[a] = this->Right[from & Mask][a] * pivotInverse;
+      next[a] = s[a];
+    }
+    for (std::size_t i = from; i-- > k;)
+    {
+      const std::size_t slot = i & Mask;
+      if (i == k)
+      {
+        std::copy_n(s, 3, next);
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        s[a] = (this->Right[slot][a] - this->Super[slot] * s[a]) * this->PivotInverse[slot];
+      }
+    }
+    knots.Hermite(k, s, next);
+  }
+
+  std::size_t Joint;
+  Ring Knots;
+  std::size_t Next = 0;     // the first interval not evaluated yet
+  std::size_t Rows = 0;     // rows eliminated
+  double Slopes[2][3] = {}; // the slopes of the two newest intervals, per axis
+  double PivotInverse[Ring::Capacity];
+  double Super[Ring::Capacity];
+  double Right[Ring::Capacity][3];
+  // The product of the ratios of rows k+1 .. ProductTo for interval ProductOf.
+  std::size_t ProductOf = Unbounded;
+  std::size_t ProductTo = 0;
+  double Product = 1.0;
+};
+
+// Visits the listed joints of every pose together, in memory order.
+template<typename Stream>
+void Pass(const Recording& data, std::size_t poses, const std::uint8_t* missing,
+  const std::vector<std::size_t>& listed, std::vector<Stream>& streams)
+{
+  for (std::size_t p = 0; p < poses; ++p)
+  {
+    const std::size_t row = p * data.Joints;
+    for (std::size_t g = 0; g < listed.size(); ++g)
+    {
+      const std::size_t i = row + listed[g];
+      if (IsQuery(data.Labels[i]))
+      {
+        streams[g].Query();
+      }
+      else if (!missing[i])
+      {
+        streams[g].Knot(data, p);
+      }
+    }
+  }
+  for (auto& stream : streams)
+  {
+    stream.Finish(data);
+  }
+}
+
+template<typename Stream>
+void Run(const Recording& data, std::size_t poses, const std::uint8_t* missing,
+  const std::vector<std::size_t>& listed, const std::vector<double>& largest)
+{
+  std::vector<Stream> streams;
+  streams.reserve(listed.size());
+  for (std::size_t g = 0; g < listed.size(); ++g)
+  {
+    streams.emplace_back(listed[g], largest.empty() ? nullptr : largest.data() + 3 * g);
+  }
+  Pass(data, poses, missing, listed, streams);
+}
+
+} // namespace
+
+void Reinterpolate(Interpolant kind, const double* times, std::size_t poses, std::size_t joints,
+  double* positions, const std::uint8_t* labels, const std::uint8_t* missing,
+  const std::vector<std::size_t>& listed)
+{
+  if (listed.empty())
+  {
+    return;
+  }
+  const Recording data{ times, joints, positions, labels };
+  switch (kind)
+  {
+    case Interpolant::Linear:
+      Run<LocalStream<Interpolant::Linear>>(data, poses, missing, listed, {});
+      break;
+    case Interpolant::Pchip:
+      Run<LocalStream<Interpolant::Pchip>>(data, poses, missing, listed, {});
+      break;
+    case Interpolant::CubicNotAKnot:
+      Run<SplineStream>(data, poses, missing, listed, {});
+      break;
+    case Interpolant::Akima:
+    {
+      std::vector<AkimaLargestStream> weights;
+      weights.reserve(listed.size());
+      for (const std::size_t joint : listed)
+      {
+        weights.emplace_back(joint);
+      }
+      Pass(data, poses, missing, listed, weights);
+      std::vector<double> largest;
+      for (const auto& stream : weights)
+      {
+        largest.insert(largest.end(), stream.Largest(), stream.Largest() + 3);
+      }
+      Run<LocalStream<Interpolant::Akima>>(data, poses, missing, listed, largest);
+      break;
+    }
+  }
+}
+
+} // namespace jitter
