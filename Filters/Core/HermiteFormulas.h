@@ -24,21 +24,29 @@ inline double Slope(double x0, double x1, double y0, double y1)
   return (y1 - y0) / (x1 - x0);
 }
 
-// The straight line of an interval at dx = query - x0.
-inline double LinearValue(double x0, double x1, double y0, double y1, double dx)
+// The straight line of an interval with the given slope at dx = query - x0.
+inline double LineAt(double slope, double y0, double dx)
 {
-  return Slope(x0, x1, y0, y1) * dx + y0;
+  return slope * dx + y0;
 }
 
 // The cubic Hermite piece of an interval of width h from its left value, the derivatives
-// at both ends and its secant slope, at dx = query - x0: SciPy's CubicHermiteSpline
-// coefficients, evaluated by Horner's rule.
-inline double HermiteValue(double h, double y0, double d0, double d1, double slope, double dx)
+// at both ends and its secant slope: SciPy's CubicHermiteSpline coefficients.
+struct HermitePiece
+{
+  double Y0, D0, C1, C0; // y0 + d0 dx + c1 dx^2 + c0 dx^3
+};
+
+inline HermitePiece MakeHermitePiece(double h, double y0, double d0, double d1, double slope)
 {
   const double t = (d0 + d1 - 2.0 * slope) / h;
-  const double c0 = t / h;
-  const double c1 = (slope - d0) / h - t;
-  return ((c0 * dx + c1) * dx + d0) * dx + y0;
+  return { y0, d0, (slope - d0) / h - t, t / h };
+}
+
+// The piece at dx = query - x0, by Horner's rule.
+inline double HermiteAt(const HermitePiece& piece, double dx)
+{
+  return ((piece.C0 * dx + piece.C1) * dx + piece.D0) * dx + piece.Y0;
 }
 
 // PCHIP inside: Fritsch-Carlson weighted harmonic mean of the slopes either side of a knot,
@@ -82,6 +90,13 @@ inline double AkimaOutward(double nearest, double next)
 inline double AkimaWeights(double s2, double s1, double a1, double a2)
 {
   return std::fabs(a2 - a1) + std::fabs(s1 - s2);
+}
+
+// The running maximum of the weight sums: what std::fmax gives here (the maximum starts
+// at 0 and a NaN sum, from overflowing slopes, is passed over), without its library call.
+inline double AkimaLargest(double largest, double weights)
+{
+  return weights > largest ? weights : largest;
 }
 
 // Akima 1970, classic weights: the derivative at a knot weighs its two neighbouring slopes

@@ -42,7 +42,8 @@ void EvaluateLinear(const double* x, const double* y, std::size_t n, const doubl
   double* values, std::size_t m)
 {
   ForEachQuery(x, y, n, queries, values, m,
-    [&](std::size_t i, double dx) { return LinearValue(x[i], x[i + 1], y[i], y[i + 1], dx); });
+    [&](std::size_t i, double dx)
+    { return LineAt(Slope(x[i], x[i + 1], y[i], y[i + 1]), y[i], dx); });
 }
 
 void EvaluateHermite(const double* x, const double* y, std::size_t n, const double* d,
@@ -50,7 +51,7 @@ void EvaluateHermite(const double* x, const double* y, std::size_t n, const doub
 {
   ForEachQuery(x, y, n, queries, values, m,
     [&](std::size_t i, double dx)
-    { return HermiteValue(x[i + 1] - x[i], y[i], d[i], d[i + 1], slopes[i], dx); });
+    { return HermiteAt(MakeHermitePiece(x[i + 1] - x[i], y[i], d[i], d[i + 1], slopes[i]), dx); });
 }
 
 void ParabolaDerivatives(const double* x, InterpolationWorkspace& w)
@@ -91,7 +92,7 @@ void AkimaDerivatives(std::size_t n, InterpolationWorkspace& w)
   double largest = 0.0;
   for (std::size_t i = 0; i < n; ++i)
   {
-    largest = std::fmax(largest, AkimaWeights(e[i], e[i + 1], e[i + 2], e[i + 3]));
+    largest = AkimaLargest(largest, AkimaWeights(e[i], e[i + 1], e[i + 2], e[i + 3]));
   }
   std::vector<double>& d = w.Derivatives;
   d.resize(n);
@@ -101,109 +102,43 @@ void AkimaDerivatives(std::size_t n, InterpolationWorkspace& w)
   }
 }
 
-// Not-a-knot cubic spline derivatives for 1 to 3 axes sharing the knots (n >= 4), from
-// w.AxisSlopes into w.AxisDerivatives. The elimination factors and pivots of the Thomas
-// algorithm depend on x alone, so its divisions are done once, and the right-hand sides
-// of the axes run as independent chains. After the first elimination step every pivot is
-// positive: the system needs no pivoting.
-void CubicDerivativesAxes(const double* x, std::size_t n, int axes, InterpolationWorkspace& w)
+// Not-a-knot cubic spline derivatives (n >= 4), from w.Slopes into w.Derivatives, by the
+// Thomas algorithm with reciprocal pivots. After the first elimination step every pivot
+// is positive: the system needs no pivoting.
+void CubicDerivatives(const double* x, std::size_t n, InterpolationWorkspace& w)
 {
-  std::vector<double>& sub = w.Sub;
-  std::vector<double>& diagonal = w.Diagonal;
+  const std::vector<double>& slope = w.Slopes;
   std::vector<double>& super = w.Super;
-  sub.assign(n, 0.0);
-  diagonal.assign(n, 0.0);
-  super.assign(n, 0.0);
-  // The matrix is the same for every axis; the right-hand sides are filled below.
-  for (std::size_t i = 1; i + 1 < n; ++i)
-  {
-    const SplineRow row = SplineInteriorRow(x[i - 1], x[i], x[i + 1], 0.0, 0.0);
-    sub[i] = row.Sub;
-    diagonal[i] = row.Diagonal;
-    super[i] = row.Super;
-  }
-  const SplineRow first = SplineFirstRow(x[0], x[1], x[2], 0.0, 0.0);
-  diagonal[0] = first.Diagonal;
-  super[0] = first.Super;
-  const SplineRow last = SplineLastRow(x[n - 3], x[n - 2], x[n - 1], 0.0, 0.0);
-  sub[n - 1] = last.Sub;
-  diagonal[n - 1] = last.Diagonal;
-
-  std::vector<double>& factors = w.Factors;
   std::vector<double>& pivots = w.Pivots; // 1 / pivot
-  factors.assign(n, 0.0);
+  std::vector<double>& r = w.Derivatives; // right-hand side, then the solution
+  super.assign(n, 0.0);
   pivots.assign(n, 0.0);
-  double pivot = diagonal[0];
-  pivots[0] = 1.0 / pivot;
-  for (std::size_t i = 1; i < n; ++i)
+  r.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
   {
-    factors[i] = sub[i] * pivots[i - 1];
-    pivot = diagonal[i] - factors[i] * super[i - 1];
-    pivots[i] = 1.0 / pivot;
-  }
-
-  for (int a = 0; a < axes; ++a)
-  {
-    const std::vector<double>& slope = w.AxisSlopes[a];
-    std::vector<double>& right = w.AxisRight[a];
-    right.resize(n);
-    for (std::size_t i = 1; i + 1 < n; ++i)
+    const SplineRow row =
+      i == 0       ? SplineFirstRow(x[0], x[1], x[2], slope[0], slope[1])
+      : i + 1 == n ? SplineLastRow(x[n - 3], x[n - 2], x[n - 1], slope[n - 3], slope[n - 2])
+                   : SplineInteriorRow(x[i - 1], x[i], x[i + 1], slope[i - 1], slope[i]);
+    super[i] = row.Super;
+    r[i] = row.Right;
+    if (i == 0)
     {
-      right[i] = SplineInteriorRow(x[i - 1], x[i], x[i + 1], slope[i - 1], slope[i]).Right;
+      pivots[0] = 1.0 / row.Diagonal;
+      continue;
     }
-    right[0] = SplineFirstRow(x[0], x[1], x[2], slope[0], slope[1]).Right;
-    right[n - 1] = SplineLastRow(x[n - 3], x[n - 2], x[n - 1], slope[n - 3], slope[n - 2]).Right;
+    const double factor = row.Sub * pivots[i - 1];
+    pivots[i] = 1.0 / (row.Diagonal - factor * super[i - 1]);
+    r[i] = r[i] - factor * r[i - 1];
   }
-  double* r[3] = { w.AxisRight[0].data(), w.AxisRight[1].data(), w.AxisRight[2].data() };
-  for (std::size_t i = 1; i < n; ++i)
-  {
-    const double f = factors[i];
-    for (int a = 0; a < axes; ++a)
-    {
-      r[a][i] -= f * r[a][i - 1];
-    }
-  }
-  for (int a = 0; a < axes; ++a)
-  {
-    r[a][n - 1] *= pivots[n - 1];
-  }
+  r[n - 1] *= pivots[n - 1];
   for (std::size_t i = n - 1; i-- > 0;)
   {
-    for (int a = 0; a < axes; ++a)
-    {
-      r[a][i] = (r[a][i] - super[i] * r[a][i + 1]) * pivots[i];
-    }
-  }
-  for (int a = 0; a < axes; ++a)
-  {
-    w.AxisDerivatives[a].swap(w.AxisRight[a]);
+    r[i] = (r[i] - super[i] * r[i + 1]) * pivots[i];
   }
 }
 
 } // namespace
-
-void InterpolateAxes(Interpolant kind, const double* x, const double* const y[3], std::size_t n,
-  const double* queries, double* const values[3], std::size_t m, InterpolationWorkspace& workspace)
-{
-  if (kind != Interpolant::CubicNotAKnot || n < 4)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      Interpolate(kind, x, y[a], n, queries, values[a], m, workspace);
-    }
-    return;
-  }
-  for (int a = 0; a < 3; ++a)
-  {
-    ComputeSlopes(x, y[a], n, workspace.AxisSlopes[a]);
-  }
-  CubicDerivativesAxes(x, n, 3, workspace);
-  for (int a = 0; a < 3; ++a)
-  {
-    EvaluateHermite(x, y[a], n, workspace.AxisDerivatives[a].data(), workspace.AxisSlopes[a],
-      queries, values[a], m);
-  }
-}
 
 void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
   const double* queries, double* values, std::size_t m, InterpolationWorkspace& workspace)
@@ -213,19 +148,18 @@ void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t
     EvaluateLinear(x, y, n, queries, values, m);
     return;
   }
-  if (kind == Interpolant::CubicNotAKnot && n >= 4)
-  {
-    ComputeSlopes(x, y, n, workspace.AxisSlopes[0]);
-    CubicDerivativesAxes(x, n, 1, workspace);
-    EvaluateHermite(
-      x, y, n, workspace.AxisDerivatives[0].data(), workspace.AxisSlopes[0], queries, values, m);
-    return;
-  }
   ComputeSlopes(x, y, n, workspace.Slopes);
   switch (kind)
   {
     case Interpolant::CubicNotAKnot:
-      ParabolaDerivatives(x, workspace);
+      if (n >= 4)
+      {
+        CubicDerivatives(x, n, workspace);
+      }
+      else
+      {
+        ParabolaDerivatives(x, workspace);
+      }
       break;
     case Interpolant::Pchip:
       PchipDerivatives(x, n, workspace);

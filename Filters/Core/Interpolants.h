@@ -26,25 +26,17 @@ enum class Interpolant
 void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
   const double* queries, double* values, std::size_t m);
 
-// Reusable working memory, so that interpolating many joint axes allocates once.
+// Reusable working memory, so that interpolating many axes allocates once.
 struct InterpolationWorkspace
 {
-  std::vector<double> Slopes;               // (y[i+1] - y[i]) / (x[i+1] - x[i])
-  std::vector<double> Derivatives;          // at the knots
-  std::vector<double> Sub, Diagonal, Super; // tridiagonal system of the cubic spline
-  std::vector<double> Extended;             // Akima's slopes with two extra on each side
-  std::vector<double> AxisSlopes[3], AxisDerivatives[3], AxisRight[3];
-  std::vector<double> Factors, Pivots; // elimination factors and reciprocal pivots
+  std::vector<double> Slopes;        // (y[i+1] - y[i]) / (x[i+1] - x[i])
+  std::vector<double> Derivatives;   // at the knots
+  std::vector<double> Super, Pivots; // the cubic spline's tridiagonal elimination
+  std::vector<double> Extended;      // Akima's slopes with two extra on each side
 };
 
 void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
   const double* queries, double* values, std::size_t m, InterpolationWorkspace& workspace);
-
-// The same for the three axes of a joint at once: the knots' abscissas are shared, so the
-// cubic spline's tridiagonal matrix is factored once for the three right-hand sides.
-// y[a] and values[a] are the knot values and the results of axis a.
-void InterpolateAxes(Interpolant kind, const double* x, const double* const y[3], std::size_t n,
-  const double* queries, double* const values[3], std::size_t m, InterpolationWorkspace& workspace);
 
 } // namespace jitter
 

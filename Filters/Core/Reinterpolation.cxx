@@ -117,15 +117,28 @@ struct KnotReader
   }
   void Line(std::size_t k) const
   {
+    double slope[3];
+    double y0[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      y0[a] = this->Y(k, a);
+      slope[a] = this->SlopeOf(k, a);
+    }
     WriteInterval(this->Data, this->Joint, this->Knots.Pose(k), this->Knots.Pose(k + 1),
-      [&](int a, double dx) { return LinearValue(X(k), X(k + 1), Y(k, a), Y(k + 1, a), dx); });
+      [&](int a, double dx) { return LineAt(slope[a], y0[a], dx); });
   }
-  // The Hermite piece of interval k from the derivatives at its ends, per axis.
-  void Hermite(std::size_t k, const double* left, const double* right) const
+  // The Hermite piece of interval k from the derivatives at its ends and its slope, per
+  // axis; its coefficients are made once for all the interval's samples.
+  void Hermite(std::size_t k, const double* left, const double* right, const double* slope) const
   {
+    const double h = this->X(k + 1) - this->X(k);
+    HermitePiece piece[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      piece[a] = MakeHermitePiece(h, this->Y(k, a), left[a], right[a], slope[a]);
+    }
     WriteInterval(this->Data, this->Joint, this->Knots.Pose(k), this->Knots.Pose(k + 1),
-      [&](int a, double dx)
-      { return HermiteValue(X(k + 1) - X(k), Y(k, a), left[a], right[a], SlopeOf(k, a), dx); });
+      [&](int a, double dx) { return HermiteAt(piece[a], dx); });
   }
 };
 
@@ -207,7 +220,7 @@ private:
   void Weigh(int a)
   {
     const double* h = this->History[a];
-    this->Maximum[a] = std::fmax(this->Maximum[a], AkimaWeights(h[0], h[1], h[2], h[3]));
+    this->Maximum[a] = AkimaLargest(this->Maximum[a], AkimaWeights(h[0], h[1], h[2], h[3]));
   }
 
   std::size_t Joint;
@@ -277,42 +290,45 @@ private:
     }
     double left[3];
     double right[3];
+    double slope[3];
     for (int a = 0; a < 3; ++a)
     {
       if (Kind == Interpolant::Pchip)
       {
-        left[a] = PchipAt(knots, k, total, a);
-        right[a] = PchipAt(knots, k + 1, total, a);
+        PchipAt(knots, k, total, a, left[a], right[a], slope[a]);
       }
       else
       {
-        this->AkimaAt(knots, k, total, a, left[a], right[a]);
+        this->AkimaAt(knots, k, total, a, left[a], right[a], slope[a]);
       }
     }
-    knots.Hermite(k, left, right);
+    knots.Hermite(k, left, right, slope);
   }
 
-  static double PchipAt(const KnotReader<Ring>& knots, std::size_t i, std::size_t total, int a)
+  // PCHIP's derivatives at knots k and k + 1, and the slope of interval k, from the
+  // slopes of intervals k-1 .. k+1 (those that exist).
+  static void PchipAt(const KnotReader<Ring>& knots, std::size_t k, std::size_t total, int a,
+    double& left, double& right, double& slope)
   {
-    if (i == 0)
-    {
-      return PchipEdge(
-        knots.X(1) - knots.X(0), knots.X(2) - knots.X(1), knots.SlopeOf(0, a), knots.SlopeOf(1, a));
-    }
-    if (i + 1 == total)
-    {
-      const std::size_t n = total;
-      return PchipEdge(knots.X(n - 1) - knots.X(n - 2), knots.X(n - 2) - knots.X(n - 3),
-        knots.SlopeOf(n - 2, a), knots.SlopeOf(n - 3, a));
-    }
-    return PchipInterior(knots.X(i) - knots.X(i - 1), knots.X(i + 1) - knots.X(i),
-      knots.SlopeOf(i - 1, a), knots.SlopeOf(i, a));
+    const double x1 = knots.X(k);
+    const double x2 = knots.X(k + 1);
+    slope = knots.SlopeOf(k, a);
+    const bool first = k == 0;
+    const bool last = k + 2 == total; // knot k + 1 is the last
+    const double before = first ? 0.0 : knots.SlopeOf(k - 1, a);
+    const double after = last ? 0.0 : knots.SlopeOf(k + 1, a);
+    const double x0 = first ? 0.0 : knots.X(k - 1);
+    const double x3 = last ? 0.0 : knots.X(k + 2);
+    left = first ? PchipEdge(x2 - x1, x3 - x2, slope, after)
+                 : PchipInterior(x1 - x0, x2 - x1, before, slope);
+    right = last ? PchipEdge(x2 - x1, x1 - x0, slope, before)
+                 : PchipInterior(x2 - x1, x3 - x2, slope, after);
   }
 
   // Akima's derivatives at knots k and k + 1, from the slopes of intervals k-2 .. k+2,
   // continued beyond the ends as the whole-array interpolant does.
   void AkimaAt(const KnotReader<Ring>& knots, std::size_t k, std::size_t total, int a, double& left,
-    double& right) const
+    double& right, double& slope) const
   {
     const Index lo = static_cast<Index>(k) - 2;
     const Index hi = static_cast<Index>(k) + 2;
@@ -341,6 +357,7 @@ private:
     }
     left = AkimaDerivative(s[0], s[1], s[2], s[3], this->Largest[a]);
     right = AkimaDerivative(s[1], s[2], s[3], s[4], this->Largest[a]);
+    slope = s[2];
   }
 
   std::size_t Joint;
@@ -460,7 +477,8 @@ public:
         const std::size_t k = this->Next;
         const double left[3] = { d[0][k], d[1][k], d[2][k] };
         const double right[3] = { d[0][k + 1], d[1][k + 1], d[2][k + 1] };
-        knots.Hermite(k, left, right);
+        const double slope[3] = { knots.SlopeOf(k, 0), knots.SlopeOf(k, 1), knots.SlopeOf(k, 2) };
+        knots.Hermite(k, left, right, slope);
       }
       else
       {
@@ -549,7 +567,8 @@ private:
         s[a] = (this->Right[slot][a] - this->Super[slot] * s[a]) * this->PivotInverse[slot];
       }
     }
-    knots.Hermite(k, s, next);
+    const double slope[3] = { knots.SlopeOf(k, 0), knots.SlopeOf(k, 1), knots.SlopeOf(k, 2) };
+    knots.Hermite(k, s, next, slope);
   }
 
   std::size_t Joint;
@@ -571,8 +590,22 @@ template<typename Stream>
 void Pass(const Recording& data, std::size_t poses, const std::uint8_t* missing,
   const std::vector<std::size_t>& listed, std::vector<Stream>& streams)
 {
+  // The pass reads labels and flags; the positions of the few knots around an artifact are
+  // read only when it is evaluated, a few poses later, and would each come from memory.
+  // Asking for the listed joints' part of a pose a few poses ahead has them in cache.
+  constexpr std::size_t Ahead = 8;
+  constexpr std::size_t Line = 64;
+  const std::size_t span = (listed.back() - listed.front() + 1) * 3 * sizeof(double);
   for (std::size_t p = 0; p < poses; ++p)
   {
+    if (p + Ahead < poses)
+    {
+      const char* first = reinterpret_cast<const char*>(data.At(p + Ahead, listed.front()));
+      for (std::size_t offset = 0; offset < span; offset += Line)
+      {
+        __builtin_prefetch(first + offset);
+      }
+    }
     const std::size_t row = p * data.Joints;
     for (std::size_t g = 0; g < listed.size(); ++g)
     {
