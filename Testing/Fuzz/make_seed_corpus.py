@@ -54,6 +54,23 @@ CORRECTION = {
     "zeros_akima": recording(16, 8, 0, 3, 4, 3, 10),
     "raw_doubles": bytes([3]) + struct.pack("<d", -1.0) + bytes([0]) + struct.pack("<d", 2.5),
 }
+def knots_and_queries(kind, joints, poses, uneven):
+    """The byte layout FuzzReinterpolation.cxx reads: a smooth recording whose every fifth
+    pose starts two samples to estimate, with a missing sample now and then."""
+    data = bytes([kind, joints - 1])
+    for p in range(poses):
+        data += bytes([0x80 | (30 + p % 12) if uneven else 4])
+        for j in range(joints):
+            role = 4 + (p + j) % 2 if p % 5 in (1, 2) else 6 if p % 7 == 3 else 0
+            data += bytes([role] + [127 + ((p * (a + 1) + j) % 9) for a in range(3)])
+    return data
+
+
+REINTERPOLATION = {
+    f"{name}{'_uneven' if uneven else ''}": knots_and_queries(kind, 2, 40, uneven)
+    for kind, name in enumerate(("linear", "cubic", "pchip", "akima"))
+    for uneven in (False, True)
+}
 OPTIONS = {
     "full": b"in.tsv\0out.tsv\0--threshold\x001.5\0--window\x000.2\0--window-unit\0s\0--method\0pchip",
     "bad": b"--threshold\0fast\0--frobnicate",
@@ -61,7 +78,8 @@ OPTIONS = {
 
 for target, seeds in (("fuzz_wide_table", WIDE), ("fuzz_qualisys_tsv", QTM), ("fuzz_trc", TRC),
                       ("fuzz_any_table", {**WIDE, **QTM, **TRC}),
-                      ("fuzz_correction", CORRECTION), ("fuzz_options", OPTIONS)):
+                      ("fuzz_correction", CORRECTION), ("fuzz_reinterpolation", REINTERPOLATION),
+                      ("fuzz_options", OPTIONS)):
     folder = os.path.join(HERE, "corpus", target)
     os.makedirs(folder, exist_ok=True)
     for name, content in seeds.items():
