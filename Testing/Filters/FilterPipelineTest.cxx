@@ -375,52 +375,62 @@ TEST(FilterPipeline, EveryInterpolationMethodCorrectsTheTwitch)
 
 TEST(FilterPipeline, SameResultWhateverTheNumberOfThreads)
 {
-  // 40 joints with artifacts, corrected with 1, 2, 3 and 4 threads: bit-identical output.
+  // 40 joints with artifacts, corrected by every method with 1, 2, 3 and 4 threads:
+  // bit-identical output. 150 poses, so that the spline evaluates artifacts both in the
+  // middle of its pass and at its end.
+  constexpr std::size_t Steps = 150;
   auto make = []
   {
     auto source = vtkSmartPointer<CountingJointSource>::New();
     source->Joints = 40;
-    for (std::size_t p = 0; p < 60; ++p)
+    for (std::size_t p = 0; p < Steps; ++p)
     {
       source->Times.push_back(0.05 * static_cast<double>(p));
       for (std::size_t j = 0; j < 40; ++j)
       {
         const double kick = ((p * 7 + j * 3) % 13 == 0) ? 0.8 : 0.0;
+        const double s = 0.05 * static_cast<double>(p);
         source->Positions.insert(source->Positions.end(),
-          { 0.002 * static_cast<double>(p) + kick, static_cast<double>(j), 0.0 });
+          { 0.002 * static_cast<double>(p) + kick, static_cast<double>(j) + 0.01 * s * s,
+            0.01 * std::sin(s + static_cast<double>(j)) });
       }
     }
     return source;
   };
   const std::string backend = vtkSMPTools::GetBackend();
-  std::vector<double> reference;
-  vtkIdType referenceCount = -1;
   ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
-  for (const int threads : { 1, 2, 3, 4 })
+  for (const int method : { vtkJitterCorrectionFilter::DEFAULT, vtkJitterCorrectionFilter::LINEAR,
+         vtkJitterCorrectionFilter::CUBIC, vtkJitterCorrectionFilter::PCHIP,
+         vtkJitterCorrectionFilter::AKIMA })
   {
-    vtkSMPTools::Initialize(threads);
-    auto source = make();
-    vtkNew<vtkJitterCorrectionFilter> filter;
-    filter->SetInputConnection(source->GetOutputPort());
-    filter->SetInterpolationMethod(vtkJitterCorrectionFilter::PCHIP);
-    std::vector<double> all;
-    for (const double t : source->Times)
+    std::vector<double> reference;
+    vtkIdType referenceCount = -1;
+    for (const int threads : { 1, 2, 3, 4 })
     {
-      filter->UpdateTimeStep(t);
-      auto* points = vtkDoubleArray::SafeDownCast(filter->GetOutput()->GetPoints()->GetData());
-      all.insert(all.end(), points->GetPointer(0), points->GetPointer(0) + 3 * 40);
-    }
-    const vtkIdType count = Count(filter->GetOutput(), "NumberOfCorrectedPoints");
-    if (threads == 1)
-    {
-      reference = all;
-      referenceCount = count;
-      EXPECT_GT(count, 0);
-    }
-    else
-    {
-      EXPECT_EQ(all, reference) << threads << " threads";
-      EXPECT_EQ(count, referenceCount) << threads << " threads";
+      vtkSMPTools::Initialize(threads);
+      auto source = make();
+      vtkNew<vtkJitterCorrectionFilter> filter;
+      filter->SetInputConnection(source->GetOutputPort());
+      filter->SetInterpolationMethod(method);
+      std::vector<double> all;
+      for (const double t : source->Times)
+      {
+        filter->UpdateTimeStep(t);
+        auto* points = vtkDoubleArray::SafeDownCast(filter->GetOutput()->GetPoints()->GetData());
+        all.insert(all.end(), points->GetPointer(0), points->GetPointer(0) + 3 * 40);
+      }
+      const vtkIdType count = Count(filter->GetOutput(), "NumberOfCorrectedPoints");
+      if (threads == 1)
+      {
+        reference = all;
+        referenceCount = count;
+        EXPECT_GT(count, 0) << "method " << method;
+      }
+      else
+      {
+        EXPECT_EQ(all, reference) << "method " << method << ", " << threads << " threads";
+        EXPECT_EQ(count, referenceCount) << "method " << method << ", " << threads << " threads";
+      }
     }
   }
   vtkSMPTools::SetBackend(backend.c_str());
