@@ -114,12 +114,17 @@ struct vtkJitterCorrectionFilter::Internals
   };
   std::vector<PointArray> PointArrays;
 
-  // The correction of the whole recording, made in place in Positions: Undo holds the
-  // originals of the changed samples, so no second copy of the recording is kept.
+  // The correction of the whole recording, made in place in Positions. The originals of
+  // the changed samples are in the upstream array the recording was taken from, when it
+  // came whole (Source, holding this process's joints from SourceFirst of SourceTotal per
+  // pose), or else in Undo: no second copy of the recording is kept.
   std::string ResultError;
   std::vector<std::uint8_t> Labels;
   std::vector<std::uint8_t> Missing;
   jitter::UndoLog Undo;
+  vtkSmartPointer<vtkDoubleArray> Source;
+  std::size_t SourceFirst = 0;
+  std::size_t SourceTotal = 0;
   double MetresPerUnit = 1.0;
 
   // What the output reports of the whole recording: when the input is distributed, the
@@ -132,12 +137,41 @@ struct vtkJitterCorrectionFilter::Internals
   vtkIdType JointOffset = 0;            // of this process's first joint in the recording
   jitter::Counts Totals;
 
-  // Positions hold the input again.
+  // Positions hold the input again. A correction changes only the samples it labels
+  // twitch, jump or held, so those are copied back from the source; copying an original
+  // over an original is harmless, so this may run twice.
   void RestoreInput()
   {
-    if (this->Positions)
+    if (!this->Positions)
+    {
+      return;
+    }
+    if (!this->Source)
     {
       this->Undo.Restore(this->PositionData());
+      return;
+    }
+    const auto joints = static_cast<std::size_t>(this->Joints);
+    const std::size_t poses = this->Times.size();
+    if (this->Labels.size() != poses * joints)
+    {
+      return; // no correction has labelled anything yet
+    }
+    const double* source = this->Source->GetPointer(0);
+    double* target = this->PositionData();
+    for (std::size_t p = 0; p < poses; ++p)
+    {
+      for (std::size_t j = 0; j < joints; ++j)
+      {
+        const std::size_t i = p * joints + j;
+        const auto label = static_cast<jitter::Label>(this->Labels[i]);
+        if (label == jitter::Label::Twitch || label == jitter::Label::Jump ||
+            label == jitter::Label::Held)
+        {
+          std::copy_n(
+            source + (p * this->SourceTotal + this->SourceFirst + j) * 3, 3, target + i * 3);
+        }
+      }
     }
   }
 
@@ -150,6 +184,7 @@ struct vtkJitterCorrectionFilter::Internals
     this->WholeRecordingTaken = false;
     this->Positions = nullptr; // a new array next time: a consumer may still hold this one
     this->Undo = jitter::UndoLog();
+    this->Source = nullptr;
     this->Events.clear();
     this->Labels.clear();
     this->Missing.clear();
@@ -268,6 +303,9 @@ struct vtkJitterCorrectionFilter::Internals
             source + p * stride + static_cast<std::size_t>(first) * 3, width, target + p * width);
         }
         this->WholeRecordingTaken = true;
+        this->Source = all;
+        this->SourceFirst = static_cast<std::size_t>(first);
+        this->SourceTotal = static_cast<std::size_t>(total);
         return true;
       }
     }
@@ -595,7 +633,7 @@ void vtkJitterCorrectionFilter::Correct()
       {
         const jitter::Counts c = correction.Run(internal.PositionData(), internal.Labels.data(),
           internal.Missing.data(), static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-          &undo.Local(), &events.Local());
+          internal.Source ? nullptr : &undo.Local(), &events.Local());
         jitter::Counts& total = counts.Local();
         total.Twitches += c.Twitches;
         total.Jumps += c.Jumps;

@@ -421,3 +421,75 @@ TEST(JointSequenceIO, TheWholeRecordingPassesInOneExecution)
   EXPECT_EQ(raw->Executions, 400);
   EXPECT_EQ(ReadAll(folder.File("raw.tsv")).Positions, input.Positions);
 }
+
+TEST(JointSequenceIO, PropertyChangesOnAWholeRecordingStartFromTheInput)
+{
+  // A recording taken whole keeps no undo log: a new correction puts the changed samples
+  // back from the reader's array. Changing the properties back and forth (holds included)
+  // gives what a new pipeline gives each time, never reads the file again and never
+  // touches the reader's data.
+  struct Settings
+  {
+    int Method;
+    double Threshold;
+    double Window;
+  };
+  const Settings sequence[] = { { vtkJitterCorrectionFilter::DEFAULT, 1.0, 5 },
+    { vtkJitterCorrectionFilter::CUBIC, 1.0, 5 }, { vtkJitterCorrectionFilter::AKIMA, 0.5, 1 },
+    { vtkJitterCorrectionFilter::PCHIP, 0.5, 8 }, { vtkJitterCorrectionFilter::DEFAULT, 1.0, 1 },
+    { vtkJitterCorrectionFilter::DEFAULT, 1.0, 5 } };
+  auto apply = [](vtkJitterCorrectionFilter* filter, const Settings& settings)
+  {
+    filter->SetInterpolationMethod(settings.Method);
+    filter->SetVelocityThreshold(settings.Threshold);
+    filter->SetWindow(settings.Window);
+  };
+  TemporaryFolder folder;
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(GoldenInput().c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkJointSequenceWriter> writer;
+  writer->SetInputConnection(filter->GetOutputPort());
+  vtkNew<ExecutionCounter> readerRuns;
+  reader->AddObserver(vtkCommand::StartEvent, readerRuns);
+  int run = 0;
+  for (const Settings& settings : sequence)
+  {
+    const std::string name = "run" + std::to_string(run++);
+    apply(filter, settings);
+    writer->SetFileName(folder.File(name + ".tsv").c_str());
+    ASSERT_EQ(writer->Write(), 1) << name;
+
+    vtkNew<vtkJointSequenceReader> freshReader;
+    freshReader->SetFileName(GoldenInput().c_str());
+    vtkNew<vtkJitterCorrectionFilter> fresh;
+    fresh->SetInputConnection(freshReader->GetOutputPort());
+    apply(fresh, settings);
+    vtkNew<vtkJointSequenceWriter> freshWriter;
+    freshWriter->SetInputConnection(fresh->GetOutputPort());
+    freshWriter->SetFileName(folder.File(name + "-fresh.tsv").c_str());
+    ASSERT_EQ(freshWriter->Write(), 1) << name;
+    EXPECT_EQ(ReadText(folder.File(name + ".tsv")), ReadText(folder.File(name + "-fresh.tsv")))
+      << name << ": method " << settings.Method << ", threshold " << settings.Threshold
+      << ", window " << settings.Window;
+  }
+  EXPECT_EQ(readerRuns->Count, 1);
+  EXPECT_NE(ReadText(folder.File("run0.tsv")), ReadText(folder.File("run1.tsv")));
+  EXPECT_NE(ReadText(folder.File("run0.tsv")), ReadText(folder.File("run4.tsv")));
+
+  // The reader's own output is still the file's recording at every pose.
+  const Recording input = ReadAll(GoldenInput());
+  const std::size_t width = input.Names.size() * 3;
+  for (std::size_t p = 0; p < input.Times.size(); ++p)
+  {
+    reader->UpdateTimeStep(input.Times[p]);
+    vtkDataArray* points = reader->GetOutput()->GetPoints()->GetData();
+    for (std::size_t i = 0; i < width; ++i)
+    {
+      ASSERT_EQ(points->GetComponent(static_cast<vtkIdType>(i / 3), static_cast<int>(i % 3)),
+        input.Positions[p * width + i])
+        << "pose " << p;
+    }
+  }
+}

@@ -181,6 +181,36 @@ TEST(Pieces, FilterCorrectsThePieceAsInTheWholeRecording)
   filter->UpdateTimeStep(times[0], 0, 1);
   EXPECT_EQ(Total(filter->GetOutput(), "NumberOfCorrectedPoints"), wholeTotal);
   EXPECT_EQ(Coordinates(filter->GetOutput()), whole[0]);
+
+  // A property change on a piece starts again from the piece's input: the piece of the
+  // whole recording corrected with the new properties (then with holds only).
+  filter->UpdateTimeStep(times[0], 1, 2);
+  for (const double window : { 8.0, 1.0 })
+  {
+    filter->SetInterpolationMethod(vtkJitterCorrectionFilter::PCHIP);
+    filter->SetVelocityThreshold(0.5);
+    filter->SetWindow(window);
+    vtkNew<vtkJointSequenceReader> freshReader;
+    freshReader->SetFileName(input.c_str());
+    vtkNew<vtkJitterCorrectionFilter> fresh;
+    fresh->SetInputConnection(freshReader->GetOutputPort());
+    fresh->SetController(nullptr);
+    fresh->SetInterpolationMethod(vtkJitterCorrectionFilter::PCHIP);
+    fresh->SetVelocityThreshold(0.5);
+    fresh->SetWindow(window);
+    int changed = 0;
+    for (int s = 0; s < steps; ++s)
+    {
+      fresh->UpdateTimeStep(times[s]);
+      const std::vector<double> all = Coordinates(fresh->GetOutput());
+      const std::vector<double> expected(all.begin() + 6, all.end());
+      filter->UpdateTimeStep(times[s], 1, 2);
+      ASSERT_EQ(Coordinates(filter->GetOutput()), expected)
+        << "window " << window << ", step " << s;
+      changed += expected != std::vector<double>(whole[s].begin() + 6, whole[s].end());
+    }
+    EXPECT_GT(changed, 0) << "window " << window;
+  }
 }
 
 TEST(Pieces, WriterWritesThePieceItAsksFor)
