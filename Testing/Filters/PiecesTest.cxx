@@ -145,7 +145,9 @@ TEST(Pieces, FilterCorrectsThePieceAsInTheWholeRecording)
   filter->UpdateInformation();
   vtkInformation* info = filter->GetOutputInformation(0);
   const int steps = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-  const double* times = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  // A copy: a property change makes the filter announce its time steps again, anew.
+  const double* announced = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  const std::vector<double> times(announced, announced + steps);
 
   std::vector<std::vector<double>> whole;
   for (int s = 0; s < steps; ++s)
