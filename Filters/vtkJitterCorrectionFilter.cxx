@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -68,6 +69,47 @@ void SortEvents(std::vector<jitter::Event>& events)
   std::sort(events.begin(), events.end(),
     [](const jitter::Event& a, const jitter::Event& b)
     { return a.FirstPose != b.FirstPose ? a.FirstPose < b.FirstPose : a.Joint < b.Joint; });
+}
+
+// The events of one block of joints, in pose then joint order, as a correction run lists
+// them.
+struct EventRun
+{
+  vtkIdType FirstJoint = 0;
+  std::vector<jitter::Event> Events;
+};
+
+// The runs of disjoint blocks of joints merged into pose, then joint, order: in the order
+// of their joints, a stable merge by pose keeps the joint order within a pose. Linear in
+// the events for the few runs there are (two per thread), where sorting the concatenation
+// would not be.
+std::vector<jitter::Event> MergeRuns(std::vector<EventRun>& runs)
+{
+  std::sort(runs.begin(), runs.end(),
+    [](const EventRun& a, const EventRun& b) { return a.FirstJoint < b.FirstJoint; });
+  std::size_t total = 0;
+  for (const EventRun& run : runs)
+  {
+    total += run.Events.size();
+  }
+  std::vector<jitter::Event> merged;
+  merged.reserve(total);
+  std::vector<std::size_t> next(runs.size(), 0);
+  while (merged.size() < total)
+  {
+    std::size_t pick = runs.size();
+    for (std::size_t r = 0; r < runs.size(); ++r)
+    {
+      if (next[r] < runs[r].Events.size() &&
+          (pick == runs.size() ||
+            runs[r].Events[next[r]].FirstPose < runs[pick].Events[next[pick]].FirstPose))
+      {
+        pick = r;
+      }
+    }
+    merged.push_back(runs[pick].Events[next[pick]++]);
+  }
+  return merged;
 }
 
 vtkSmartPointer<vtkIdTypeArray> CountArray(const char* name, std::size_t value)
@@ -625,15 +667,17 @@ void vtkJitterCorrectionFilter::Correct()
     // Joints are independent: blocks of them are corrected on as many threads as the SMP
     // backend offers; the result is the same whatever the number of threads.
     vtkSMPThreadLocal<jitter::Counts> counts;
-    vtkSMPThreadLocal<std::vector<jitter::Event>> events;
+    vtkSMPThreadLocal<std::vector<EventRun>> events;
     const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
     const vtkIdType grain = std::max<vtkIdType>(1, internal.Joints / (2 * threads));
     vtkSMPTools::For(0, internal.Joints, grain,
       [&](vtkIdType begin, vtkIdType end)
       {
+        EventRun& run = events.Local().emplace_back();
+        run.FirstJoint = begin;
         const jitter::Counts c = correction.Run(internal.PositionData(), internal.Labels.data(),
           internal.Missing.data(), static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-          internal.Source ? nullptr : &undo.Local(), &events.Local());
+          internal.Source ? nullptr : &undo.Local(), &run.Events);
         jitter::Counts& total = counts.Local();
         total.Twitches += c.Twitches;
         total.Jumps += c.Jumps;
@@ -650,12 +694,13 @@ void vtkJitterCorrectionFilter::Correct()
     {
       internal.Undo.Take(entries);
     }
-    internal.Events.clear();
-    for (std::vector<jitter::Event>& list : events)
+    std::vector<EventRun> runs;
+    for (std::vector<EventRun>& local : events)
     {
-      internal.Events.insert(internal.Events.end(), list.begin(), list.end());
+      std::move(local.begin(), local.end(), std::back_inserter(runs));
+      local.clear();
     }
-    SortEvents(internal.Events);
+    internal.Events = MergeRuns(runs);
     ++this->NumberOfCorrections;
   }
   catch (const jitter::Error& error)

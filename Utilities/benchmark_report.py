@@ -100,6 +100,15 @@ def main():
     later = runs["PipelineLaterTimeRequest/real_time"]
     rows.append("| pipeline, one more time request once corrected (%d upstream passes, %d corrections) "
                 "| %.1f us |" % (later["upstream_passes"], later["corrections"], later["real_time"]))
+    for method, label in ((0, "Default"), (3, "PCHIP"), (2, "Cubic")):
+        times = [runs.get("FilterCorrectsAgain/method:%d/threads:%d/real_time" % (method, t))
+                 for t in (1, 2)]
+        if all(times):
+            rows.append("| filter, a property change (input put back, correction, figures, artifact "
+                        "table), %s, 100,000 poses x 64, dirty: 1 thread, 2 threads (`STDThread`) "
+                        "| %.0f ms, %.0f ms (%.2fx faster) |"
+                        % (label, times[0]["real_time"], times[1]["real_time"],
+                           times[0]["real_time"] / times[1]["real_time"]))
     peak, size, summary = peak_memory()
     rows.append("| peak memory, `jitter-correct` on the hour (%.0f MB of text; raw positions %.0f MB) "
                 "| %.0f MB = %.2fx raw |" % (size / 1e6, RAW / 1e6, peak / 1e6, peak / RAW))

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Reader -> filter through the real VTK pipeline on one hour at 120 Hz of 64 joints: the
 // first full update (split between parsing, the upstream passes and the correction), then
-// one more time request once the result is kept.
+// one more time request once the result is kept; and the filter correcting again after a
+// property change on 1 and 2 threads.
 #include "JitterCorrector.h"
 #include "JointTableWriter.h"
 #include "SyntheticRecording.h"
@@ -11,12 +12,14 @@
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <string>
 
 namespace
 {
@@ -110,5 +113,59 @@ void PipelineLaterTimeRequest(benchmark::State& state)
   state.counters["corrections"] = filter->GetNumberOfCorrections();
 }
 BENCHMARK(PipelineLaterTimeRequest)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// What a property change costs in the filter (the input put back, the correction, the
+// figures and the artifact table) on a dirty 100k-pose recording, with the joints spread
+// over as many threads as asked (vtkSMPTools' STDThread backend).
+void FilterCorrectsAgain(benchmark::State& state)
+{
+  constexpr std::size_t Poses = 100000;
+  const auto method = static_cast<int>(state.range(0));
+  const auto threads = static_cast<int>(state.range(1));
+  static const std::string path = []
+  {
+    const std::string file = "/tmp/jitter-benchmark-filter-100k.tsv";
+    jitter::WriteJointTableFile(
+      file, jitter_benchmarks::CachedRecording(Poses, Joints, 120.0, true));
+    return file;
+  }();
+  const std::string backend = vtkSMPTools::GetBackend();
+  if (!vtkSMPTools::SetBackend("STDThread"))
+  {
+    state.SkipWithError("VTK has no STDThread backend");
+    return;
+  }
+  vtkSMPTools::Initialize(threads);
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  filter->SetInterpolationMethod(method);
+  filter->UpdateTimeStep(0.0);
+  bool other = false;
+  for (auto _ : state)
+  {
+    // A threshold change too small to change the result, but a new correction.
+    other = !other;
+    filter->SetVelocityThreshold(other ? 1.0 + 1e-12 : 1.0);
+    filter->UpdateTimeStep(0.0);
+    benchmark::DoNotOptimize(filter->GetOutput()->GetPoints());
+  }
+  state.counters["threads"] = threads;
+  state.counters["corrections"] = filter->GetNumberOfCorrections();
+  state.SetItemsProcessed(
+    static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(Poses * Joints));
+  vtkSMPTools::SetBackend(backend.c_str());
+}
+BENCHMARK(FilterCorrectsAgain)
+  ->ArgNames({ "method", "threads" })
+  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 1 })
+  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 2 })
+  ->Args({ vtkJitterCorrectionFilter::PCHIP, 1 })
+  ->Args({ vtkJitterCorrectionFilter::PCHIP, 2 })
+  ->Args({ vtkJitterCorrectionFilter::CUBIC, 1 })
+  ->Args({ vtkJitterCorrectionFilter::CUBIC, 2 })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
 
 } // namespace

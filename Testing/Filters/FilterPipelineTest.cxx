@@ -17,7 +17,9 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVariant.h"
 
 #include <gtest/gtest.h>
 
@@ -404,6 +406,7 @@ TEST(FilterPipeline, SameResultWhateverTheNumberOfThreads)
          vtkJitterCorrectionFilter::AKIMA })
   {
     std::vector<double> reference;
+    std::vector<vtkIdType> referenceRows;
     vtkIdType referenceCount = -1;
     for (const int threads : { 1, 2, 3, 4 })
     {
@@ -420,15 +423,37 @@ TEST(FilterPipeline, SameResultWhateverTheNumberOfThreads)
         all.insert(all.end(), points->GetPointer(0), points->GetPointer(0) + 3 * 40);
       }
       const vtkIdType count = Count(filter->GetOutput(), "NumberOfCorrectedPoints");
+      // The artifact table: first pose, joint and last pose of every row, which must be in
+      // pose, then joint, order whatever thread listed them.
+      std::vector<vtkIdType> rows;
+      vtkTable* table = vtkTable::SafeDownCast(filter->GetOutputDataObject(1));
+      ASSERT_NE(table, nullptr);
+      for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+      {
+        rows.push_back(table->GetValueByName(r, "FirstPose").ToLongLong());
+        rows.push_back(table->GetValueByName(r, "Joint").ToLongLong());
+        rows.push_back(table->GetValueByName(r, "LastPose").ToLongLong());
+        if (r > 0)
+        {
+          const auto* previous = rows.data() + 3 * (r - 1);
+          const auto* current = rows.data() + 3 * r;
+          EXPECT_TRUE(
+            previous[0] < current[0] || (previous[0] == current[0] && previous[1] < current[1]))
+            << "method " << method << ", " << threads << " threads, row " << r;
+        }
+      }
       if (threads == 1)
       {
         reference = all;
+        referenceRows = rows;
         referenceCount = count;
         EXPECT_GT(count, 0) << "method " << method;
+        EXPECT_GT(rows.size(), 3u * 40) << "method " << method; // events of many joints
       }
       else
       {
         EXPECT_EQ(all, reference) << "method " << method << ", " << threads << " threads";
+        EXPECT_EQ(rows, referenceRows) << "method " << method << ", " << threads << " threads";
         EXPECT_EQ(count, referenceCount) << "method " << method << ", " << threads << " threads";
       }
     }
