@@ -96,7 +96,8 @@ def main():
                 "every time step over with the first) | %.2f s |"
                 % (first["upstream_passes"], "" if first["upstream_passes"] == 1 else "es",
                    first["passes_s"]))
-    rows.append("| ... of which the correction | %.2f s |" % first["correction_s"])
+    rows.append("| ... of which the correction (timed as the same update after a property change) "
+                "| %.2f s |" % first["correction_s"])
     later = runs["PipelineLaterTimeRequest/real_time"]
     rows.append("| pipeline, one more time request once corrected (%d upstream passes, %d corrections) "
                 "| %.1f us |" % (later["upstream_passes"], later["corrections"], later["real_time"]))

@@ -75,12 +75,16 @@ void PipelineFirstUpdate(benchmark::State& state)
     filter->UpdateTimeStep(table.Times[HourPoses / 2]);
     update = Seconds(start);
     passes = executions->Count;
-    // The correction alone, on the same data, to split the update.
+    // The correction alone, to split the update: the same update after a property change
+    // too small to change the result, which corrects again and pulls nothing.
+    filter->SetVelocityThreshold(1.0 + 1e-12);
     start = std::chrono::steady_clock::now();
-    const jitter::Result result = jitter::Correct(
-      { table.Times.data(), table.Positions.data(), HourPoses, Joints }, jitter::Parameters());
+    filter->UpdateTimeStep(table.Times[HourPoses / 2]);
     correct = Seconds(start);
-    benchmark::DoNotOptimize(result.Positions.data());
+    if (executions->Count != passes)
+    {
+      state.SkipWithError("the property change pulled the input again");
+    }
   }
   state.counters["parse_s"] = parse;
   state.counters["update_s"] = update;
