@@ -5,6 +5,8 @@
 #include "JitterCorrector.h"
 #include "JitterError.h"
 
+#include "FuzzBytes.h"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -15,32 +17,7 @@
 namespace
 {
 
-class Bytes
-{
-public:
-  Bytes(const std::uint8_t* data, std::size_t size)
-    : Data(data)
-    , Size(size)
-  {
-  }
-  std::uint8_t Byte() { return this->Offset < this->Size ? this->Data[this->Offset++] : 0; }
-  double Double()
-  {
-    double value = 0.0;
-    if (this->Offset + sizeof(double) <= this->Size)
-    {
-      std::memcpy(&value, this->Data + this->Offset, sizeof(double));
-      this->Offset += sizeof(double);
-    }
-    return value;
-  }
-  bool Empty() const { return this->Offset >= this->Size; }
-
-private:
-  const std::uint8_t* Data;
-  std::size_t Size;
-  std::size_t Offset = 0;
-};
+using jitter_fuzz::Bytes;
 
 void Check(bool condition, const char* what)
 {
