@@ -3,7 +3,6 @@
 // first full update (split between parsing, the upstream passes and the correction), then
 // one more time request once the result is kept; and the filter correcting again after a
 // property change on 1 and 2 threads.
-#include "JitterCorrector.h"
 #include "JointTableWriter.h"
 #include "SyntheticRecording.h"
 #include "vtkJitterCorrectionFilter.h"
