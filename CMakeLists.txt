@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)
 project(JitterCorrection VERSION 1.0.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -17,7 +17,7 @@ option(JITTER_WITH_PARAVIEW "Build the ParaView plugin (and the VTK module throu
 option(JITTER_WITH_VTK "Build the VTK module and the command-line tool" ON)
 option(JITTER_BUILD_TESTING "Build the test suite" ON)
 option(JITTER_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
-set(JITTER_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/golden"
+set(JITTER_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Reference"
   CACHE PATH "Folder of the reference outputs (cases.json and the tables it names)")
 
 # A plugin's modules are built static unless shared libraries are asked for; ParaView

@@ -66,4 +66,16 @@ std::vector<GoldenCase> LoadGoldenCases(const std::string& method)
   return cases;
 }
 
+std::vector<GoldenCase> GoldenCasesOrNone(const std::string& method)
+{
+  try
+  {
+    return LoadGoldenCases(method);
+  }
+  catch (const std::exception&)
+  {
+    return {};
+  }
+}
+
 } // namespace jitter_testing

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The reference cases of ../shared/golden (cases.json), shared by the tests of every layer.
+// The reference cases of Testing/Data/Reference (cases.json), shared by the tests of every
+// layer.
 #ifndef GoldenCases_h
 #define GoldenCases_h
 
@@ -39,6 +40,11 @@ std::string GoldenDirectory();
 // Every case of cases.json, or only those whose method is `method` when it is not empty.
 // Throws std::runtime_error when the file is missing or malformed.
 std::vector<GoldenCase> LoadGoldenCases(const std::string& method = std::string());
+
+// The same for INSTANTIATE_TEST_SUITE_P, which runs before main(): no case instead of an
+// exception, so that the program starts, lists its tests, and ReferenceData.CasesAreReadable
+// fails with the reason.
+std::vector<GoldenCase> GoldenCasesOrNone(const std::string& method = std::string());
 
 } // namespace jitter_testing
 

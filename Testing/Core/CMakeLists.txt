@@ -6,9 +6,11 @@ add_executable(JitterCoreTests
   InterpolantsTest.cxx
   MissingDataTest.cxx
   ReinterpolationTest.cxx
-  JointTableTest.cxx)
+  JointTableTest.cxx
+  "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
 target_link_libraries(JitterCoreTests PRIVATE
   JitterCorrectionCore JitterTestCommon jitter_warnings GTest::gtest_main)
 target_compile_definitions(JitterCoreTests PRIVATE
   JITTER_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
-gtest_discover_tests(JitterCoreTests DISCOVERY_TIMEOUT 60)
+# Listed when ctest runs, not when the program is built: building never needs test data.
+gtest_discover_tests(JitterCoreTests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)

@@ -103,6 +103,6 @@ std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
 }
 
 INSTANTIATE_TEST_SUITE_P(
-  AllMethods, GoldenCaseTest, ::testing::ValuesIn(jitter_testing::LoadGoldenCases()), CaseName);
+  AllMethods, GoldenCaseTest, ::testing::ValuesIn(jitter_testing::GoldenCasesOrNone()), CaseName);
 
 } // namespace

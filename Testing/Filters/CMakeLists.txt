@@ -3,7 +3,8 @@ add_executable(JitterFilterTests
   FilterGoldenTest.cxx
   JointSequenceIOTest.cxx
   PiecesTest.cxx
-  PipelineTestUtilities.cxx)
+  PipelineTestUtilities.cxx
+  "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
 target_link_libraries(JitterFilterTests PRIVATE
   JitterCorrection::Filters
   JitterCorrectionCore
@@ -15,4 +16,4 @@ target_link_libraries(JitterFilterTests PRIVATE
   GTest::gtest_main)
 target_compile_definitions(JitterFilterTests PRIVATE
   JITTER_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
-gtest_discover_tests(JitterFilterTests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(JitterFilterTests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)

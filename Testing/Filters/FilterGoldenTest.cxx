@@ -126,6 +126,6 @@ std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
 }
 
 INSTANTIATE_TEST_SUITE_P(
-  AllMethods, FilterGoldenTest, ::testing::ValuesIn(jitter_testing::LoadGoldenCases()), CaseName);
+  AllMethods, FilterGoldenTest, ::testing::ValuesIn(jitter_testing::GoldenCasesOrNone()), CaseName);
 
 } // namespace
