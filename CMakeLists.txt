@@ -1,3 +1,4 @@
+# find_program(... REQUIRED) and gtest_discover_tests(DISCOVERY_MODE) need CMake 3.18.
 cmake_minimum_required(VERSION 3.18)
 project(JitterCorrection VERSION 1.0.0 LANGUAGES C CXX)
 
@@ -9,27 +10,36 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
+include(CMakeDependentOption)
 include(JitterCorrectionWarnings)
 include(JitterCorrectionSanitizers)
 
-# What to build. The default is everything: core, VTK module, ParaView plugin, tool, tests.
-option(JITTER_WITH_PARAVIEW "Build the ParaView plugin (and the VTK module through it)" ON)
-option(JITTER_WITH_VTK "Build the VTK module and the command-line tool" ON)
+# What to build. The default is everything: core, formats, VTK modules, ParaView plugin,
+# tools, tests.
+option(JITTER_WITH_PARAVIEW "Build the ParaView plugin (and the VTK modules through it)" ON)
+cmake_dependent_option(JITTER_WITH_VTK "Build the VTK modules and the command-line tool" ON
+  "NOT JITTER_WITH_PARAVIEW" ON)
 option(JITTER_BUILD_TESTING "Build the test suite" ON)
-option(JITTER_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 set(JITTER_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Reference"
   CACHE PATH "Folder of the reference outputs (cases.json and the tables it names)")
 
-# A plugin's modules are built static unless shared libraries are asked for; ParaView
-# loads the plugin as a shared object that links the module.
-set(BUILD_SHARED_LIBS ON)
+# ParaView loads the plugin as a shared object that links the modules; static modules
+# would be linked into the plugin instead.
+option(BUILD_SHARED_LIBS "Build the VTK modules as shared libraries" ON)
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
+# VTK-free layers: the algorithm core, then the formats library on top of it.
 add_subdirectory(Filters/Core)
+add_subdirectory(Filters/Formats)
 
+# The VTK layer: JitterCorrection::Filters (the filter and the pipeline contract), then
+# JitterCorrection::IO (reader and writer).
+set(jitter_module_files
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Correction/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/IO/vtk.module")
 if (JITTER_WITH_PARAVIEW)
   find_package(ParaView 5.11 REQUIRED)
   paraview_plugin_scan(
@@ -41,19 +51,18 @@ if (JITTER_WITH_PARAVIEW)
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
     PLUGINS ${plugins})
-  set(JITTER_WITH_VTK ON)
 elseif (JITTER_WITH_VTK)
-  # The VTK module alone, against any VTK 9 (stock VTK 9.1 from Debian, for instance):
+  # The VTK modules alone, against any VTK 9 (stock VTK 9.1 from Debian, for instance):
   # -DJITTER_WITH_PARAVIEW=OFF -DVTK_DIR=<prefix>/lib/cmake/vtk-9.x
   find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOCore
     ParallelCore)
   vtk_module_scan(
-    MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-    REQUEST_MODULES JitterCorrection::Filters
+    MODULE_FILES ${jitter_module_files}
+    REQUEST_MODULES JitterCorrection::Filters JitterCorrection::IO
     PROVIDES_MODULES jitter_modules
     ENABLE_TESTS OFF)
-  # Installed as a CMake package: find_package(JitterCorrection) gives the target
-  # JitterCorrection::Filters.
+  # Installed as a CMake package: find_package(JitterCorrection) gives the targets
+  # JitterCorrection::Filters and JitterCorrection::IO.
   set(jitter_package_dir "${CMAKE_INSTALL_LIBDIR}/cmake/JitterCorrection")
   vtk_module_build(MODULES ${jitter_modules}
     INSTALL_EXPORT JitterCorrection
@@ -74,17 +83,10 @@ endif ()
 
 if (JITTER_WITH_VTK)
   add_subdirectory(Apps)
-  option(JITTER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-  if (JITTER_BUILD_BENCHMARKS)
-    add_subdirectory(Testing/Benchmarks)
-  endif ()
 endif ()
 
+# Tests, benchmarks and fuzzers (Testing/CMakeLists.txt has their options).
 if (JITTER_BUILD_TESTING)
-  enable_testing()
-  add_subdirectory(Testing)
+  enable_testing() # here, so that ctest runs from the top of the build tree
 endif ()
-
-if (JITTER_BUILD_FUZZERS)
-  add_subdirectory(Testing/Fuzz)
-endif ()
+add_subdirectory(Testing)

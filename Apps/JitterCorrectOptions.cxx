@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "JitterCorrectOptions.h"
 
+#include "Methods.h"
+#include "Units.h"
+
 #include <charconv>
 #include <cmath>
 
@@ -42,6 +45,36 @@ std::string Join(const std::vector<std::string>& choices)
   return all;
 }
 
+// The names the options take, from the core's tables, in the order of their values: the
+// index of a name is the value of the filter's property.
+template<typename Entry, std::size_t N>
+std::vector<std::string> Names(const Entry (&table)[N], std::vector<std::string> before = {})
+{
+  for (const Entry& entry : table)
+  {
+    before.push_back(entry.Name);
+  }
+  return before;
+}
+
+const std::vector<std::string>& WindowUnitNames()
+{
+  static const std::vector<std::string> names = Names(jitter::WindowUnitTable);
+  return names;
+}
+
+const std::vector<std::string>& MethodNames()
+{
+  static const std::vector<std::string> names = Names(jitter::MethodTable);
+  return names;
+}
+
+const std::vector<std::string>& LengthUnitNames()
+{
+  static const std::vector<std::string> names = Names(jitter::LengthUnitTable, { "auto" });
+  return names;
+}
+
 } // namespace
 
 std::string JitterCorrectUsage()
@@ -56,13 +89,19 @@ std::string JitterCorrectUsage()
          "options:\n"
          "  --threshold V          velocity threshold in m/s, > 0 (default 1)\n"
          "  --window W             window, in the window unit (default 5)\n"
-         "  --window-unit U        poses|s|ms (default poses)\n"
-         "  --method M             default|linear|cubic|pchip|akima (default: the straight\n"
+         "  --window-unit U        " +
+         Join(WindowUnitNames()) +
+         " (default poses)\n"
+         "  --method M             " +
+         Join(MethodNames()) +
+         " (default: the straight\n"
          "                         line across the artifact; the others re-estimate every\n"
          "                         corrected pose from all the joint's remaining poses)\n"
          "  --no-twitches          leave twitches as they are (labelled, not corrected)\n"
          "  --no-jumps             leave jumps as they are (labelled, not corrected)\n"
-         "  --length-unit U        auto|m|cm|mm: unit of the coordinates (default auto: the\n"
+         "  --length-unit U        " +
+         Join(LengthUnitNames()) +
+         ": unit of the coordinates (default auto: the\n"
          "                         file's LengthUnit metadata line, else m)\n"
          "  --zeros-missing        a joint at (0, 0, 0) is missing, like a NaN coordinate\n"
          "  --quiet                print nothing on success\n"
@@ -78,10 +117,9 @@ std::string JitterCorrectUsage()
 std::string ParseJitterCorrectOptions(
   const std::vector<std::string>& arguments, JitterCorrectOptions& options)
 {
-  static const std::vector<std::string> windowUnits = { "poses", "s", "ms" };
-  static const std::vector<std::string> methods = { "default", "linear", "cubic", "pchip",
-    "akima" };
-  static const std::vector<std::string> lengthUnits = { "auto", "m", "cm", "mm" };
+  const std::vector<std::string>& windowUnits = WindowUnitNames();
+  const std::vector<std::string>& methods = MethodNames();
+  const std::vector<std::string>& lengthUnits = LengthUnitNames();
   std::vector<std::string> positional;
   for (std::size_t i = 0; i < arguments.size(); ++i)
   {

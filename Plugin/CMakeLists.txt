@@ -6,8 +6,10 @@ endif ()
 
 paraview_add_plugin(JitterCorrection
   VERSION "${PROJECT_VERSION}"
-  MODULES JitterCorrection::Filters
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
+  MODULES JitterCorrection::Filters JitterCorrection::IO
+  MODULE_FILES
+    "${PROJECT_SOURCE_DIR}/Filters/Correction/vtk.module"
+    "${PROJECT_SOURCE_DIR}/Filters/IO/vtk.module"
   SERVER_MANAGER_XML
     JitterCorrectionFilter.xml
     JointSequenceReader.xml
@@ -16,13 +18,6 @@ paraview_add_plugin(JitterCorrection
   EXTRA_INCLUDES JitterCorrectionPresentation.h
   INITIALIZERS JitterCorrectionPresentationInitialize
   ${jitter_ui_resources})
-target_link_libraries(JitterCorrection PRIVATE ParaView::RemotingServerManager jitter_warnings)
-
-# The folder batch script, next to the tools, set to load the plugin built here.
-file(READ "${PROJECT_SOURCE_DIR}/Apps/jitter_batch.py" jitter_batch_script)
-string(REPLACE "@JITTER_PLUGIN_FILE@" "$<TARGET_FILE:JitterCorrection>" jitter_batch_script
-  "${jitter_batch_script}")
-file(GENERATE OUTPUT "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/jitter_batch.py"
-  CONTENT "${jitter_batch_script}")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  "${PROJECT_SOURCE_DIR}/Apps/jitter_batch.py")
+# The core names the labels the colour legend shows.
+target_link_libraries(JitterCorrection PRIVATE ParaView::RemotingServerManager
+  JitterCorrectionCore jitter_warnings)

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "JitterCorrectionPresentation.h"
 
+#include "Labels.h"
+#include "vtkJointArrays.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkSMInputProperty.h"
@@ -12,26 +15,46 @@
 #include "vtkSmartPointer.h"
 
 #include <cstring>
+#include <string>
 
 namespace
 {
 // The colour map ParaView makes for any array named ArtifactType, as an array-specific
 // setting (the mechanism ParaView's own defaults use), at the lowest priority so that a
 // user's saved colour map wins. The colours tell the labels apart for colour-blind eyes
-// too: grey, vermilion, orange, blue, purple.
-const char* const ArtifactTypeColourMap = R"json({
+// too: grey, vermilion, orange, blue, purple, in the order of the labels' values.
+std::string ArtifactTypeColourMap()
+{
+  static const char* const colours[] = { "0.78, 0.78, 0.78", "0.84, 0.22, 0.0", "0.95, 0.62, 0.0",
+    "0.0, 0.45, 0.70", "0.60, 0.35, 0.65" };
+  static_assert(sizeof(colours) / sizeof(colours[0]) ==
+                  sizeof(jitter::AllLabels) / sizeof(jitter::AllLabels[0]),
+    "one colour per label");
+  std::string annotations;
+  std::string indexed;
+  for (std::size_t i = 0; i < sizeof(colours) / sizeof(colours[0]); ++i)
+  {
+    const jitter::Label label = jitter::AllLabels[i];
+    annotations += std::string(i ? ", " : "") + "\"" + std::to_string(static_cast<int>(label)) +
+                   "\", \"" + jitter::LabelName(label) + "\"";
+    indexed += std::string(i ? ",  " : "") + colours[i];
+  }
+  return std::string(R"json({
   "array_lookup_tables": {
-    "ArtifactType": {
+    ")json") +
+         vtkJointArrays::ArtifactType + R"json(": {
       "PVLookupTable": {
         "IndexedLookup": 1,
         "AnnotationsInitialized": 1,
-        "Annotations": ["0", "none", "1", "twitch", "2", "jump", "3", "held", "4", "detected"],
-        "IndexedColors": [0.78, 0.78, 0.78,  0.84, 0.22, 0.0,  0.95, 0.62, 0.0,
-                          0.0, 0.45, 0.70,  0.60, 0.35, 0.65]
+        "Annotations": [)json" +
+         annotations + R"json(],
+        "IndexedColors": [)json" +
+         indexed + R"json(]
       }
     }
   }
 })json";
+}
 
 constexpr double JointSize = 10.0; // pixels
 constexpr double BoneWidth = 3.0;  // pixels
@@ -103,7 +126,7 @@ void OnActiveSessionChanged(vtkObject*, unsigned long, void*, void*)
 
 void JitterCorrectionPresentationInitialize()
 {
-  vtkSMSettings::GetInstance()->AddCollectionFromString(ArtifactTypeColourMap, 0.0);
+  vtkSMSettings::GetInstance()->AddCollectionFromString(ArtifactTypeColourMap(), 0.0);
   if (!vtkSMProxyManager::IsInitialized())
   {
     return;

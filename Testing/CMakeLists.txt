@@ -1,7 +1,22 @@
+# The test suites of every layer, the benchmarks and the fuzzers.
+cmake_dependent_option(JITTER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON
+  "JITTER_WITH_VTK" OFF)
+option(JITTER_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if (JITTER_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif ()
+if (JITTER_BUILD_FUZZERS)
+  add_subdirectory(Fuzz)
+endif ()
+if (NOT JITTER_BUILD_TESTING)
+  return ()
+endif ()
+
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(Common)
 add_subdirectory(Core)
+add_subdirectory(Formats)
 if (JITTER_WITH_VTK)
   add_subdirectory(Filters)
   add_subdirectory(Apps)
@@ -13,12 +28,16 @@ endif ()
 # The C++ suites under valgrind's memcheck as well (not in a sanitizer build: the two do
 # not mix). Any invalid access, use of uninitialised memory or definite leak fails.
 find_program(JITTER_VALGRIND valgrind)
-if (JITTER_VALGRIND AND NOT JITTER_SANITIZE)
+if (NOT JITTER_VALGRIND)
+  message(STATUS "valgrind not found: the memcheck tests are left out")
+elseif (NOT JITTER_SANITIZE)
   set(memcheck "${JITTER_VALGRIND}" --tool=memcheck --error-exitcode=99 --leak-check=full
     --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
     --track-origins=yes --quiet)
   add_test(NAME memcheck.core COMMAND ${memcheck} $<TARGET_FILE:JitterCoreTests>)
   set_tests_properties(memcheck.core PROPERTIES TIMEOUT 1200 LABELS memcheck)
+  add_test(NAME memcheck.formats COMMAND ${memcheck} $<TARGET_FILE:JitterFormatsTests>)
+  set_tests_properties(memcheck.formats PROPERTIES TIMEOUT 1200 LABELS memcheck)
   if (JITTER_WITH_VTK)
     add_test(NAME memcheck.filters COMMAND ${memcheck} $<TARGET_FILE:JitterFilterTests>)
     set_tests_properties(memcheck.filters PROPERTIES TIMEOUT 1800 LABELS memcheck)

@@ -1,19 +1,18 @@
-# The VTK-free algorithm core: detection, correction and joint-table I/O in plain C++17.
-# Static and position-independent so that the VTK module, the tests and the command-line
-# tool all link the same code.
+# The VTK-free algorithm core: detection, correction, windows, re-interpolation and the
+# interpolants, in plain C++17, with no file I/O. Static and position-independent so that
+# the formats library, the VTK modules, the tests and the tools all link the same code.
 add_library(JitterCorrectionCore STATIC
   EffectiveWindow.cxx
-  JitterCorrector.cxx
-  JointTable.cxx
-  JointTableParser.cxx
-  JointTableWriter.cxx
+  Events.cxx
+  InPlaceCorrection.cxx
   Interpolants.cxx
-  QualisysTsvParser.cxx
+  Methods.cxx
+  ParameterChecks.cxx
+  ReferenceCorrection.cxx
   Reinterpolation.cxx
-  Skeleton.cxx
-  TableText.cxx
-  TrcParser.cxx
-  WideTableParser.cxx)
+  Speeds.cxx
+  UndoLog.cxx
+  Units.cxx)
 add_library(JitterCorrection::Core ALIAS JitterCorrectionCore)
 target_include_directories(JitterCorrectionCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

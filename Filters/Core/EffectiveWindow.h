@@ -10,7 +10,7 @@
 namespace jitter
 {
 
-// The window of each pose, in poses, as the specification's "Effective window" section
+// The window of each pose, in poses, as Documentation/Algorithm.md ("Window of each pose")
 // defines it. For a window in seconds (or milliseconds) the count follows the timestamps,
 // so it differs from pose to pose on a variable frame rate. Parameters must be valid.
 std::vector<std::size_t> EffectiveWindows(

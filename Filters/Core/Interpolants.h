@@ -3,6 +3,11 @@
 // evaluated at sorted query abscissas inside [x[0], x[n-1]]. They reproduce what SciPy's
 // interp1d('linear'), CubicSpline (not-a-knot), PchipInterpolator and Akima1DInterpolator
 // compute, in O(n + m), with no dense matrix.
+//
+// The correction itself does not call Interpolate(): it re-estimates the artifacts in one
+// stream over the poses (Reinterpolation.h), built on the same formulas
+// (HermiteFormulas.h). Interpolate() is the reference implementation of the whole-array
+// interpolants, kept for the tests and the fuzzers that the stream must equal.
 #ifndef Interpolants_h
 #define Interpolants_h
 

@@ -20,7 +20,7 @@ enum class WindowUnit
 
 // How the samples of an artifact are estimated. Default is the straight line of the
 // detection pass; the others re-estimate every corrected sample from all the joint's
-// remaining samples afterwards.
+// remaining samples afterwards. Names and interpolants of each: Methods.h.
 enum class Method
 {
   Default = 0,
@@ -31,7 +31,8 @@ enum class Method
 };
 
 // Values of the ArtifactType point array; they are part of the file and pipeline
-// contract, so they are fixed numbers rather than an implementation detail.
+// contract, so they are fixed numbers rather than an implementation detail. What each
+// means and how it is named: Labels.h.
 enum class Label : std::uint8_t
 {
   None = 0,
@@ -70,6 +71,14 @@ struct Counts
   std::size_t Twitches = 0;
   std::size_t Jumps = 0;
   std::size_t CorrectedPoints = 0;
+
+  Counts& operator+=(const Counts& other)
+  {
+    this->Twitches += other.Twitches;
+    this->Jumps += other.Jumps;
+    this->CorrectedPoints += other.CorrectedPoints;
+    return *this;
+  }
 };
 
 struct Result

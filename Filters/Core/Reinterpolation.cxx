@@ -3,6 +3,7 @@
 
 #include "HermiteFormulas.h"
 #include "JitterTypes.h"
+#include "Labels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,12 +20,6 @@ using Index = std::ptrdiff_t;
 
 // The number of knots is known only once the pass is over.
 constexpr std::size_t Unbounded = std::numeric_limits<std::size_t>::max();
-
-inline bool IsQuery(std::uint8_t label)
-{
-  return label == static_cast<std::uint8_t>(Label::Twitch) ||
-         label == static_cast<std::uint8_t>(Label::Jump);
-}
 
 struct Recording
 {
@@ -81,7 +76,7 @@ void WriteInterval(const Recording& recording, std::size_t joint, std::size_t le
   const double x0 = recording.Times[leftPose];
   for (std::size_t q = leftPose + 1; q < rightPose; ++q)
   {
-    if (!IsQuery(recording.Labels[q * recording.Joints + joint]))
+    if (!IsInterpolated(recording.Labels[q * recording.Joints + joint]))
     {
       continue;
     }
@@ -610,7 +605,7 @@ void Pass(const Recording& data, std::size_t poses, const std::uint8_t* missing,
     for (std::size_t g = 0; g < listed.size(); ++g)
     {
       const std::size_t i = row + listed[g];
-      if (IsQuery(data.Labels[i]))
+      if (IsInterpolated(data.Labels[i]))
       {
         streams[g].Query();
       }

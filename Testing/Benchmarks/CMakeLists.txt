@@ -7,11 +7,11 @@ add_executable(jitter-benchmarks
   PipelineBenchmarks.cxx
   SyntheticRecording.cxx)
 target_link_libraries(jitter-benchmarks PRIVATE
-  JitterCorrection::Filters JitterCorrectionCore jitter_warnings
+  JitterCorrection::Filters JitterCorrection::IO JitterCorrectionFormats jitter_warnings
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   benchmark::benchmark benchmark::benchmark_main)
 add_custom_target(benchmarks DEPENDS jitter-benchmarks)
 
 # Writes the hour-long table the memory measurement reads.
 add_executable(jitter-make-recording MakeRecordingMain.cxx SyntheticRecording.cxx)
-target_link_libraries(jitter-make-recording PRIVATE JitterCorrectionCore jitter_warnings)
+target_link_libraries(jitter-make-recording PRIVATE JitterCorrectionFormats jitter_warnings)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The correction alone, without any pipeline: samples (one joint at one pose) per second
 // for 1k, 100k and 1M poses of 64 joints, clean and dirty, for every method.
-#include "JitterCorrector.h"
+#include "InPlaceCorrection.h"
+#include "ReferenceCorrection.h"
 #include "SyntheticRecording.h"
 
 #include <benchmark/benchmark.h>

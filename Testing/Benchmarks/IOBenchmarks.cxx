@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Reading and writing joint tables: MB/s and samples/s on one hour at 120 Hz of 64 joints
 // (432,000 poses, 27.6 million samples), made in memory by the benchmark.
-#include "JointTableParser.h"
-#include "JointTableWriter.h"
+#include "AtomicFile.h"
+#include "FormatRegistry.h"
 #include "SyntheticRecording.h"
 
 #include <benchmark/benchmark.h>

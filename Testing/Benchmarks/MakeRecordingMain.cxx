@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // jitter-make-recording OUTPUT POSES JOINTS RATE: a synthetic dirty recording as a table,
 // for measurements on recordings too big to commit.
+#include "FormatRegistry.h"
 #include "JitterError.h"
-#include "JointTableWriter.h"
 #include "SyntheticRecording.h"
 
 #include <cstdlib>

@@ -3,7 +3,7 @@
 // first full update (split between parsing, the upstream passes and the correction), then
 // one more time request once the result is kept; and the filter correcting again after a
 // property change on 1 and 2 threads.
-#include "JointTableWriter.h"
+#include "FormatRegistry.h"
 #include "SyntheticRecording.h"
 #include "vtkJitterCorrectionFilter.h"
 #include "vtkJointSequenceReader.h"

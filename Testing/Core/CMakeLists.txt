@@ -1,15 +1,14 @@
 add_executable(JitterCoreTests
   CorrectionRulesTest.cxx
   EffectiveWindowTest.cxx
-  FormatsTest.cxx
   GoldenCasesTest.cxx
   InterpolantsTest.cxx
   MissingDataTest.cxx
   ReinterpolationTest.cxx
-  JointTableTest.cxx
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
 target_link_libraries(JitterCoreTests PRIVATE
-  JitterCorrectionCore JitterTestCommon jitter_warnings GTest::gtest_main)
+  # The reference cases are tables: read with the formats library.
+  JitterCorrectionCore JitterCorrectionFormats JitterTestCommon jitter_warnings GTest::gtest_main)
 target_compile_definitions(JitterCoreTests PRIVATE
   JITTER_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
 # Listed when ctest runs, not when the program is built: building never needs test data.

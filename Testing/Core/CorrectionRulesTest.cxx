@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // One focused test per rule of the specification, on recordings small enough that every
 // expected value is worked out by hand in the comments.
-#include "JitterCorrector.h"
+#include "InPlaceCorrection.h"
 #include "JitterError.h"
+#include "ReferenceCorrection.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // The core against the reference toolbox's own outputs: every golden case whose method
 // whatever its method, positions within 1e-9 m and the three counts equal.
 #include "GoldenCases.h"
-#include "JitterCorrector.h"
-#include "JointTableParser.h"
+#include "FormatRegistry.h"
+#include "ReferenceCorrection.h"
 
 #include <gtest/gtest.h>
 

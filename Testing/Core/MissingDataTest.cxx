@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Missing samples (a NaN coordinate, or (0, 0, 0) when asked): passed through unchanged,
 // never a reference, never a knot; no correction across or into a gap.
-#include "JitterCorrector.h"
+#include "ReferenceCorrection.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,8 @@ add_executable(JitterFilterTests
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
 target_link_libraries(JitterFilterTests PRIVATE
   JitterCorrection::Filters
-  JitterCorrectionCore
+  JitterCorrection::IO
+  JitterCorrectionFormats
   JitterTestCommon
   jitter_warnings
   VTK::CommonCore

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Reader -> filter through the VTK pipeline against the golden cases: every time step of
 // the output within 1e-9 m of the expected table, and the field-data totals equal.
+#include "FormatRegistry.h"
 #include "GoldenCases.h"
-#include "JointTableParser.h"
 #include "PipelineTestUtilities.h"
 #include "vtkJitterCorrectionFilter.h"
 #include "vtkJointSequenceReader.h"

@@ -8,25 +8,27 @@ function (jitter_add_fuzzer name source)
   target_compile_options(${name} PRIVATE ${fuzz_flags})
   target_link_options(${name} PRIVATE ${fuzz_flags})
   target_link_libraries(${name} PRIVATE JitterCorrectionFuzzCore)
-  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 endfunction ()
 
-# The core again, instrumented (the regular library is not).
+# The core and the formats again, instrumented (the regular libraries are not).
 get_target_property(core_sources JitterCorrectionCore SOURCES)
 list(TRANSFORM core_sources PREPEND "${PROJECT_SOURCE_DIR}/Filters/Core/")
-add_library(JitterCorrectionFuzzCore STATIC ${core_sources})
-target_include_directories(JitterCorrectionFuzzCore PUBLIC "${PROJECT_SOURCE_DIR}/Filters/Core")
+get_target_property(format_sources JitterCorrectionFormats SOURCES)
+list(TRANSFORM format_sources PREPEND "${PROJECT_SOURCE_DIR}/Filters/Formats/")
+add_library(JitterCorrectionFuzzCore STATIC ${core_sources} ${format_sources})
+target_include_directories(JitterCorrectionFuzzCore PUBLIC "${PROJECT_SOURCE_DIR}/Filters/Core"
+  "${PROJECT_SOURCE_DIR}/Filters/Formats")
 target_compile_options(JitterCorrectionFuzzCore PRIVATE
   -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
 
+# One target per format (its Format, Format.h), and one through the registry's detection.
 jitter_add_fuzzer(fuzz_wide_table FuzzJointTable.cxx)
-target_compile_definitions(fuzz_wide_table PRIVATE JITTER_FUZZ_FORMAT=0)
+target_compile_definitions(fuzz_wide_table PRIVATE JITTER_FUZZ_FORMAT=WideTableFormat)
 jitter_add_fuzzer(fuzz_qualisys_tsv FuzzJointTable.cxx)
-target_compile_definitions(fuzz_qualisys_tsv PRIVATE JITTER_FUZZ_FORMAT=1)
+target_compile_definitions(fuzz_qualisys_tsv PRIVATE JITTER_FUZZ_FORMAT=QualisysTsvFormat)
 jitter_add_fuzzer(fuzz_trc FuzzJointTable.cxx)
-target_compile_definitions(fuzz_trc PRIVATE JITTER_FUZZ_FORMAT=2)
+target_compile_definitions(fuzz_trc PRIVATE JITTER_FUZZ_FORMAT=TrcFormat)
 jitter_add_fuzzer(fuzz_any_table FuzzJointTable.cxx)
-target_compile_definitions(fuzz_any_table PRIVATE JITTER_FUZZ_FORMAT=3)
 jitter_add_fuzzer(fuzz_correction FuzzCorrection.cxx)
 jitter_add_fuzzer(fuzz_reinterpolation FuzzReinterpolation.cxx)
 jitter_add_fuzzer(fuzz_options FuzzOptions.cxx "${PROJECT_SOURCE_DIR}/Apps/JitterCorrectOptions.cxx")

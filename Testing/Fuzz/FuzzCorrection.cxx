@@ -2,8 +2,8 @@
 // libFuzzer target for the correction itself: the bytes choose the parameters, the
 // timestamps and the positions (NaN and zeros included). Invalid parameters must be
 // refused with jitter::Error; valid ones must give a result that keeps the invariants.
-#include "JitterCorrector.h"
 #include "JitterError.h"
+#include "ReferenceCorrection.h"
 
 #include "FuzzBytes.h"
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target for one table parser (chosen at compile time by JITTER_FUZZ_FORMAT):
+// libFuzzer target for one format (JITTER_FUZZ_FORMAT, the function that gives it) or,
+// without it, for every format through the detection of the registry:
 // any input must either parse or throw jitter::Error, and a table that parses must write
 // and read back to the same joints, times and coordinates.
-#include "FormatParsers.h"
+#include "Format.h"
+#include "FormatRegistry.h"
 #include "JitterError.h"
-#include "JointTableParser.h"
-#include "JointTableWriter.h"
 
 #include <cmath>
 #include <cstdint>
@@ -19,17 +19,11 @@ namespace
 jitter::JointTable Parse(const std::string& text)
 {
   static const std::string source = "fuzz";
-#if JITTER_FUZZ_FORMAT == 1
-  jitter::detail::TableText lines(text, source);
-  return jitter::detail::ParseQualisysTsv(lines);
-#elif JITTER_FUZZ_FORMAT == 2
-  jitter::detail::TableText lines(text, source);
-  return jitter::detail::ParseTrc(lines);
-#elif JITTER_FUZZ_FORMAT == 3
-  return jitter::ParseJointTable(text, source); // detection, then any parser
+#ifdef JITTER_FUZZ_FORMAT
+  jitter::FormatInput input(text, source);
+  return jitter::JITTER_FUZZ_FORMAT().Read(input); // the one format
 #else
-  jitter::detail::TableText lines(text, source);
-  return jitter::detail::ParseWideTable(lines);
+  return jitter::ParseJointTable(text, source); // detection, then any format
 #endif
 }
 

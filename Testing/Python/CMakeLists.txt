@@ -1,8 +1,27 @@
-# The plugin as ParaView users drive it: pvpython scripts, and pvbatch under MPI.
-find_program(JITTER_PVPYTHON pvpython REQUIRED)
-find_program(JITTER_PVBATCH pvbatch REQUIRED)
-find_program(JITTER_MPIRUN NAMES mpirun mpiexec REQUIRED)
+# The plugin as ParaView users drive it: pvpython scripts, pvbatch and pvserver under MPI,
+# the ParaView client in an Xvfb window. A missing program leaves out the tests that need
+# it, with a message here; Utilities/install-dependencies.sh installs them all.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(JITTER_PVPYTHON pvpython)
+find_program(JITTER_PVBATCH pvbatch)
+find_program(JITTER_PVSERVER pvserver)
+find_program(JITTER_MPIRUN NAMES mpirun mpiexec)
+find_program(JITTER_PARAVIEW paraview)
+find_program(JITTER_XVFB Xvfb)
+function (jitter_require_programs tests)
+  foreach (variable IN LISTS ARGN)
+    if (NOT ${variable})
+      message(STATUS "${variable} not found: the tests ${tests} are left out")
+      set(jitter_programs_found FALSE PARENT_SCOPE)
+      return ()
+    endif ()
+  endforeach ()
+  set(jitter_programs_found TRUE PARENT_SCOPE)
+endfunction ()
+jitter_require_programs("pvpython.*" JITTER_PVPYTHON)
+if (NOT jitter_programs_found)
+  return ()
+endif ()
 
 set(plugin "$<TARGET_FILE:JitterCorrection>")
 set(environment "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
@@ -37,7 +56,9 @@ set_tests_properties(pvpython.plugin_path PROPERTIES
 
 # ParaView's MPI engine: pvbatch on 1, 2 and 4 processes and a 2-process pvserver must
 # write the same table, bit for bit, and every process must report the global figures.
-find_program(JITTER_PVSERVER pvserver REQUIRED)
+jitter_require_programs("mpi.identical_results pvbatch.batch_script" JITTER_PVBATCH
+  JITTER_PVSERVER JITTER_MPIRUN)
+if (jitter_programs_found)
 add_test(NAME mpi.identical_results
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_identical.py"
     "${JITTER_MPIRUN}" "${JITTER_PVBATCH}" "${JITTER_PVSERVER}" "${JITTER_PVPYTHON}"
@@ -51,12 +72,13 @@ add_test(NAME pvbatch.batch_script
     "$<TARGET_FILE:jitter-correct>" "${PROJECT_SOURCE_DIR}/Testing/Data" "${JITTER_GOLDEN_DIR}"
     "${CMAKE_CURRENT_BINARY_DIR}/batch")
 set_tests_properties(pvbatch.batch_script PROPERTIES ENVIRONMENT "${environment}" TIMEOUT 900)
+endif ()
 
 # The plugin in the real ParaView client, in an Xvfb window; leaves a screenshot in the
 # build tree. Not in a sanitizer build: the client and Xvfb would need the sanitizer
 # runtimes preloaded too.
-find_program(JITTER_PARAVIEW paraview REQUIRED)
-if (NOT JITTER_SANITIZE)
+jitter_require_programs("gui.paraview_window pictures.make_pictures" JITTER_PARAVIEW JITTER_XVFB)
+if (jitter_programs_found AND NOT JITTER_SANITIZE)
 add_test(NAME gui.paraview_window
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_gui_window.py"
     "${JITTER_PARAVIEW}" "${plugin}" "${PROJECT_SOURCE_DIR}/Testing/Data/sample_recording.tsv"

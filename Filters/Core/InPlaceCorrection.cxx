@@ -1,0 +1,306 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "InPlaceCorrection.h"
+
+#include "EffectiveWindow.h"
+#include "JitterError.h"
+#include "Labels.h"
+#include "Methods.h"
+#include "ParameterChecks.h"
+#include "Reinterpolation.h"
+#include "Speeds.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jitter
+{
+namespace
+{
+
+constexpr std::uint8_t None = static_cast<std::uint8_t>(Label::None);
+constexpr std::uint8_t TwitchLabel = static_cast<std::uint8_t>(Label::Twitch);
+constexpr std::uint8_t JumpLabel = static_cast<std::uint8_t>(Label::Jump);
+constexpr std::uint8_t HeldLabel = static_cast<std::uint8_t>(Label::Held);
+constexpr std::uint8_t DetectedLabel = static_cast<std::uint8_t>(Label::Detected);
+
+// One run over a range of joints. Positions are corrected in place: the detection only
+// ever reads input samples that no correction has reached yet (the scan and the end
+// anchor lie after everything written so far), except for a hold, which needs the
+// original previous sample; each joint keeps the original of its last changed sample
+// for that.
+class JointRangeCorrector
+{
+public:
+  JointRangeCorrector(const double* times, std::size_t poses, std::size_t joints,
+    const Parameters& parameters, const std::vector<std::size_t>& windows, double* positions,
+    std::uint8_t* labels, std::uint8_t* missing, UndoLog* undo, std::vector<Event>* events)
+    : Times(times)
+    , Poses(poses)
+    , Joints(joints)
+    , Params(parameters)
+    , Windows(windows)
+    , Positions(positions)
+    , Labels(labels)
+    , Missing(missing)
+    , Log(undo)
+    , Events(events)
+  {
+  }
+
+  Counts Correct(std::size_t begin, std::size_t end)
+  {
+    Counts totals;
+    this->FindMissing(begin, end);
+    for (std::size_t p = 0; p < this->Poses; ++p)
+    {
+      std::fill(
+        this->Labels + p * this->Joints + begin, this->Labels + p * this->Joints + end, None);
+    }
+    if (this->Poses < 2 || begin >= end)
+    {
+      return totals;
+    }
+    this->LastChanged.assign((end - begin) * 3, 0.0);
+    this->HasCorrections.assign(end - begin, 0);
+    this->Begin = begin;
+    const double scale = this->Params.MetresPerUnit;
+    const double threshold = this->Params.VelocityThreshold;
+    const std::size_t poses = this->Poses;
+    const std::size_t joints = this->Joints;
+
+    // Visiting every joint of the range at pose p before pose p + 1 reads the data in
+    // memory order and gives the same result as one joint at a time.
+    for (std::size_t p = 1; p < poses; ++p)
+    {
+      const double dt = this->Times[p] - this->Times[p - 1];
+      const std::size_t w = this->Windows[p];
+      const bool last = p == poses - 1;
+      for (std::size_t j = begin; j < end; ++j)
+      {
+        const std::size_t i = p * joints + j;
+        if (IsInterpolated(this->Labels[i]))
+        {
+          continue; // corrected once: never detected or corrected again
+        }
+        if (this->Missing[i] | this->Missing[i - joints])
+        {
+          continue; // nothing is detected against, or across, a missing sample
+        }
+        const double* reference = this->At(p - 1, j);
+        const double speed = scale * Distance(reference, this->At(p, j)) / dt;
+        if (!(speed > threshold) || last)
+        {
+          continue; // the sample stays as it is
+        }
+        if (w < 2)
+        {
+          // Too short a window to interpolate: hold the ORIGINAL previous position.
+          double original[3];
+          this->OriginalAt(p - 1, j, original);
+          this->Record(j, Label::Held, p, p, speed);
+          this->Change(p, j, original, HeldLabel);
+          continue;
+        }
+        const std::size_t scanEnd = std::min(p + w, poses) - 1;
+        for (std::size_t k = p + 1; k <= scanEnd; ++k)
+        {
+          if (this->Missing[k * joints + j])
+          {
+            // A gap cuts the window: the artifact cannot be bounded, so it is left.
+            this->Labels[i] = DetectedLabel;
+            this->Record(j, Label::Detected, p, k - 1, this->PeakSpeed(p, j, k - 1, speed));
+            break;
+          }
+          // Divided by the single step dt, not by t[k] - t[p-1], as the reference does.
+          const double back = scale * Distance(reference, this->At(k, j)) / dt;
+          if (back < threshold)
+          {
+            this->Resolve(
+              p, j, k, TwitchLabel, this->Params.CorrectTwitches, totals.Twitches, totals);
+            break;
+          }
+          if (k == p + w - 1 || k == poses - 1)
+          {
+            this->Resolve(p, j, k, JumpLabel, this->Params.CorrectJumps, totals.Jumps, totals);
+            break;
+          }
+        }
+      }
+    }
+    if (FindMethod(this->Params.InterpolationMethod)->Reinterpolates)
+    {
+      this->Reinterpolate(begin, end);
+    }
+    return totals;
+  }
+
+private:
+  double* At(std::size_t p, std::size_t j) const
+  {
+    return this->Positions + (p * this->Joints + j) * 3;
+  }
+
+  // The input value of a sample, even if the correction has changed it already.
+  void OriginalAt(std::size_t p, std::size_t j, double* out) const
+  {
+    const bool changed = IsChanged(this->Labels[p * this->Joints + j]);
+    const double* source =
+      changed ? this->LastChanged.data() + (j - this->Begin) * 3 : this->At(p, j);
+    std::copy_n(source, 3, out);
+  }
+
+  void Change(std::size_t p, std::size_t j, const double* value, std::uint8_t label)
+  {
+    double* target = this->At(p, j);
+    double* original = this->LastChanged.data() + (j - this->Begin) * 3;
+    std::copy_n(target, 3, original);
+    if (this->Log)
+    {
+      this->Log->Add(p * this->Joints + j, target);
+    }
+    std::copy_n(value, 3, target);
+    this->Labels[p * this->Joints + j] = label;
+  }
+
+  // An artifact starting at pose p ends at pose b: interpolate it, or leave the event as
+  // it is (labelled) when that kind of correction is off.
+  void Resolve(std::size_t p, std::size_t j, std::size_t b, std::uint8_t kind, bool enabled,
+    std::size_t& counter, Counts& totals)
+  {
+    const double peak = this->Events ? this->PeakSpeed(p, j, b, 0.0) : 0.0;
+    if (!enabled)
+    {
+      this->Labels[p * this->Joints + j] = DetectedLabel;
+      this->Record(j, Label::Detected, p, b - 1, peak);
+      return;
+    }
+    this->Record(j, static_cast<Label>(kind), p, b - 1, peak);
+    // Anchors: the corrected pose a and the ORIGINAL pose b; b itself is not modified.
+    const std::size_t a = p - 1;
+    double start[3];
+    double finish[3];
+    std::copy_n(this->At(a, j), 3, start);
+    std::copy_n(this->At(b, j), 3, finish);
+    const double span = this->Times[b] - this->Times[a];
+    for (std::size_t q = a + 1; q < b; ++q)
+    {
+      const double f = (this->Times[q] - this->Times[a]) / span;
+      double value[3];
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        value[axis] = start[axis] - f * (start[axis] - finish[axis]);
+      }
+      this->Change(q, j, value, kind);
+    }
+    totals.CorrectedPoints += b - a - 1;
+    this->HasCorrections[j - this->Begin] = 1;
+    ++counter;
+  }
+
+  void Record(std::size_t j, Label type, std::size_t first, std::size_t last, double peak)
+  {
+    if (this->Events)
+    {
+      this->Events->push_back({ j, type, first, last, peak });
+    }
+  }
+
+  // The fastest step of the input from the corrected pose p-1 through pose last + 1 (the
+  // pose that ends the event), or `atLeast`. Only input samples are read: nothing after
+  // p-1 has been changed yet.
+  double PeakSpeed(std::size_t p, std::size_t j, std::size_t last, double atLeast) const
+  {
+    double peak = atLeast;
+    const std::size_t end = std::min(last + 1, this->Poses - 1);
+    for (std::size_t q = p; q <= end; ++q)
+    {
+      if (this->Missing[q * this->Joints + j])
+      {
+        break;
+      }
+      const double speed = this->Params.MetresPerUnit *
+                           Distance(this->At(q - 1, j), this->At(q, j)) /
+                           (this->Times[q] - this->Times[q - 1]);
+      peak = std::fmax(peak, speed);
+    }
+    return peak;
+  }
+
+  void FindMissing(std::size_t begin, std::size_t end)
+  {
+    for (std::size_t p = 0; p < this->Poses; ++p)
+    {
+      for (std::size_t j = begin; j < end; ++j)
+      {
+        const double* xyz = this->At(p, j);
+        const bool finite = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+        const bool zero = xyz[0] == 0.0 && xyz[1] == 0.0 && xyz[2] == 0.0;
+        this->Missing[p * this->Joints + j] = !finite || (this->Params.TreatZerosAsMissing && zero);
+      }
+    }
+  }
+
+  // Every twitch or jump sample of a joint is estimated again, per axis, from all the
+  // joint's remaining samples (untouched, held, detected; never missing ones). Joints
+  // without corrections are left out.
+  void Reinterpolate(std::size_t begin, std::size_t end)
+  {
+    const Interpolant kind = FindMethod(this->Params.InterpolationMethod)->Kind;
+    std::vector<std::size_t> corrected;
+    for (std::size_t j = begin; j < end; ++j)
+    {
+      if (this->HasCorrections[j - begin])
+      {
+        corrected.push_back(j);
+      }
+    }
+    jitter::Reinterpolate(kind, this->Times, this->Poses, this->Joints, this->Positions,
+      this->Labels, this->Missing, corrected);
+  }
+
+  const double* Times;
+  std::size_t Poses;
+  std::size_t Joints;
+  const Parameters& Params;
+  const std::vector<std::size_t>& Windows;
+  double* Positions;
+  std::uint8_t* Labels;
+  std::uint8_t* Missing;
+  UndoLog* Log;
+  std::vector<Event>* Events;
+  std::size_t Begin = 0;
+  std::vector<double> LastChanged;          // per joint of the range: original of its last change
+  std::vector<std::uint8_t> HasCorrections; // per joint of the range
+};
+
+} // namespace
+
+InPlaceCorrection::InPlaceCorrection(
+  const double* times, std::size_t poses, std::size_t joints, const Parameters& parameters)
+  : Times(times)
+  , PoseCount(poses)
+  , JointCount(joints)
+  , Params(parameters)
+{
+  std::string why = ValidateParameters(parameters);
+  if (why.empty())
+  {
+    why = ValidateTimes(times, poses);
+  }
+  if (!why.empty())
+  {
+    throw Error(why);
+  }
+  this->Windows = EffectiveWindows(times, poses, parameters.Window, parameters.Unit);
+}
+
+Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint8_t* missing,
+  std::size_t begin, std::size_t end, UndoLog* undo, std::vector<Event>* events) const
+{
+  end = std::min(end, this->JointCount);
+  return JointRangeCorrector(this->Times, this->PoseCount, this->JointCount, this->Params,
+    this->Windows, positions, labels, missing, undo, events)
+    .Correct(begin, end);
+}
+
+} // namespace jitter

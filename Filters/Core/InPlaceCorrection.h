@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef JitterInPlaceCorrection_h
+#define JitterInPlaceCorrection_h
+
+#include "Events.h"
+#include "JitterTypes.h"
+#include "UndoLog.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace jitter
+{
+
+// The correction where the data is: positions are corrected in place, joint by joint.
+// Joints are independent, so disjoint joint ranges may run on different threads at once,
+// with the same result as one run over all joints.
+class InPlaceCorrection
+{
+public:
+  // Validates (throws jitter::Error) and computes the window of every pose once.
+  InPlaceCorrection(
+    const double* times, std::size_t poses, std::size_t joints, const Parameters& parameters);
+
+  // Corrects joints [begin, end) of `positions` (pose-major, 3 per joint); fills their
+  // `labels` and `missing` flags (one per sample, pose-major); adds the original of every
+  // changed sample to `undo`, and every event to `events`, when they are given (events in
+  // pose order for each joint).
+  Counts Run(double* positions, std::uint8_t* labels, std::uint8_t* missing, std::size_t begin,
+    std::size_t end, UndoLog* undo, std::vector<Event>* events = nullptr) const;
+
+  std::size_t Poses() const { return this->PoseCount; }
+  std::size_t Joints() const { return this->JointCount; }
+
+private:
+  const double* Times;
+  std::size_t PoseCount;
+  std::size_t JointCount;
+  Parameters Params;
+  std::vector<std::size_t> Windows;
+};
+
+} // namespace jitter
+
+#endif

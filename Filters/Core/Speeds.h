@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef JitterSpeeds_h
+#define JitterSpeeds_h
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace jitter
+{
+
+// Euclidean distance in data units, with the operation order that Documentation/Algorithm.md
+// fixes ("Detection and the Default correction"), so that thresholds are met or missed
+// exactly as in the reference.
+inline double Distance(const double* a, const double* b)
+{
+  const double dx = b[0] - a[0];
+  const double dy = b[1] - a[1];
+  const double dz = b[2] - a[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+// Speeds of every joint at one pose, in m/s, along the corrected trajectory: 0 at the
+// first pose and where the previous sample is missing, NaN where the sample is missing.
+void ComputeSpeeds(const double* times, std::size_t joints, const double* positions,
+  const std::uint8_t* missing, double metresPerUnit, std::size_t pose, double* speeds);
+
+} // namespace jitter
+
+#endif

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "UndoLog.h"
+
+#include <algorithm>
+#include <iterator>
+
+namespace jitter
+{
+
+void UndoLog::Add(std::size_t sample, const double* original)
+{
+  if (this->Used == 0 || this->Blocks[this->Used - 1].size() == BlockEntries)
+  {
+    if (this->Used == this->Blocks.size())
+    {
+      this->Blocks.emplace_back();
+      this->Blocks.back().reserve(BlockEntries);
+    }
+    ++this->Used;
+  }
+  this->Blocks[this->Used - 1].push_back({ sample, { original[0], original[1], original[2] } });
+}
+
+void UndoLog::Take(UndoLog& other)
+{
+  // Spare blocks stay at the end, after the ones in use.
+  std::vector<std::vector<UndoEntry>> spare(
+    std::make_move_iterator(this->Blocks.begin() + static_cast<std::ptrdiff_t>(this->Used)),
+    std::make_move_iterator(this->Blocks.end()));
+  this->Blocks.resize(this->Used);
+  for (std::size_t b = 0; b < other.Used; ++b)
+  {
+    this->Blocks.push_back(std::move(other.Blocks[b]));
+  }
+  this->Used = this->Blocks.size();
+  for (auto& block : spare)
+  {
+    this->Blocks.push_back(std::move(block));
+  }
+  other.Blocks.clear();
+  other.Used = 0;
+}
+
+void UndoLog::Restore(double* positions)
+{
+  for (std::size_t b = 0; b < this->Used; ++b)
+  {
+    for (const UndoEntry& entry : this->Blocks[b])
+    {
+      std::copy_n(entry.Original, 3, positions + entry.Sample * 3);
+    }
+    this->Blocks[b].clear(); // capacity kept
+  }
+  this->Used = 0;
+}
+
+std::size_t UndoLog::Size() const
+{
+  std::size_t size = 0;
+  for (std::size_t b = 0; b < this->Used; ++b)
+  {
+    size += this->Blocks[b].size();
+  }
+  return size;
+}
+
+} // namespace jitter

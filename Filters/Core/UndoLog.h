@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef JitterUndoLog_h
+#define JitterUndoLog_h
+
+#include <cstddef>
+#include <vector>
+
+namespace jitter
+{
+
+// The original value of a sample the correction changed, so that the input can be had
+// back without keeping a second copy of the recording.
+struct UndoEntry
+{
+  std::size_t Sample; // pose * joints + joint
+  double Original[3];
+};
+
+// The originals of every changed sample, in fixed-size blocks: it grows without ever
+// moving what it holds (a long dirty recording changes millions of samples).
+class UndoLog
+{
+public:
+  void Add(std::size_t sample, const double* original);
+  // Moves the other log's blocks into this one.
+  void Take(UndoLog& other);
+  // Puts the originals back: the positions become the input again. Then empties the log,
+  // keeping its memory for the next correction (a property change corrects again).
+  void Restore(double* positions);
+  std::size_t Size() const;
+
+private:
+  static constexpr std::size_t BlockEntries = 1 << 14;
+  std::vector<std::vector<UndoEntry>> Blocks;
+  std::size_t Used = 0; // blocks in use; the others are empty and kept for reuse
+};
+
+} // namespace jitter
+
+#endif

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Length units of the coordinates: the thresholds are in m/s whatever the data's unit, so
+// the correction scales distances by the metres per unit named here.
+#ifndef JitterUnits_h
+#define JitterUnits_h
+
+#include <cstddef>
+#include <string>
+
+namespace jitter
+{
+
+struct LengthUnitInfo
+{
+  const char* Name;  // canonical short name, as written in files and on the command line
+  const char* Label; // ParaView
+  double MetresPerUnit;
+};
+
+inline constexpr LengthUnitInfo LengthUnitTable[] = {
+  { "m", "Meters", 1.0 },
+  { "cm", "Centimeters", 0.01 },
+  { "mm", "Millimeters", 0.001 },
+};
+inline constexpr std::size_t NumberOfLengthUnits =
+  sizeof(LengthUnitTable) / sizeof(LengthUnitTable[0]);
+
+// The canonical short name ("m", "cm", "mm") of a unit written as such or spelled out
+// (metre, meters, centimetres, ...), any case, blanks ignored; empty otherwise.
+std::string CanonicalLengthUnit(const std::string& unit);
+
+// Metres per unit for the units CanonicalLengthUnit() knows; 0 for any other text.
+double MetresPerUnit(const std::string& unit);
+
+// How a length unit is chosen: from the data (0, "auto"), or the table's entry choice - 1.
+// Gives the metres per unit, or an error naming what is wrong: a choice out of range, or
+// data whose unit is not known (`dataUnit` empty means the data names none: metres).
+std::string ResolveLengthUnit(int choice, const std::string& dataUnit, double& metresPerUnit);
+
+} // namespace jitter
+
+#endif

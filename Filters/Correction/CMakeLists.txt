@@ -1,0 +1,15 @@
+# The VTK module JitterCorrection::Filters: the correction filter, and the pipeline contract
+# that JitterCorrection::IO follows too (array names, the whole-recording keys, the
+# processes of a distributed run).
+vtk_module_add_module(JitterCorrection::Filters
+  CLASSES
+    vtkJitterCorrectionFilter
+    vtkJointArrays
+    vtkJointRecordingKeys
+  # The whole input of the filter, gathered from its time steps.
+  SOURCES ProcessGroup.cxx vtkGatheredRecording.cxx
+  HEADERS ProcessGroup.h
+  PRIVATE_HEADERS vtkGatheredRecording.h)
+# The core is an implementation detail of the module: its headers are not part of the
+# module's interface, so it is linked privately.
+vtk_module_link(JitterCorrection::Filters PRIVATE JitterCorrectionCore jitter_warnings)

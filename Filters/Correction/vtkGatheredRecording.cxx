@@ -1,0 +1,310 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGatheredRecording.h"
+
+#include "Labels.h"
+#include "vtkJointArrays.h"
+#include "vtkJointRecordingKeys.h"
+
+#include "vtkAbstractArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+
+namespace
+{
+
+// Arrays the filter computes; an input array of the same name (from an earlier run of the
+// filter) is replaced, not passed through.
+bool IsComputedArray(const char* name)
+{
+  return name && (std::strcmp(name, vtkJointArrays::ArtifactType) == 0 ||
+                   std::strcmp(name, vtkJointArrays::Speed) == 0 ||
+                   std::strcmp(name, vtkJointArrays::Missing) == 0);
+}
+
+std::string StepText(const std::vector<double>& times, std::size_t step)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << "time step " << step << " (t = " << times[step] << " s)";
+  return s.str();
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkGatheredRecording::Forget()
+{
+  this->Gathering = false;
+  this->Complete = false;
+  this->NextStep = 0;
+  this->Problem.clear();
+  this->Poses = 0;
+  this->Joints = 0;
+  this->Positions = nullptr; // a new array next time: a consumer may still hold this one
+  this->Structure = nullptr;
+  this->Unit.clear();
+  this->Names.clear();
+  this->PointArrays.clear();
+  this->Source = nullptr;
+  this->Undo = jitter::UndoLog();
+}
+
+//------------------------------------------------------------------------------
+bool vtkGatheredRecording::Fail(const std::string& why)
+{
+  this->Forget();
+  this->Problem = why;
+  return false;
+}
+
+//------------------------------------------------------------------------------
+double* vtkGatheredRecording::GetPositions() const
+{
+  return this->Positions ? this->Positions->GetPointer(0) : nullptr;
+}
+
+//------------------------------------------------------------------------------
+double vtkGatheredRecording::TimeToRequest(const std::vector<double>& times)
+{
+  if (!this->Complete && this->Problem.empty())
+  {
+    this->Gathering = true;
+    this->LastRequested = times[this->NextStep];
+  }
+  return this->LastRequested;
+}
+
+//------------------------------------------------------------------------------
+bool vtkGatheredRecording::Take(
+  vtkPolyData* input, const std::vector<double>& times, bool emptyAllowed)
+{
+  const bool taken = this->Gather(input, times, this->NextStep, emptyAllowed);
+  if (taken && !this->Source && ++this->NextStep < times.size())
+  {
+    return true;
+  }
+  this->Gathering = false;
+  this->Complete = this->Problem.empty();
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkGatheredRecording::Gather(
+  vtkPolyData* input, const std::vector<double>& times, std::size_t step, bool emptyAllowed)
+{
+  const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
+  if (step == 0)
+  {
+    if (!this->Start(input, times, emptyAllowed))
+    {
+      return false;
+    }
+  }
+  else if (points != this->Joints)
+  {
+    return this->Fail("the number of points changes from " + std::to_string(this->Joints) + " at " +
+                      StepText(times, 0) + " to " + std::to_string(points) + " at " +
+                      StepText(times, step) + "; every time step must hold the same joints");
+  }
+  if (points == 0)
+  {
+    return true;
+  }
+  // The whole recording may come with the first step: then it is taken at once.
+  if (step == 0 && this->TakeWhole(input))
+  {
+    return true;
+  }
+
+  double* target = this->GetPositions() + step * static_cast<std::size_t>(points) * 3;
+  vtkDataArray* coordinates = input->GetPoints()->GetData();
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(coordinates))
+  {
+    std::copy_n(doubles->GetPointer(0), points * 3, target);
+  }
+  else
+  {
+    for (vtkIdType p = 0; p < points; ++p)
+    {
+      coordinates->GetTuple(p, target + 3 * p);
+    }
+  }
+  return step == 0 || this->TakeArrays(input, times, step);
+}
+
+//------------------------------------------------------------------------------
+bool vtkGatheredRecording::Start(
+  vtkPolyData* input, const std::vector<double>& times, bool emptyAllowed)
+{
+  const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
+  if (points == 0 && !emptyAllowed)
+  {
+    return this->Fail("the input has no points (joints) at " + StepText(times, 0));
+  }
+  this->Poses = times.size();
+  this->Joints = points;
+  const auto samples = static_cast<vtkIdType>(this->Poses) * points;
+  this->Positions = vtkSmartPointer<vtkDoubleArray>::New();
+  this->Positions->SetNumberOfComponents(3);
+  this->Positions->SetNumberOfTuples(samples);
+  if (this->Positions->GetNumberOfTuples() != samples)
+  {
+    return this->Fail("not enough memory to keep the recording");
+  }
+  this->Structure = vtkSmartPointer<vtkPolyData>::New();
+  if (!input)
+  {
+    return true;
+  }
+  this->Structure->CopyStructure(input);
+  this->Structure->GetCellData()->ShallowCopy(input->GetCellData());
+  this->Structure->GetFieldData()->ShallowCopy(input->GetFieldData());
+  this->Unit = vtkJointArrays::LengthUnitOf(input);
+  this->Names = vtkJointArrays::JointNames(input);
+  vtkPointData* pd = input->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = pd->GetAbstractArray(a);
+    if (array && array->GetName() && !IsComputedArray(array->GetName()))
+    {
+      this->PointArrays.push_back({ array, nullptr });
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkGatheredRecording::TakeWhole(vtkPolyData* input)
+{
+  int first = 0;
+  int total = 0;
+  vtkDoubleArray* all = vtkJointRecordingKeys::Find(
+    input, static_cast<long long>(this->Poses), this->Joints, first, total);
+  if (!all)
+  {
+    return false;
+  }
+  const double* source = all->GetPointer(0);
+  double* target = this->GetPositions();
+  const auto stride = static_cast<std::size_t>(total) * 3;
+  const auto width = static_cast<std::size_t>(this->Joints) * 3;
+  for (std::size_t p = 0; p < this->Poses; ++p)
+  {
+    std::copy_n(
+      source + p * stride + static_cast<std::size_t>(first) * 3, width, target + p * width);
+  }
+  this->Source = all;
+  this->SourceFirst = static_cast<std::size_t>(first);
+  this->SourceTotal = static_cast<std::size_t>(total);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkGatheredRecording::TakeArrays(
+  vtkPolyData* input, const std::vector<double>& times, std::size_t step)
+{
+  const vtkIdType points = this->Joints;
+  for (auto& entry : this->PointArrays)
+  {
+    vtkAbstractArray* array = input->GetPointData()->GetAbstractArray(entry.FirstStep->GetName());
+    if (array == entry.FirstStep.GetPointer())
+    {
+      continue; // the same array object at every step: kept once
+    }
+    if (!array || array->GetNumberOfComponents() != entry.FirstStep->GetNumberOfComponents() ||
+        array->GetDataType() != entry.FirstStep->GetDataType())
+    {
+      return this->Fail(std::string("the point array '") + entry.FirstStep->GetName() +
+                        "' is missing or changes type at " + StepText(times, step));
+    }
+    if (!entry.Stacked)
+    {
+      entry.Stacked.TakeReference(entry.FirstStep->NewInstance());
+      entry.Stacked->SetName(entry.FirstStep->GetName());
+      entry.Stacked->SetNumberOfComponents(entry.FirstStep->GetNumberOfComponents());
+      entry.Stacked->SetNumberOfTuples(static_cast<vtkIdType>(this->Poses) * points);
+      for (std::size_t s = 0; s < step; ++s)
+      {
+        entry.Stacked->InsertTuples(static_cast<vtkIdType>(s) * points, points, 0, entry.FirstStep);
+      }
+    }
+    entry.Stacked->InsertTuples(static_cast<vtkIdType>(step) * points, points, 0, array);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkGatheredRecording::AddPointArrays(std::size_t step, vtkPointData* pd) const
+{
+  const vtkIdType joints = this->Joints;
+  const std::size_t first = step * static_cast<std::size_t>(joints);
+  for (const auto& entry : this->PointArrays)
+  {
+    if (!entry.Stacked)
+    {
+      pd->AddArray(entry.FirstStep);
+      continue;
+    }
+    vtkSmartPointer<vtkAbstractArray> slice;
+    slice.TakeReference(entry.Stacked->NewInstance());
+    slice->SetName(entry.Stacked->GetName());
+    slice->SetNumberOfComponents(entry.Stacked->GetNumberOfComponents());
+    slice->SetNumberOfTuples(joints);
+    slice->InsertTuples(0, joints, static_cast<vtkIdType>(first), entry.Stacked);
+    pd->AddArray(slice);
+  }
+}
+
+//------------------------------------------------------------------------------
+jitter::UndoLog* vtkGatheredRecording::UndoLogToFill()
+{
+  return this->Source ? nullptr : &this->Undo;
+}
+
+//------------------------------------------------------------------------------
+void vtkGatheredRecording::KeepUndo(jitter::UndoLog& entries)
+{
+  this->Undo.Take(entries);
+}
+
+//------------------------------------------------------------------------------
+void vtkGatheredRecording::Restore(const std::vector<std::uint8_t>& labels)
+{
+  if (!this->Positions)
+  {
+    return;
+  }
+  if (!this->Source)
+  {
+    this->Undo.Restore(this->GetPositions());
+    return;
+  }
+  // A correction changes only the samples it labels so: they are copied back.
+  const auto joints = static_cast<std::size_t>(this->Joints);
+  if (labels.size() != this->Poses * joints)
+  {
+    return; // no correction has labelled anything yet
+  }
+  const double* source = this->Source->GetPointer(0);
+  double* target = this->GetPositions();
+  for (std::size_t p = 0; p < this->Poses; ++p)
+  {
+    for (std::size_t j = 0; j < joints; ++j)
+    {
+      const std::size_t i = p * joints + j;
+      if (jitter::IsChanged(labels[i]))
+      {
+        std::copy_n(
+          source + (p * this->SourceTotal + this->SourceFirst + j) * 3, 3, target + i * 3);
+      }
+    }
+  }
+}

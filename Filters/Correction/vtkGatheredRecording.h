@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkGatheredRecording
+ * @brief   The whole input of vtkJitterCorrectionFilter, gathered from its time steps.
+ *
+ * The filter corrects a whole recording, but the pipeline hands it one time step per
+ * execution. This class takes those steps in, one after the other (or all at once when
+ * upstream attaches the whole recording, vtkJointRecordingKeys), keeps what every output
+ * step needs (positions, structure, point arrays that change with time, the unit), and
+ * gives the input back after a correction changed it in place: from the upstream array the
+ * recording was taken from when it came whole, or else from an undo log. No second copy of
+ * the recording is kept.
+ *
+ * Not a VTK object: a part of the filter, private to the module.
+ */
+#ifndef vtkGatheredRecording_h
+#define vtkGatheredRecording_h
+
+#include "UndoLog.h"
+#include "vtkSmartPointer.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkAbstractArray;
+class vtkDoubleArray;
+class vtkPointData;
+class vtkPolyData;
+
+class vtkGatheredRecording
+{
+public:
+  /// Forgets the input: the next time step taken is the first again.
+  void Forget();
+
+  ///@{
+  /// Gathering. TimeToRequest() is the time step to ask upstream for: the next one while
+  /// gathering, the last one taken once done (upstream then need not execute again).
+  /// Take() copies that step of `input` in, and tells whether another step is needed.
+  /// A piece of a distributed recording may hold no joints at all (`emptyAllowed`).
+  bool IsGathering() const { return this->Gathering; }
+  bool IsComplete() const { return this->Complete; }
+  double TimeToRequest(const std::vector<double>& times);
+  bool Take(vtkPolyData* input, const std::vector<double>& times, bool emptyAllowed);
+  ///@}
+
+  /// Why the input was refused (empty when it was not): what and at which step.
+  const std::string& Error() const { return this->Problem; }
+
+  ///@{
+  /// The gathered recording: pose-major positions, 3 per joint (corrected in place by the
+  /// filter), as an array that can be handed on whole (vtkJointRecordingKeys).
+  vtkIdType GetNumberOfJoints() const { return this->Joints; }
+  vtkDoubleArray* GetPositionArray() const { return this->Positions; }
+  double* GetPositions() const;
+  ///@}
+
+  /// The names of the JointName point array, empty where it has none.
+  const std::vector<std::string>& GetJointNames() const { return this->Names; }
+  /// The input's LengthUnit field array, empty if it has none.
+  const std::string& GetLengthUnit() const { return this->Unit; }
+  /// The first step: cells, cell data, field data.
+  vtkPolyData* GetStructure() const { return this->Structure; }
+  /// Adds the input's point arrays at time step `step` to `pd`.
+  void AddPointArrays(std::size_t step, vtkPointData* pd) const;
+
+  ///@{
+  /// Undoing a correction. The undo log to fill while correcting is null when the
+  /// originals are in the array the recording was taken from. Restore() puts the input
+  /// back into the positions, given the labels of the last correction (IsChanged()): it
+  /// may run twice, copying an original over an original.
+  jitter::UndoLog* UndoLogToFill();
+  void KeepUndo(jitter::UndoLog& entries);
+  void Restore(const std::vector<std::uint8_t>& labels);
+  ///@}
+
+private:
+  bool Gather(
+    vtkPolyData* input, const std::vector<double>& times, std::size_t step, bool emptyAllowed);
+  bool Start(vtkPolyData* input, const std::vector<double>& times, bool emptyAllowed);
+  bool TakeWhole(vtkPolyData* input);
+  bool TakeArrays(vtkPolyData* input, const std::vector<double>& times, std::size_t step);
+  bool Fail(const std::string& why);
+
+  // Gathering.
+  bool Gathering = false;
+  bool Complete = false;
+  std::size_t NextStep = 0;
+  double LastRequested = 0.0;
+  std::string Problem;
+
+  std::size_t Poses = 0;
+  vtkIdType Joints = 0;
+  vtkSmartPointer<vtkDoubleArray> Positions;
+  vtkSmartPointer<vtkPolyData> Structure;
+  std::string Unit;
+  std::vector<std::string> Names;
+  struct PointArray
+  {
+    vtkSmartPointer<vtkAbstractArray> FirstStep;
+    vtkSmartPointer<vtkAbstractArray> Stacked; // every step's tuples, once they differ
+  };
+  std::vector<PointArray> PointArrays;
+
+  // Where the originals are: the upstream array (this process's joints from SourceFirst
+  // of SourceTotal per pose), or the undo log.
+  vtkSmartPointer<vtkDoubleArray> Source;
+  std::size_t SourceFirst = 0;
+  std::size_t SourceTotal = 0;
+  jitter::UndoLog Undo;
+};
+
+#endif

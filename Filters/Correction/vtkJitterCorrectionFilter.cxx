@@ -1,0 +1,601 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkJitterCorrectionFilter.h"
+
+#include "InPlaceCorrection.h"
+#include "JitterError.h"
+#include "Labels.h"
+#include "Methods.h"
+#include "ParameterChecks.h"
+#include "ProcessGroup.h"
+#include "Speeds.h"
+#include "TimeSteps.h"
+#include "Units.h"
+#include "vtkGatheredRecording.h"
+#include "vtkJointArrays.h"
+#include "vtkJointRecordingKeys.h"
+
+#include "vtkCellData.h"
+#include "vtkDemandDrivenPipeline.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <iterator>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkJitterCorrectionFilter);
+
+// The property values are the core's, from its one table of methods and units (Methods.h,
+// Units.h): the core alone validates them.
+static_assert(
+  vtkJitterCorrectionFilter::POSES == static_cast<int>(jitter::WindowUnit::Poses) &&
+    vtkJitterCorrectionFilter::SECONDS == static_cast<int>(jitter::WindowUnit::Seconds) &&
+    vtkJitterCorrectionFilter::MILLISECONDS == static_cast<int>(jitter::WindowUnit::Milliseconds) &&
+    jitter::NumberOfWindowUnits == 3,
+  "the window units differ from the core's");
+static_assert(vtkJitterCorrectionFilter::DEFAULT == static_cast<int>(jitter::Method::Default) &&
+                vtkJitterCorrectionFilter::LINEAR == static_cast<int>(jitter::Method::Linear) &&
+                vtkJitterCorrectionFilter::CUBIC == static_cast<int>(jitter::Method::Cubic) &&
+                vtkJitterCorrectionFilter::PCHIP == static_cast<int>(jitter::Method::Pchip) &&
+                vtkJitterCorrectionFilter::AKIMA == static_cast<int>(jitter::Method::Akima) &&
+                jitter::NumberOfMethods == 5,
+  "the interpolation methods differ from the core's");
+static_assert(
+  vtkJitterCorrectionFilter::MILLIMETERS == static_cast<int>(jitter::NumberOfLengthUnits),
+  "the length units differ from the core's (0 is Auto, then the core's table)");
+
+namespace
+{
+
+// The events of one block of joints, in pose then joint order, as a correction run lists
+// them.
+struct EventRun
+{
+  vtkIdType FirstJoint = 0;
+  std::vector<jitter::Event> Events;
+};
+
+vtkSmartPointer<vtkIdTypeArray> CountArray(const char* name, std::size_t value)
+{
+  auto array = vtkSmartPointer<vtkIdTypeArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(static_cast<vtkIdType>(value));
+  return array;
+}
+} // namespace
+
+struct vtkJitterCorrectionFilter::Internals
+{
+  // What upstream announced.
+  bool Temporal = false;
+  std::vector<double> Times;
+  std::string TimesError;
+  vtkExecutive* Upstream = nullptr;
+  vtkMTimeType UpstreamMTime = 0;
+  int Piece = 0; // the piece of the recording the input holds
+  int Pieces = 1;
+
+  // The whole input, corrected in place.
+  vtkGatheredRecording Recording;
+
+  // The correction of the whole recording.
+  std::string ResultError;
+  std::vector<std::uint8_t> Labels;
+  std::vector<std::uint8_t> Missing;
+  double MetresPerUnit = 1.0;
+
+  // What the output reports of the whole recording: when the input is distributed, the
+  // figures of every process's joints, with their indices in the whole recording.
+  bool Settled = false; // result or error known for the kept input and the properties
+  vtkMTimeType SettledMTime = 0;
+  std::vector<jitter::Event> Events;    // in pose order, then joint order
+  std::vector<std::string> Names;       // of every joint of the recording
+  vtkSmartPointer<vtkTable> EventTable; // what output port 1 shows
+  vtkIdType JointOffset = 0;            // of this process's first joint in the recording
+  jitter::Counts Totals;
+
+  void ForgetInput()
+  {
+    this->Recording.Forget();
+    this->Events.clear();
+    this->Labels.clear();
+    this->Missing.clear();
+    this->Settled = false;
+  }
+
+  // The names of the joints this process holds, the first being joint `offset` of the
+  // whole recording.
+  std::vector<std::string> LocalNames(vtkIdType offset) const
+  {
+    std::vector<std::string> names = this->Recording.GetJointNames();
+    names.resize(static_cast<std::size_t>(this->Recording.GetNumberOfJoints()));
+    vtkJointArrays::NameUnnamedJoints(names, offset);
+    return names;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkJitterCorrectionFilter::vtkJitterCorrectionFilter()
+  : Controller(vtkMultiProcessController::GetGlobalController())
+  , Internal(new Internals)
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Controller != controller)
+  {
+    this->Controller = controller;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkMultiProcessController* vtkJitterCorrectionFilter::GetController()
+{
+  return this->Controller;
+}
+
+//------------------------------------------------------------------------------
+int vtkJitterCorrectionFilter::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+//------------------------------------------------------------------------------
+vtkJitterCorrectionFilter::~vtkJitterCorrectionFilter() = default;
+
+//------------------------------------------------------------------------------
+int vtkJitterCorrectionFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  Internals& internal = *this->Internal;
+  std::vector<double> times = vtkJointArrays::TimeSteps(inputVector[0]->GetInformationObject(0));
+
+  // Called whenever this filter or anything upstream changed: find out which, so that a
+  // property change recomputes from the kept input and an upstream change pulls it again.
+  vtkExecutive* upstream = this->GetInputExecutive(0, 0);
+  auto* pipeline = vtkDemandDrivenPipeline::SafeDownCast(upstream);
+  const vtkMTimeType upstreamMTime = pipeline ? pipeline->GetPipelineMTime() : 0;
+  if (upstream != internal.Upstream || upstreamMTime != internal.UpstreamMTime ||
+      times != internal.Times)
+  {
+    internal.ForgetInput();
+    internal.Upstream = upstream;
+    internal.UpstreamMTime = upstreamMTime;
+  }
+  internal.Times = std::move(times);
+  internal.Temporal = internal.Times.size() >= 2;
+  internal.TimesError = internal.Temporal
+                          ? jitter::ValidateTimes(internal.Times.data(), internal.Times.size())
+                          : std::string();
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkJitterCorrectionFilter::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& internal = *this->Internal;
+  // The executive has passed the piece request on upstream; a different piece is a
+  // different input.
+  const int port = std::max(0, request->Get(vtkExecutive::FROM_OUTPUT_PORT()));
+  int piece = 0;
+  int pieces = 1;
+  jitter::parallel::RequestedPiece(outputVector->GetInformationObject(port), piece, pieces);
+  if (piece != internal.Piece || pieces != internal.Pieces)
+  {
+    internal.ForgetInput();
+    internal.Piece = piece;
+    internal.Pieces = pieces;
+  }
+  if (!internal.Temporal || !internal.TimesError.empty())
+  {
+    return 1; // the request goes upstream as it came
+  }
+  // Once the whole input is kept, upstream is asked for the step it already holds, so that
+  // it does not execute again.
+  inputVector[0]->GetInformationObject(0)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(),
+    internal.Recording.TimeToRequest(internal.Times));
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkJitterCorrectionFilter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& internal = *this->Internal;
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  if (vtkTable* events = vtkTable::GetData(outputVector, 1))
+  {
+    events->Initialize(); // filled again below unless the input is refused
+  }
+
+  if (!internal.Temporal)
+  {
+    vtkWarningMacro("The input has a single time step: there is no motion to correct, so it "
+                    "passes through unchanged.");
+    output->ShallowCopy(input);
+    return 1;
+  }
+  if (!internal.TimesError.empty())
+  {
+    vtkErrorMacro("Invalid input time steps: " << internal.TimesError);
+    output->Initialize();
+    return 1;
+  }
+
+  // Gather: one time step per execution, or all of them with the first. Collective steps
+  // below are taken by every process at the same point; gathering involves none, so a
+  // process that stops early on bad input simply waits for the others.
+  vtkMultiProcessController* group =
+    jitter::parallel::DistributedGroup(this->Controller, internal.Piece, internal.Pieces);
+  vtkGatheredRecording& recording = internal.Recording;
+  if (recording.IsGathering())
+  {
+    if (recording.Take(input, internal.Times, group != nullptr))
+    {
+      request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+      return 1;
+    }
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    internal.Settled = false;
+  }
+
+  // Correct and share, once per input and set of properties.
+  if (!internal.Settled || this->GetMTime() > internal.SettledMTime)
+  {
+    internal.ResultError.clear();
+    if (recording.Error().empty())
+    {
+      this->Correct();
+    }
+    this->Share(group);
+    internal.Settled = true;
+    internal.SettledMTime = this->GetMTime();
+    // The table does not change with time: made once, then handed out by reference.
+    internal.EventTable = vtkSmartPointer<vtkTable>::New();
+    if (recording.Error().empty() && internal.ResultError.empty())
+    {
+      this->FillEvents(internal.EventTable);
+    }
+  }
+  if (!recording.Error().empty())
+  {
+    vtkErrorMacro("Invalid input: " << recording.Error());
+    output->Initialize();
+    return 1;
+  }
+  if (!internal.ResultError.empty())
+  {
+    vtkErrorMacro(<< internal.ResultError);
+    output->Initialize();
+    return 1;
+  }
+
+  // Fill the output: the time step asked for.
+  double requested = internal.Times.front();
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  this->FillOutput(jitter::StepAtTime(internal.Times, requested), output);
+  if (vtkTable* events = vtkTable::GetData(outputVector, 1))
+  {
+    events->ShallowCopy(internal.EventTable);
+  }
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requested);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::Correct()
+{
+  Internals& internal = *this->Internal;
+  vtkGatheredRecording& recording = internal.Recording;
+
+  // The properties go to the core as they are: it alone validates them.
+  jitter::Parameters parameters;
+  parameters.VelocityThreshold = this->VelocityThreshold;
+  parameters.Window = this->Window;
+  parameters.Unit = static_cast<jitter::WindowUnit>(this->WindowUnit);
+  parameters.InterpolationMethod = static_cast<jitter::Method>(this->InterpolationMethod);
+  parameters.CorrectTwitches = this->CorrectTwitches != 0;
+  parameters.CorrectJumps = this->CorrectJumps != 0;
+  parameters.TreatZerosAsMissing = this->TreatZerosAsMissing != 0;
+  internal.ResultError = jitter::ResolveLengthUnit(
+    this->LengthUnit, recording.GetLengthUnit(), parameters.MetresPerUnit);
+  if (internal.ResultError.empty())
+  {
+    internal.ResultError = jitter::ValidateParameters(parameters);
+  }
+  if (!internal.ResultError.empty())
+  {
+    return;
+  }
+
+  recording.Restore(internal.Labels); // a previous correction is undone first
+  const std::size_t poses = internal.Times.size();
+  const vtkIdType joints = recording.GetNumberOfJoints();
+  const auto samples = poses * static_cast<std::size_t>(joints);
+  double* positions = recording.GetPositions();
+  const bool logUndo = recording.UndoLogToFill() != nullptr;
+  vtkSMPThreadLocal<jitter::UndoLog> undo;
+  try
+  {
+    const jitter::InPlaceCorrection correction(
+      internal.Times.data(), poses, static_cast<std::size_t>(joints), parameters);
+    internal.Labels.assign(samples, 0);
+    internal.Missing.assign(samples, 0);
+    internal.MetresPerUnit = parameters.MetresPerUnit;
+    // Joints are independent: blocks of them are corrected on as many threads as the SMP
+    // backend offers; the result is the same whatever the number of threads.
+    vtkSMPThreadLocal<jitter::Counts> counts;
+    vtkSMPThreadLocal<std::vector<EventRun>> events;
+    const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    const vtkIdType grain = std::max<vtkIdType>(1, joints / (2 * threads));
+    vtkSMPTools::For(0, joints, grain,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        EventRun& run = events.Local().emplace_back();
+        run.FirstJoint = begin;
+        counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
+          static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+          logUndo ? &undo.Local() : nullptr, &run.Events);
+      });
+    internal.Totals = jitter::Counts{};
+    for (const jitter::Counts& c : counts)
+    {
+      internal.Totals += c;
+    }
+    for (jitter::UndoLog& entries : undo)
+    {
+      recording.KeepUndo(entries);
+    }
+    std::vector<EventRun> runs;
+    for (std::vector<EventRun>& local : events)
+    {
+      std::move(local.begin(), local.end(), std::back_inserter(runs));
+      local.clear();
+    }
+    std::sort(runs.begin(), runs.end(),
+      [](const EventRun& a, const EventRun& b) { return a.FirstJoint < b.FirstJoint; });
+    std::vector<std::vector<jitter::Event>> blocks;
+    blocks.reserve(runs.size());
+    for (EventRun& run : runs)
+    {
+      blocks.push_back(std::move(run.Events));
+    }
+    internal.Events = jitter::MergeEventRuns(blocks);
+    ++this->NumberOfCorrections;
+  }
+  catch (const jitter::Error& error)
+  {
+    internal.ResultError = error.what();
+  }
+  catch (const std::bad_alloc&)
+  {
+    // Whatever was changed before memory ran out is put back: the kept input stays whole.
+    for (jitter::UndoLog& entries : undo)
+    {
+      entries.Restore(positions);
+    }
+    recording.Restore(internal.Labels);
+    internal.ResultError = "not enough memory to correct the recording";
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
+{
+  Internals& internal = *this->Internal;
+  const bool failed = !internal.Recording.Error().empty() || !internal.ResultError.empty();
+  if (!group)
+  {
+    if (!failed)
+    {
+      internal.Names = internal.LocalNames(0);
+      internal.JointOffset = 0;
+    }
+    return;
+  }
+
+  // A recording is corrected whole or not at all: figures of some pieces only would be
+  // wrong totals.
+  const int firstFailure = jitter::parallel::FirstFailure(group, failed);
+  if (firstFailure >= 0)
+  {
+    if (!failed)
+    {
+      internal.ResultError =
+        "process " + std::to_string(firstFailure) +
+        " could not correct its joints (see its error), so the recording is left uncorrected";
+    }
+    return;
+  }
+
+  const std::vector<vtkIdType> joints =
+    jitter::parallel::AllGather(group, internal.Recording.GetNumberOfJoints());
+  const vtkIdType offset = jitter::parallel::Offset(group, joints);
+  internal.JointOffset = offset;
+  internal.Names = jitter::parallel::AllGather(group, internal.LocalNames(offset));
+
+  vtkIdType totals[3] = { static_cast<vtkIdType>(internal.Totals.Twitches),
+    static_cast<vtkIdType>(internal.Totals.Jumps),
+    static_cast<vtkIdType>(internal.Totals.CorrectedPoints) };
+  jitter::parallel::AllSum(group, totals, 3);
+  internal.Totals.Twitches = static_cast<std::size_t>(totals[0]);
+  internal.Totals.Jumps = static_cast<std::size_t>(totals[1]);
+  internal.Totals.CorrectedPoints = static_cast<std::size_t>(totals[2]);
+
+  // The processes' events, in rank order, are the runs of disjoint blocks of joints in
+  // joint order: merged as the threads' runs are.
+  constexpr std::size_t fields = 4; // joint, type, first pose, last pose
+  std::vector<vtkIdType> integers;
+  std::vector<double> peaks;
+  for (const jitter::Event& e : internal.Events)
+  {
+    integers.insert(
+      integers.end(), { offset + static_cast<vtkIdType>(e.Joint), static_cast<vtkIdType>(e.Type),
+                        static_cast<vtkIdType>(e.FirstPose), static_cast<vtkIdType>(e.LastPose) });
+    peaks.push_back(e.PeakSpeed);
+  }
+  const std::vector<vtkIdType> counts =
+    jitter::parallel::AllGather(group, static_cast<vtkIdType>(internal.Events.size()));
+  integers = jitter::parallel::AllGather(group, integers);
+  peaks = jitter::parallel::AllGather(group, peaks);
+  std::vector<std::vector<jitter::Event>> runs(counts.size());
+  std::size_t i = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r)
+  {
+    for (vtkIdType k = 0; k < counts[r]; ++k, ++i)
+    {
+      jitter::Event e;
+      e.Joint = static_cast<std::size_t>(integers[i * fields]);
+      e.Type = static_cast<jitter::Label>(integers[i * fields + 1]);
+      e.FirstPose = static_cast<std::size_t>(integers[i * fields + 2]);
+      e.LastPose = static_cast<std::size_t>(integers[i * fields + 3]);
+      e.PeakSpeed = peaks[i];
+      runs[r].push_back(e);
+    }
+  }
+  internal.Events = jitter::MergeEventRuns(runs);
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output)
+{
+  Internals& internal = *this->Internal;
+  const vtkGatheredRecording& recording = internal.Recording;
+  const vtkIdType joints = recording.GetNumberOfJoints();
+  const std::size_t first = step * static_cast<std::size_t>(joints);
+
+  output->Initialize();
+  output->CopyStructure(recording.GetStructure());
+  auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(joints);
+  std::copy_n(recording.GetPositions() + first * 3, joints * 3, coordinates->GetPointer(0));
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
+  output->SetPoints(points);
+
+  vtkPointData* pd = output->GetPointData();
+  recording.AddPointArrays(step, pd);
+  auto labels = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  labels->SetName(vtkJointArrays::ArtifactType);
+  labels->SetNumberOfTuples(joints);
+  std::copy_n(internal.Labels.data() + first, joints, labels->GetPointer(0));
+  pd->AddArray(labels);
+  // Active scalars: ParaView colours the corrected skeleton by what was done to each joint.
+  pd->SetActiveScalars(vtkJointArrays::ArtifactType);
+  auto speeds = vtkSmartPointer<vtkDoubleArray>::New();
+  speeds->SetName(vtkJointArrays::Speed);
+  speeds->SetNumberOfTuples(joints);
+  // Speeds are derived per step on request: keeping them for every sample would cost as
+  // much memory as the coordinates.
+  jitter::ComputeSpeeds(internal.Times.data(), static_cast<std::size_t>(joints),
+    recording.GetPositions(), internal.Missing.data(), internal.MetresPerUnit, step,
+    speeds->GetPointer(0));
+  pd->AddArray(speeds);
+  auto missing = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  missing->SetName(vtkJointArrays::Missing);
+  missing->SetNumberOfTuples(joints);
+  std::copy_n(internal.Missing.data() + first, joints, missing->GetPointer(0));
+  pd->AddArray(missing);
+
+  output->GetCellData()->ShallowCopy(recording.GetStructure()->GetCellData());
+  vtkFieldData* fd = output->GetFieldData();
+  fd->ShallowCopy(recording.GetStructure()->GetFieldData());
+  const jitter::Counts& totals = internal.Totals;
+  fd->AddArray(CountArray(vtkJointArrays::NumberOfTwitches, totals.Twitches));
+  fd->AddArray(CountArray(vtkJointArrays::NumberOfJumps, totals.Jumps));
+  fd->AddArray(CountArray(vtkJointArrays::NumberOfCorrectedPoints, totals.CorrectedPoints));
+  // Every corrected step, for a consumer that needs them all (the writer).
+  if (vtkDoubleArray* all = recording.GetPositionArray())
+  {
+    vtkJointRecordingKeys::Attach(output, all, static_cast<int>(internal.JointOffset),
+      static_cast<int>(internal.JointOffset + joints), static_cast<int>(internal.Names.size()));
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
+{
+  Internals& internal = *this->Internal;
+  if (!table)
+  {
+    return;
+  }
+  table->Initialize();
+  const auto rows = static_cast<vtkIdType>(internal.Events.size());
+  auto column = [&](auto array, const char* name)
+  {
+    array->SetName(name);
+    array->SetNumberOfTuples(rows);
+    table->AddColumn(array);
+    return array;
+  };
+  auto joint = column(vtkSmartPointer<vtkIdTypeArray>::New(), "Joint");
+  auto jointName = column(vtkSmartPointer<vtkStringArray>::New(), vtkJointArrays::JointName);
+  auto type = column(vtkSmartPointer<vtkStringArray>::New(), "Type");
+  auto firstPose = column(vtkSmartPointer<vtkIdTypeArray>::New(), "FirstPose");
+  auto lastPose = column(vtkSmartPointer<vtkIdTypeArray>::New(), "LastPose");
+  auto startTime = column(vtkSmartPointer<vtkDoubleArray>::New(), "StartTime");
+  auto endTime = column(vtkSmartPointer<vtkDoubleArray>::New(), "EndTime");
+  auto peakSpeed = column(vtkSmartPointer<vtkDoubleArray>::New(), "PeakSpeed");
+  for (vtkIdType r = 0; r < rows; ++r)
+  {
+    const jitter::Event& e = internal.Events[static_cast<std::size_t>(r)];
+    joint->SetValue(r, static_cast<vtkIdType>(e.Joint));
+    jointName->SetValue(r, e.Joint < internal.Names.size() ? internal.Names[e.Joint] : "");
+    type->SetValue(r, jitter::LabelName(e.Type));
+    firstPose->SetValue(r, static_cast<vtkIdType>(e.FirstPose));
+    lastPose->SetValue(r, static_cast<vtkIdType>(e.LastPose));
+    startTime->SetValue(r, internal.Times[e.FirstPose]);
+    endTime->SetValue(r, internal.Times[e.LastPose]);
+    peakSpeed->SetValue(r, e.PeakSpeed);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "VelocityThreshold: " << this->VelocityThreshold << " m/s\n";
+  os << indent << "Window: " << this->Window << "\n";
+  os << indent << "WindowUnit: " << this->WindowUnit << "\n";
+  os << indent << "InterpolationMethod: " << this->InterpolationMethod << "\n";
+  os << indent << "CorrectTwitches: " << this->CorrectTwitches << "\n";
+  os << indent << "CorrectJumps: " << this->CorrectJumps << "\n";
+  os << indent << "LengthUnit: " << this->LengthUnit << "\n";
+  os << indent << "TreatZerosAsMissing: " << this->TreatZerosAsMissing << "\n";
+  os << indent << "NumberOfCorrections: " << this->NumberOfCorrections << "\n";
+  os << indent << "Controller: " << this->Controller.GetPointer() << "\n";
+}

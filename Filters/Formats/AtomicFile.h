@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A file that appears whole or not at all, for every format's writer.
+#ifndef JitterAtomicFile_h
+#define JitterAtomicFile_h
+
+#include <memory>
+#include <string>
+
+namespace jitter
+{
+
+// Writes a file without holding its text: into a temporary file beside the target, which
+// replaces the target only at Commit(), once flushed to disk. If the object is destroyed
+// before Commit(), or anything fails, the temporary is removed and whatever was at the
+// target is left untouched. Failures throw jitter::Error naming the path.
+class AtomicFile
+{
+public:
+  explicit AtomicFile(const std::string& path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  // Text to append to the file: append to it, then call Wrote(), which writes it out once
+  // there is enough of it (formatting straight into the buffer saves a copy per row).
+  std::string& Pending();
+  void Wrote();
+  // Appends text that is already formatted.
+  void WriteText(const std::string& text);
+  void Commit();
+  const std::string& Path() const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+// Writes text to `path` atomically, as AtomicFile does.
+void WriteFileAtomically(const std::string& path, const std::string& content);
+
+} // namespace jitter
+
+#endif

@@ -1,0 +1,19 @@
+# The VTK-free formats library: one source file per file format, each defining one Format
+# (Format.h), the registry that picks a format by content to read and by name to write
+# (FormatRegistry.h), and what the formats share (TableText.h: lines, cells, numbers and
+# errors naming the file and line; AtomicFile.h: files that appear whole or not at all).
+add_library(JitterCorrectionFormats STATIC
+  AtomicFile.cxx
+  FormatRegistry.cxx
+  JointTable.cxx
+  Skeleton.cxx
+  TableText.cxx
+  # The formats.
+  QualisysTsv.cxx
+  Trc.cxx
+  WideTable.cxx)
+add_library(JitterCorrection::Formats ALIAS JitterCorrectionFormats)
+target_include_directories(JitterCorrectionFormats PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+set_target_properties(JitterCorrectionFormats PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(JitterCorrectionFormats PUBLIC JitterCorrectionCore PRIVATE jitter_warnings)

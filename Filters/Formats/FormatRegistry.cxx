@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FormatRegistry.h"
+
+#include "JitterError.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <sys/stat.h>
+
+namespace jitter
+{
+
+namespace
+{
+
+std::string Extension(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return std::string();
+  }
+  return detail::Lower(std::string_view(path).substr(dot + 1));
+}
+
+JointTable ReadAnyFormat(FormatInput& input)
+{
+  if (input.Text().Empty())
+  {
+    input.Text().Fail(0, "the file is empty");
+  }
+  // The format is told by the content, not by the file name: each export starts with its
+  // own signature.
+  const Format* format = FormatOfContent(input.Head());
+  return (format ? *format : WideTableFormat()).Read(input);
+}
+
+} // namespace
+
+FormatInput::FormatInput(std::string_view content, const std::string& name)
+  : Source(name)
+  , Lines(std::make_unique<detail::TableText>(content, this->Source))
+{
+}
+
+FormatInput::FormatInput(const std::string& path)
+  : Source(path)
+  , FilePath(path)
+{
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0)
+  {
+    throw Error(path + ": cannot open: " + std::strerror(errno));
+  }
+  if (S_ISDIR(info.st_mode))
+  {
+    throw Error(path + ": is a directory, not a file");
+  }
+  this->File = std::fopen(path.c_str(), "rb");
+  if (!this->File)
+  {
+    throw Error(path + ": cannot open: " + std::strerror(errno));
+  }
+  try
+  {
+    // Parsed as it is read: the text of a long recording is never held whole.
+    this->Lines = std::make_unique<detail::TableText>(
+      this->File, S_ISREG(info.st_mode) ? static_cast<std::size_t>(info.st_size) : 0, this->Source);
+  }
+  catch (...)
+  {
+    std::fclose(this->File);
+    throw;
+  }
+}
+
+FormatInput::~FormatInput()
+{
+  this->Lines.reset();
+  if (this->File)
+  {
+    std::fclose(this->File);
+  }
+}
+
+namespace detail
+{
+std::string FirstKey(std::string_view head)
+{
+  std::size_t start = 0;
+  while (start < head.size())
+  {
+    std::size_t end = head.find('\n', start);
+    std::string_view line =
+      head.substr(start, (end == std::string_view::npos ? head.size() : end) - start);
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.remove_suffix(1);
+    }
+    if (!IsBlankLine(line))
+    {
+      return Lower(Trim(line.substr(0, line.find_first_of("\t,")), '\t'));
+    }
+    if (end == std::string_view::npos)
+    {
+      break;
+    }
+    start = end + 1;
+  }
+  return std::string();
+}
+} // namespace detail
+
+const std::vector<const Format*>& Formats()
+{
+  // The wide table claims last: its signature (a Timestamp header) may follow metadata
+  // lines, while the exports' signatures open the file.
+  static const std::vector<const Format*> formats = { &TrcFormat(), &QualisysTsvFormat(),
+    &WideTableFormat() };
+  return formats;
+}
+
+const Format* FormatOfContent(std::string_view head)
+{
+  for (const Format* format : Formats())
+  {
+    if (format->Claims(head))
+    {
+      return format;
+    }
+  }
+  return nullptr;
+}
+
+const Format& FormatForWriting(const std::string& path)
+{
+  const std::string extension = Extension(path);
+  for (const Format* format : Formats())
+  {
+    const auto& written = format->WriteExtensions;
+    if (format->OpenWriter && std::find(written.begin(), written.end(), extension) != written.end())
+    {
+      return *format;
+    }
+  }
+  return WideTableFormat();
+}
+
+JointTable ParseJointTable(std::string_view content, const std::string& source)
+{
+  FormatInput input(content, source);
+  return ReadAnyFormat(input);
+}
+
+JointTable ReadJointTableFile(const std::string& path)
+{
+  FormatInput input(path);
+  return ReadAnyFormat(input);
+}
+
+bool CanReadJointTableFile(const std::string& path)
+{
+  try
+  {
+    FormatInput input(path);
+    return FormatOfContent(input.Head()) != nullptr;
+  }
+  catch (const Error&)
+  {
+    return false;
+  }
+}
+
+std::unique_ptr<RecordingWriter> OpenRecordingWriter(
+  const std::string& path, const JointTable& description)
+{
+  return FormatForWriting(path).OpenWriter(path, description);
+}
+
+void WriteJointTableFile(const std::string& path, const JointTable& table)
+{
+  const std::unique_ptr<RecordingWriter> writer = OpenRecordingWriter(path, table);
+  const std::size_t count = 3 * table.Joints();
+  for (std::size_t p = 0; p < table.Poses(); ++p)
+  {
+    writer->WriteRow(table.Times[p], table.Positions.data() + p * count, count);
+  }
+  writer->Commit();
+}
+
+} // namespace jitter

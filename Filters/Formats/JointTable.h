@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef JointTable_h
+#define JointTable_h
+
+#include "Units.h" // the length units a table may be in
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace jitter
+{
+
+// A whole recording as a table: one row per pose, three columns per joint. This is what
+// every format reads into and writes from, independent of any pipeline.
+struct JointTable
+{
+  std::vector<std::string> JointNames;
+  std::vector<double> Times;     // seconds, one per pose
+  std::vector<double> Positions; // pose-major: [(pose * joints + joint) * 3 + axis]
+  std::string LengthUnit = "m";  // "m", "cm" or "mm"
+  // Metadata lines found before the header, in file order (the length unit among them).
+  std::vector<std::pair<std::string, std::string>> Metadata;
+  char Delimiter = '\t';
+  std::string Format = "table"; // what the file was: "table", "qtm" (Qualisys TSV) or "trc"
+  // Things worth telling the user that did not stop the reading, e.g. a header whose frame
+  // count disagrees with the rows present.
+  std::vector<std::string> Warnings;
+
+  std::size_t Poses() const { return Times.size(); }
+  std::size_t Joints() const { return JointNames.size(); }
+};
+
+// True for the metadata keys that carry the length unit ("LengthUnit", "Length unit", "Units").
+bool IsLengthUnitKey(const std::string& key);
+
+} // namespace jitter
+
+#endif

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Line-by-line access to the text of a table file, and what every text format's parser
+// shares: cells, numbers, coordinates and timestamps, errors that name the file and line.
+// Internal to the formats library.
+#ifndef TableText_h
+#define TableText_h
+
+#include <cstddef>
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace jitter
+{
+namespace detail
+{
+
+class TableText
+{
+public:
+  // Text already in memory. A leading UTF-8 byte-order mark is dropped.
+  TableText(std::string_view text, const std::string& source);
+  // Text read from an open file as it is consumed, a block at a time, so that a file of any
+  // size is parsed without holding its text. `size` is the file's size if known (for
+  // estimates only). The file is not closed here.
+  TableText(std::FILE* file, std::size_t size, const std::string& source);
+
+  // The next physical line without its end-of-line characters; false at the end. The
+  // line stays valid until the next call.
+  bool NextLine(std::string_view& line);
+  // The first line that is not blank, without consuming it; empty at the end.
+  std::string_view PeekContentLine();
+  // 1-based number of the line NextLine() returned last.
+  std::size_t LineNumber() const { return this->Line; }
+  // About how much text is left (exact in memory; from the file size otherwise).
+  std::size_t BytesLeft() const;
+  // Whether only white space is left.
+  bool Empty();
+  // The text at hand that is not consumed yet: all of it in memory, at least the first
+  // block of a file. For telling the formats apart before parsing.
+  std::string_view Head() const { return this->Text.substr(this->Position); }
+  const std::string& Source() const { return this->Name; }
+
+  // Throws jitter::Error "<source>: line N: <what>" (no line part when line is 0).
+  [[noreturn]] void Fail(std::size_t line, const std::string& what) const;
+
+private:
+  // Reads the next block of the file after the unconsumed text; false at the end of file.
+  bool Refill();
+  void DropByteOrderMark();
+
+  std::string_view Text; // what is at hand: all of it in memory, a window of a file
+  const std::string& Name;
+  std::size_t Position = 0; // in Text
+  std::size_t Line = 0;
+  std::FILE* File = nullptr;
+  bool FileDone = true;
+  std::size_t FileSize = 0;
+  std::size_t Consumed = 0; // bytes of the file before Text
+  std::string Buffer;       // holds Text when reading a file
+};
+
+bool IsBlankLine(std::string_view line);
+// Drops padding spaces (and one pair of surrounding double quotes); a tab is padding only
+// when it is not the delimiter.
+std::string_view Trim(std::string_view cell, char delimiter);
+std::vector<std::string_view> Split(std::string_view line, char delimiter);
+std::string Lower(std::string_view text);
+// A cell as shown in a message: quoted, at most 40 characters, unprintable bytes escaped.
+std::string Quote(std::string_view text);
+// "Head_X", "Head X", "Head.x" -> ("Head", 0); the axis is -1 without such a suffix.
+std::pair<std::string_view, int> SplitAxisColumn(std::string_view name);
+// A number as shown in a message: 17 significant digits, so that distinct values differ.
+std::string Text(double value);
+
+enum class NumberText
+{
+  Valid,
+  NotANumber,
+  OutOfRange
+};
+// Parses the whole cell as a double (a leading '+' allowed).
+NumberText ParseDouble(std::string_view cell, double& value);
+
+// Shared by the parsers: a coordinate is finite, or NaN for a missing sample; anything else
+// is an error naming the line and the column. `describe` names the column, and is only
+// called for the message.
+template<typename Describe>
+double ParseCoordinate(const TableText& text, std::string_view cell, Describe describe)
+{
+  double value = 0.0;
+  switch (ParseDouble(cell, value))
+  {
+    case NumberText::Valid:
+      break;
+    case NumberText::OutOfRange:
+      text.Fail(text.LineNumber(), describe() + ": " + Quote(cell) + " is out of range");
+    case NumberText::NotANumber:
+      text.Fail(text.LineNumber(), describe() + ": " +
+                                     (cell.empty() ? std::string("empty cell") : Quote(cell)) +
+                                     " is not a number");
+  }
+  if (value - value != 0.0 && value == value) // infinite, not NaN
+  {
+    text.Fail(text.LineNumber(), describe() + ": " + Quote(cell) + " is infinite");
+  }
+  return value;
+}
+
+// A timestamp: a finite number greater than the one before.
+template<typename Describe>
+double ParseTimestamp(
+  const TableText& text, std::string_view cell, Describe describe, const std::vector<double>& times)
+{
+  const double value = ParseCoordinate(text, cell, describe);
+  if (value != value)
+  {
+    text.Fail(text.LineNumber(), describe() + ": the timestamp is not a number");
+  }
+  if (!times.empty() && !(value > times.back()))
+  {
+    text.Fail(text.LineNumber(),
+      "timestamps must increase strictly, but " + Text(value) + " follows " + Text(times.back()));
+  }
+  return value;
+}
+
+} // namespace detail
+} // namespace jitter
+
+#endif

@@ -1,0 +1,371 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Wide joint tables, as the reference toolbox and spreadsheets write them: optional
+// `key<TAB>value` metadata lines, a `Timestamp <Joint>_X <Joint>_Y <Joint>_Z ...` header
+// (tab or comma separated), then one row per pose.
+#include "AtomicFile.h"
+#include "Format.h"
+#include "FormatRegistry.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <set>
+
+namespace jitter
+{
+namespace detail
+{
+namespace
+{
+
+class WideTable
+{
+public:
+  explicit WideTable(TableText& text)
+    : Text(text)
+  {
+  }
+
+  JointTable Run()
+  {
+    this->Table.Format = "table";
+    this->ReadPreamble();
+    this->ReadRows();
+    return std::move(this->Table);
+  }
+
+private:
+  static bool IsHeaderStart(std::string_view firstCell)
+  {
+    const std::string key = Lower(firstCell);
+    return key == "timestamp" || key == "timestamps";
+  }
+
+  void ReadPreamble()
+  {
+    std::string_view line;
+    while (this->Text.NextLine(line))
+    {
+      if (IsBlankLine(line))
+      {
+        continue;
+      }
+      // The header decides the separator; a metadata line may use either.
+      const char delimiter = line.find('\t') != std::string_view::npos ? '\t' : ',';
+      const std::vector<std::string_view> cells = Split(line, delimiter);
+      if (IsHeaderStart(cells[0]))
+      {
+        this->ReadHeader(cells, delimiter);
+        return;
+      }
+      if (cells.size() > 2 || line.find_first_of("\t,") == std::string_view::npos)
+      {
+        this->Text.Fail(this->Text.LineNumber(),
+          "expected the header row 'Timestamp<TAB><Joint>_X<TAB><Joint>_Y<TAB><Joint>_Z...' "
+          "(or 'key<TAB>value' metadata lines before it), found " +
+            Quote(line));
+      }
+      this->AddMetadata(std::string(cells[0]), std::string(cells[1]));
+    }
+    this->Text.Fail(this->Text.LineNumber(), "no header row starting with 'Timestamp' was found");
+  }
+
+  void AddMetadata(const std::string& key, const std::string& value)
+  {
+    if (IsLengthUnitKey(key))
+    {
+      const std::string unit = CanonicalLengthUnit(value);
+      if (unit.empty())
+      {
+        this->Text.Fail(this->Text.LineNumber(),
+          "unknown length unit " + Quote(value) + " (expected m, cm or mm)");
+      }
+      this->Table.LengthUnit = unit;
+      return; // kept as Table.LengthUnit, the one place writers take it from
+    }
+    this->Table.Metadata.emplace_back(key, value);
+  }
+
+  void ReadHeader(const std::vector<std::string_view>& cells, char delimiter)
+  {
+    const std::size_t line = this->Text.LineNumber();
+    this->Table.Delimiter = delimiter;
+    this->HeaderLine = line;
+    if (cells.size() == 1)
+    {
+      this->Text.Fail(line, "the header has a Timestamp column but no joint columns");
+    }
+    std::set<std::string, std::less<>> seen;
+    static const char* const axes[3] = { "X", "Y", "Z" };
+    for (std::size_t c = 1; c < cells.size(); c += 3)
+    {
+      const auto [joint, axis] = SplitAxisColumn(cells[c]);
+      if (axis != 0 || joint.empty())
+      {
+        this->Text.Fail(line, "column " + std::to_string(c + 1) +
+                                ": expected a '<Joint>_X' column, found " + Quote(cells[c]));
+      }
+      for (int a = 1; a < 3; ++a)
+      {
+        const std::size_t column = c + static_cast<std::size_t>(a);
+        const std::string expected = std::string(joint) + "_" + axes[a];
+        if (column >= cells.size())
+        {
+          this->Text.Fail(line, "joint '" + std::string(joint) + "' has no " + axes[a] +
+                                  " column (expected '" + expected + "' as column " +
+                                  std::to_string(column + 1) + ")");
+        }
+        const auto [otherJoint, otherAxis] = SplitAxisColumn(cells[column]);
+        if (otherAxis != a || otherJoint != joint)
+        {
+          this->Text.Fail(line, "column " + std::to_string(column + 1) + ": expected '" + expected +
+                                  "', found " + Quote(cells[column]));
+        }
+      }
+      if (!seen.emplace(joint).second)
+      {
+        this->Text.Fail(line, "joint '" + std::string(joint) +
+                                "' appears twice in the header (column " + std::to_string(c + 1) +
+                                ")");
+      }
+      this->Table.JointNames.emplace_back(joint);
+    }
+  }
+
+  std::string ColumnName(std::size_t column) const
+  {
+    std::string name = "column " + std::to_string(column + 1) + " (";
+    if (column == 0)
+    {
+      return name + "Timestamp)";
+    }
+    static const char* const axes[3] = { "_X", "_Y", "_Z" };
+    return name + this->Table.JointNames[(column - 1) / 3] + axes[(column - 1) % 3] + ")";
+  }
+
+  void ReadRows()
+  {
+    const char delimiter = this->Table.Delimiter;
+    const std::size_t expected = 1 + 3 * this->Table.Joints();
+    // A rough row count from the size of the rest keeps reallocation rare.
+    const std::size_t guess =
+      std::min<std::size_t>(this->Text.BytesLeft() / (expected * 8 + 1), std::size_t(1) << 24);
+    this->Table.Times.reserve(guess);
+    this->Table.Positions.reserve(guess * (expected - 1));
+    std::string_view line;
+    while (this->Text.NextLine(line))
+    {
+      if (IsBlankLine(line))
+      {
+        continue;
+      }
+      std::size_t column = 0;
+      std::size_t start = 0;
+      while (true)
+      {
+        const std::size_t next = line.find(delimiter, start);
+        const std::string_view cell =
+          Trim(line.substr(
+                 start, next == std::string_view::npos ? std::string_view::npos : next - start),
+            delimiter);
+        if (column >= expected)
+        {
+          this->Text.Fail(
+            this->Text.LineNumber(), "expected " + std::to_string(expected) +
+                                       " cells (Timestamp and 3 per joint), found more");
+        }
+        auto describe = [this, column] { return this->ColumnName(column); };
+        if (column == 0)
+        {
+          this->Table.Times.push_back(
+            ParseTimestamp(this->Text, cell, describe, this->Table.Times));
+        }
+        else
+        {
+          this->Table.Positions.push_back(ParseCoordinate(this->Text, cell, describe));
+        }
+        ++column;
+        if (next == std::string_view::npos)
+        {
+          break;
+        }
+        start = next + 1;
+      }
+      if (column != expected)
+      {
+        this->Text.Fail(this->Text.LineNumber(), "expected " + std::to_string(expected) +
+                                                   " cells (Timestamp and 3 per joint), found " +
+                                                   std::to_string(column));
+      }
+    }
+    if (this->Table.Times.empty())
+    {
+      this->Text.Fail(this->HeaderLine, "the header is not followed by any data row");
+    }
+  }
+
+  TableText& Text;
+  std::size_t HeaderLine = 0;
+  JointTable Table;
+};
+
+} // namespace
+} // namespace detail
+
+namespace
+{
+
+void AppendNumber(std::string& out, double value)
+{
+  char buffer[32];
+  // Without a precision, to_chars writes the shortest representation that round-trips.
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  out.append(buffer, result.ptr);
+}
+
+void AppendHeader(std::string& out, const JointTable& table, char delimiter)
+{
+  for (const auto& [key, value] : table.Metadata)
+  {
+    if (IsLengthUnitKey(key))
+    {
+      continue; // Table.LengthUnit is authoritative
+    }
+    // Metadata lines always use a tab: the reader accepts it in any table, and a value
+    // may hold commas.
+    out += key;
+    out += '\t';
+    out += value;
+    out += '\n';
+  }
+  if (table.LengthUnit != "m")
+  {
+    out += "LengthUnit\t";
+    out += table.LengthUnit;
+    out += '\n';
+  }
+  out += "Timestamp";
+  for (const std::string& name : table.JointNames)
+  {
+    for (const char* axis : { "_X", "_Y", "_Z" })
+    {
+      out += delimiter;
+      out += name;
+      out += axis;
+    }
+  }
+  out += '\n';
+}
+
+void AppendRow(
+  std::string& out, double time, const double* coordinates, std::size_t count, char delimiter)
+{
+  AppendNumber(out, time);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    out += delimiter;
+    AppendNumber(out, coordinates[i]);
+  }
+  out += '\n';
+}
+
+bool EndsWith(const std::string& text, const std::string& suffix)
+{
+  if (text.size() < suffix.size())
+  {
+    return false;
+  }
+  return std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(),
+    [](char wanted, char actual)
+    { return std::tolower(static_cast<unsigned char>(actual)) == wanted; });
+}
+
+// Rows formatted straight into the file's buffer.
+class WideTableWriter : public RecordingWriter
+{
+public:
+  WideTableWriter(const std::string& path, const JointTable& description)
+    : File(path)
+    , Delimiter(DelimiterForPath(path))
+  {
+    AppendHeader(this->File.Pending(), description, this->Delimiter);
+    this->File.Wrote();
+  }
+
+  void WriteRow(double time, const double* coordinates, std::size_t count) override
+  {
+    AppendRow(this->File.Pending(), time, coordinates, count, this->Delimiter);
+    this->File.Wrote();
+  }
+
+  void Commit() override { this->File.Commit(); }
+
+private:
+  AtomicFile File;
+  char Delimiter;
+};
+
+bool ClaimsWideTable(std::string_view head)
+{
+  // A `Timestamp` header on one of the first lines, after metadata lines if any.
+  std::size_t start = 0;
+  while (start < head.size())
+  {
+    while (start < head.size() && (head[start] == ' ' || head[start] == '\r'))
+    {
+      ++start;
+    }
+    const std::string_view rest = head.substr(start, 9);
+    if (detail::Lower(rest) == "timestamp")
+    {
+      return true;
+    }
+    const std::size_t end = head.find('\n', start);
+    if (end == std::string_view::npos)
+    {
+      break;
+    }
+    start = end + 1;
+  }
+  return false;
+}
+
+JointTable ReadWideTable(FormatInput& input)
+{
+  return detail::WideTable(input.Text()).Run();
+}
+
+std::unique_ptr<RecordingWriter> OpenWideTableWriter(
+  const std::string& path, const JointTable& description)
+{
+  return std::make_unique<WideTableWriter>(path, description);
+}
+
+} // namespace
+
+char DelimiterForPath(const std::string& path)
+{
+  return EndsWith(path, ".csv") ? ',' : '\t';
+}
+
+std::string FormatJointTable(const JointTable& table, char delimiter)
+{
+  const std::size_t count = 3 * table.Joints();
+  std::string out;
+  out.reserve(64 + table.Poses() * (1 + count) * 22);
+  AppendHeader(out, table, delimiter);
+  for (std::size_t p = 0; p < table.Poses(); ++p)
+  {
+    AppendRow(out, table.Times[p], table.Positions.data() + p * count, count, delimiter);
+  }
+  return out;
+}
+
+const Format& WideTableFormat()
+{
+  static const Format format{ "table", "joint table", { "tsv", "csv", "txt" }, &ClaimsWideTable,
+    &ReadWideTable, { "tsv", "csv", "txt" }, &OpenWideTableWriter };
+  return format;
+}
+
+} // namespace jitter

@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkJointSequenceReader.h"
+
+#include "FormatRegistry.h"
+#include "JitterError.h"
+#include "ProcessGroup.h"
+#include "Skeleton.h"
+#include "TimeSteps.h"
+#include "vtkJointArrays.h"
+#include "vtkJointRecordingKeys.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkErrorCode.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkJointSequenceReader);
+
+struct vtkJointSequenceReader::Internals
+{
+  bool Loaded = false;
+  jitter::JointTable Table; // its positions moved to Positions
+  // Every time step, also given whole to the consumers that need them all at once
+  // (vtkJointRecordingKeys), so they take the recording in one execution.
+  vtkSmartPointer<vtkDoubleArray> Positions;
+  std::vector<std::pair<std::size_t, std::size_t>> Bones; // joint indices of the file
+
+  // The piece last asked for: a contiguous block of joints [FirstJoint, EndJoint).
+  int Piece = -1;
+  int Pieces = 0;
+  std::size_t FirstJoint = 0;
+  std::size_t EndJoint = 0;
+  // Shared by every time step's output of that piece: they do not change with time, and
+  // sharing them lets downstream filters keep them once instead of once per step.
+  vtkSmartPointer<vtkStringArray> PieceNames;
+  vtkSmartPointer<vtkStringArray> LengthUnit;
+  vtkSmartPointer<vtkCellArray> PieceVertices;
+  vtkSmartPointer<vtkCellArray> PieceBones;
+
+  void SelectPiece(int piece, int pieces)
+  {
+    if (piece == this->Piece && pieces == this->Pieces)
+    {
+      return;
+    }
+    this->Piece = piece;
+    this->Pieces = pieces;
+    const std::size_t joints = this->Table.Joints();
+    const auto p = static_cast<std::size_t>(std::max(0, piece));
+    const auto n = static_cast<std::size_t>(std::max(1, pieces));
+    this->FirstJoint = std::min(joints, joints * p / n);
+    this->EndJoint = std::min(joints, joints * (p + 1) / n);
+
+    const auto first = static_cast<vtkIdType>(this->FirstJoint);
+    const auto count = static_cast<vtkIdType>(this->EndJoint - this->FirstJoint);
+    this->PieceNames = vtkSmartPointer<vtkStringArray>::New();
+    this->PieceNames->SetName(vtkJointArrays::JointName);
+    this->PieceNames->SetNumberOfValues(count);
+    this->PieceVertices = vtkSmartPointer<vtkCellArray>::New();
+    for (vtkIdType j = 0; j < count; ++j)
+    {
+      this->PieceNames->SetValue(j, this->Table.JointNames[static_cast<std::size_t>(first + j)]);
+      this->PieceVertices->InsertNextCell(1, &j);
+    }
+    // A bone whose ends fall in different pieces is drawn by neither.
+    this->PieceBones = nullptr;
+    for (const auto& [from, to] : this->Bones)
+    {
+      if (from >= this->FirstJoint && from < this->EndJoint && to >= this->FirstJoint &&
+          to < this->EndJoint)
+      {
+        if (!this->PieceBones)
+        {
+          this->PieceBones = vtkSmartPointer<vtkCellArray>::New();
+        }
+        const vtkIdType ends[2] = { static_cast<vtkIdType>(from) - first,
+          static_cast<vtkIdType>(to) - first };
+        this->PieceBones->InsertNextCell(2, ends);
+      }
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkJointSequenceReader::vtkJointSequenceReader()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+vtkJointSequenceReader::~vtkJointSequenceReader()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkJointSequenceReader::GetNumberOfPoses() const
+{
+  return this->Internal->Loaded ? static_cast<vtkIdType>(this->Internal->Table.Poses()) : 0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkJointSequenceReader::GetNumberOfJoints() const
+{
+  return this->Internal->Loaded ? static_cast<vtkIdType>(this->Internal->Table.Joints()) : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkJointSequenceReader::CanReadFile(const char* fileName)
+{
+  return fileName && jitter::CanReadJointTableFile(fileName) ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkJointSequenceReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& internal = *this->Internal;
+  internal.Loaded = false;
+  internal.Table = jitter::JointTable();
+  internal.Bones.clear();
+  internal.Positions = nullptr;
+  internal.Piece = -1;
+  this->SetErrorCode(vtkErrorCode::NoError);
+  // A bad file is reported once, clearly, and gives an empty output; the pipeline itself
+  // carries on (returning failure would add the executive's own, much less readable,
+  // report). ErrorCode tells programs what happened.
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName set: give the joint table (.tsv, .csv or .txt) to read.");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return 1;
+  }
+  try
+  {
+    internal.Table = jitter::ReadJointTableFile(this->FileName);
+  }
+  catch (const jitter::Error& error)
+  {
+    vtkErrorMacro(<< error.what());
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< this->FileName << ": not enough memory to read the file");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+    return 1;
+  }
+  jitter::JointTable& table = internal.Table;
+  const auto samples = static_cast<vtkIdType>(table.Poses() * table.Joints());
+  internal.Positions = vtkSmartPointer<vtkDoubleArray>::New();
+  internal.Positions->SetNumberOfComponents(3);
+  internal.Positions->SetNumberOfTuples(samples);
+  if (internal.Positions->GetNumberOfTuples() != samples) // the allocation failed
+  {
+    internal.Positions = nullptr;
+    internal.Table = jitter::JointTable();
+    vtkErrorMacro(<< this->FileName << ": not enough memory to read the file");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+    return 1;
+  }
+  std::copy(table.Positions.begin(), table.Positions.end(), internal.Positions->GetPointer(0));
+  std::vector<double>().swap(table.Positions); // kept once, in the array
+
+  internal.LengthUnit = vtkSmartPointer<vtkStringArray>::New();
+  internal.LengthUnit->SetName(vtkJointArrays::LengthUnit);
+  internal.LengthUnit->InsertNextValue(table.LengthUnit);
+  if (this->ConnectSkeleton)
+  {
+    internal.Bones = jitter::SkeletonBones(table.JointNames);
+  }
+  for (const std::string& warning : table.Warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
+  internal.Loaded = true;
+
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), table.Times.data(),
+    static_cast<int>(table.Times.size()));
+  const double range[2] = { table.Times.front(), table.Times.back() };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  // Joints are independent: a piece is a block of them, at every time step.
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkJointSequenceReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& internal = *this->Internal;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  if (!internal.Loaded)
+  {
+    output->Initialize(); // RequestInformation has reported why
+    return 1;
+  }
+  const jitter::JointTable& table = internal.Table;
+
+  std::size_t step = 0;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    step = jitter::StepAtTime(
+      table.Times, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+  }
+
+  int piece = 0;
+  int pieces = 1;
+  jitter::parallel::RequestedPiece(outInfo, piece, pieces);
+  internal.SelectPiece(piece, pieces);
+
+  const auto joints = static_cast<vtkIdType>(internal.EndJoint - internal.FirstJoint);
+  auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(joints);
+  std::copy_n(internal.Positions->GetPointer(0) + (step * table.Joints() + internal.FirstJoint) * 3,
+    joints * 3, coordinates->GetPointer(0));
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
+
+  output->SetPoints(points);
+  output->SetVerts(internal.PieceVertices);
+  if (internal.PieceBones)
+  {
+    output->SetLines(internal.PieceBones);
+  }
+  output->GetPointData()->AddArray(internal.PieceNames);
+  output->GetFieldData()->AddArray(internal.LengthUnit);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), table.Times[step]);
+  vtkJointRecordingKeys::Attach(output, internal.Positions, static_cast<int>(internal.FirstJoint),
+    static_cast<int>(internal.EndJoint), static_cast<int>(table.Joints()));
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkJointSequenceReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "ConnectSkeleton: " << this->ConnectSkeleton << "\n";
+  os << indent << "NumberOfPoses: " << this->GetNumberOfPoses() << "\n";
+  os << indent << "NumberOfJoints: " << this->GetNumberOfJoints() << "\n";
+}

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkJointSequenceReader
+ * @brief   Reads a joint table (one row per pose) as a temporal vtkPolyData.
+ *
+ * Three formats, told apart by their content: wide tables (a header row
+ * `Timestamp <Joint>_X <Joint>_Y <Joint>_Z ...`, tab or comma separated, optionally after
+ * `key<TAB>value` metadata lines; `<Joint> X` and `<Joint>.X` also accepted), Qualisys
+ * Track Manager TSV exports (millimetres) and TRC files (OpenSim; empty cells are missing
+ * samples, NaN). The output holds one point (double precision)
+ * and one vertex per joint, the string point array `JointName`, the string field array
+ * `LengthUnit` ("m" unless the file says otherwise), and announces the timestamps as
+ * TIME_STEPS. It honours piece requests: piece r of N holds the r-th of N contiguous
+ * blocks of joints (bones whose ends fall in different pieces are left out), so that MPI
+ * processes each read and correct a share of the joints. Every output also carries the
+ * whole recording, by reference, for consumers that need every time step at once
+ * (vtkJitterCorrectionFilter, vtkJointSequenceWriter). A malformed file is an error naming the
+ * file and the line; the output is then empty and GetErrorCode() is not vtkErrorCode::NoError.
+ */
+#ifndef vtkJointSequenceReader_h
+#define vtkJointSequenceReader_h
+
+#include "JitterCorrectionIOModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory>
+
+class JITTERCORRECTIONIO_EXPORT vtkJointSequenceReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkJointSequenceReader* New();
+  vtkTypeMacro(vtkJointSequenceReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The file to read.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * When the joint names are those of a known skeleton (Kinect v2, or a subset of it),
+   * add a line cell per bone so that the recording draws as a stick figure. Vertices only
+   * otherwise. On by default.
+   */
+  vtkSetMacro(ConnectSkeleton, vtkTypeBool);
+  vtkGetMacro(ConnectSkeleton, vtkTypeBool);
+  vtkBooleanMacro(ConnectSkeleton, vtkTypeBool);
+  ///@}
+
+  /**
+   * Whether the file looks like a joint table (used by ParaView to pick the reader).
+   */
+  int CanReadFile(const char* fileName);
+
+  ///@{
+  /**
+   * Figures of the last file read (0 before a successful read).
+   */
+  vtkIdType GetNumberOfPoses() const;
+  vtkIdType GetNumberOfJoints() const;
+  ///@}
+
+protected:
+  vtkJointSequenceReader();
+  ~vtkJointSequenceReader() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+  vtkTypeBool ConnectSkeleton = 1;
+
+private:
+  vtkJointSequenceReader(const vtkJointSequenceReader&) = delete;
+  void operator=(const vtkJointSequenceReader&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

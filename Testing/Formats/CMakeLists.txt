@@ -1,0 +1,9 @@
+add_executable(JitterFormatsTests
+  FormatsTest.cxx
+  JointTableTest.cxx)
+target_link_libraries(JitterFormatsTests PRIVATE
+  JitterCorrectionFormats jitter_warnings GTest::gtest_main)
+target_compile_definitions(JitterFormatsTests PRIVATE
+  JITTER_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
+# Listed when ctest runs, not when the program is built: building never needs test data.
+gtest_discover_tests(JitterFormatsTests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
