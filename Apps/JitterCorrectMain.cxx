@@ -7,6 +7,7 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkJitterCorrectionFilter.h"
+#include "vtkJointArrays.h"
 #include "vtkJointSequenceReader.h"
 #include "vtkJointSequenceWriter.h"
 #include "vtkNew.h"
@@ -160,9 +161,9 @@ int main(int argc, char* argv[])
       std::cerr << "warning: " << warning << "\n";
     }
     vtkPolyData* output = filter->GetOutput();
-    std::cout << "jumps=" << Total(output, "NumberOfJumps")
-              << " twitches=" << Total(output, "NumberOfTwitches")
-              << " corrected_points=" << Total(output, "NumberOfCorrectedPoints")
+    std::cout << "jumps=" << Total(output, vtkJointArrays::NumberOfJumps)
+              << " twitches=" << Total(output, vtkJointArrays::NumberOfTwitches)
+              << " corrected_points=" << Total(output, vtkJointArrays::NumberOfCorrectedPoints)
               << " poses=" << reader->GetNumberOfPoses()
               << " joints=" << reader->GetNumberOfJoints() << "\n";
   }

@@ -5,6 +5,7 @@ add_executable(JitterCoreTests
   InterpolantsTest.cxx
   MissingDataTest.cxx
   ReinterpolationTest.cxx
+  TablesTest.cxx
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
 target_link_libraries(JitterCoreTests PRIVATE
   # The reference cases are tables: read with the formats library.

@@ -1,6 +1,7 @@
 add_executable(JitterFilterTests
   FilterPipelineTest.cxx
   FilterGoldenTest.cxx
+  JointArraysTest.cxx
   JointSequenceIOTest.cxx
   PiecesTest.cxx
   PipelineTestUtilities.cxx

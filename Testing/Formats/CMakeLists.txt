@@ -1,4 +1,5 @@
 add_executable(JitterFormatsTests
+  FormatRegistryTest.cxx
   FormatsTest.cxx
   JointTableTest.cxx)
 target_link_libraries(JitterFormatsTests PRIVATE

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The core's one source of truth for methods, units and labels, and the merge of the
+// events of blocks of joints, against values written out by hand.
+#include "Events.h"
+#include "JitterTypes.h"
+#include "Labels.h"
+#include "Methods.h"
+#include "Units.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+using jitter::Label;
+using jitter::Method;
+
+TEST(MethodTable, ValuesNamesAndInterpolants)
+{
+  ASSERT_EQ(jitter::NumberOfMethods, 5u);
+  const char* names[] = { "default", "linear", "cubic", "pchip", "akima" };
+  const jitter::Interpolant kinds[] = { jitter::Interpolant::Linear, jitter::Interpolant::Linear,
+    jitter::Interpolant::CubicNotAKnot, jitter::Interpolant::Pchip, jitter::Interpolant::Akima };
+  for (int i = 0; i < 5; ++i)
+  {
+    const jitter::MethodInfo* entry = jitter::FindMethod(static_cast<Method>(i));
+    ASSERT_NE(entry, nullptr) << i;
+    EXPECT_EQ(static_cast<int>(entry->Value), i);
+    EXPECT_STREQ(entry->Name, names[i]);
+    EXPECT_EQ(entry->Reinterpolates, i != 0) << names[i];
+    if (entry->Reinterpolates)
+    {
+      EXPECT_EQ(entry->Kind, kinds[i]) << names[i];
+    }
+    EXPECT_EQ(jitter::FindMethod(names[i]), entry);
+  }
+  EXPECT_EQ(jitter::FindMethod(static_cast<Method>(5)), nullptr);
+  EXPECT_EQ(jitter::FindMethod(static_cast<Method>(-1)), nullptr);
+  // The command line takes the names exactly as the reference toolbox spells them.
+  EXPECT_EQ(jitter::FindMethod("PCHIP"), nullptr);
+  EXPECT_EQ(jitter::FindMethod("spline"), nullptr);
+  EXPECT_EQ(jitter::FindMethod(""), nullptr);
+  EXPECT_EQ(jitter::MethodChoices(), "Default (0), Linear (1), Cubic (2), PCHIP (3) or Akima (4)");
+}
+
+TEST(WindowUnitTable, ValuesAndNames)
+{
+  ASSERT_EQ(jitter::NumberOfWindowUnits, 3u);
+  EXPECT_EQ(jitter::FindWindowUnit("poses")->Value, jitter::WindowUnit::Poses);
+  EXPECT_EQ(jitter::FindWindowUnit("s")->Value, jitter::WindowUnit::Seconds);
+  EXPECT_EQ(jitter::FindWindowUnit("ms")->Value, jitter::WindowUnit::Milliseconds);
+  EXPECT_EQ(jitter::FindWindowUnit("seconds"), nullptr);
+  EXPECT_EQ(jitter::FindWindowUnit(static_cast<jitter::WindowUnit>(3)), nullptr);
+  EXPECT_EQ(jitter::WindowUnitChoices(), "Poses (0), Seconds (1) or Milliseconds (2)");
+}
+
+TEST(LengthUnits, NamesAndFactors)
+{
+  EXPECT_EQ(jitter::MetresPerUnit("m"), 1.0);
+  EXPECT_EQ(jitter::MetresPerUnit("CM"), 0.01);
+  EXPECT_EQ(jitter::MetresPerUnit(" millimetres "), 0.001);
+  EXPECT_EQ(jitter::MetresPerUnit("inch"), 0.0);
+  EXPECT_EQ(jitter::CanonicalLengthUnit("Meters"), "m");
+  EXPECT_EQ(jitter::CanonicalLengthUnit("furlong"), "");
+}
+
+TEST(LengthUnits, ChoiceOfTheFilterAndTheCommandLine)
+{
+  double factor = -1.0;
+  EXPECT_EQ(jitter::ResolveLengthUnit(0, "", factor), "");
+  EXPECT_EQ(factor, 1.0); // no unit in the data: metres
+  EXPECT_EQ(jitter::ResolveLengthUnit(0, "mm", factor), "");
+  EXPECT_EQ(factor, 0.001);
+  EXPECT_EQ(jitter::ResolveLengthUnit(2, "mm", factor), ""); // an explicit choice wins
+  EXPECT_EQ(factor, 0.01);
+  EXPECT_EQ(jitter::ResolveLengthUnit(1, "furlong", factor), "");
+  EXPECT_EQ(factor, 1.0);
+  EXPECT_EQ(jitter::ResolveLengthUnit(0, "furlong", factor),
+    "the input's LengthUnit field data is 'furlong', not one of m, cm or mm; set LengthUnit "
+    "explicitly");
+  EXPECT_EQ(jitter::ResolveLengthUnit(4, "", factor),
+    "LengthUnit must be 0 (Auto), 1 (Meters), 2 (Centimeters) or 3 (Millimeters), got 4");
+  EXPECT_NE(jitter::ResolveLengthUnit(-1, "", factor).find("got -1"), std::string::npos);
+}
+
+TEST(Labels, WhatEachSaysOfASample)
+{
+  const auto u = [](Label l) { return static_cast<std::uint8_t>(l); };
+  EXPECT_FALSE(jitter::IsInterpolated(u(Label::None)));
+  EXPECT_TRUE(jitter::IsInterpolated(u(Label::Twitch)));
+  EXPECT_TRUE(jitter::IsInterpolated(u(Label::Jump)));
+  EXPECT_FALSE(jitter::IsInterpolated(u(Label::Held)));
+  EXPECT_FALSE(jitter::IsInterpolated(u(Label::Detected)));
+  EXPECT_FALSE(jitter::IsChanged(u(Label::None)));
+  EXPECT_TRUE(jitter::IsChanged(u(Label::Twitch)));
+  EXPECT_TRUE(jitter::IsChanged(u(Label::Jump)));
+  EXPECT_TRUE(jitter::IsChanged(u(Label::Held)));
+  EXPECT_FALSE(jitter::IsChanged(u(Label::Detected)));
+  EXPECT_STREQ(jitter::LabelName(Label::None), "none");
+  EXPECT_STREQ(jitter::LabelName(Label::Twitch), "twitch");
+  EXPECT_STREQ(jitter::LabelName(Label::Jump), "jump");
+  EXPECT_STREQ(jitter::LabelName(Label::Held), "held");
+  EXPECT_STREQ(jitter::LabelName(Label::Detected), "detected");
+  int value = 0;
+  for (const Label label : jitter::AllLabels)
+  {
+    EXPECT_EQ(static_cast<int>(label), value++);
+  }
+  EXPECT_EQ(value, 5);
+}
+
+jitter::Event At(std::size_t pose, std::size_t joint)
+{
+  jitter::Event e;
+  e.FirstPose = pose;
+  e.LastPose = pose;
+  e.Joint = joint;
+  e.Type = Label::Twitch;
+  return e;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> PoseJoint(const std::vector<jitter::Event>& events)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (const jitter::Event& e : events)
+  {
+    out.emplace_back(e.FirstPose, e.Joint);
+  }
+  return out;
+}
+
+TEST(MergeEventRuns, PoseThenJointOrderAcrossBlocks)
+{
+  // Block A holds joints 0-1, block B joints 2-3, each in pose then joint order.
+  const std::vector<std::vector<jitter::Event>> runs = {
+    { At(1, 0), At(5, 0), At(5, 1) },
+    { At(0, 2), At(5, 2), At(9, 3) },
+  };
+  const std::vector<std::pair<std::size_t, std::size_t>> expected = { { 0, 2 }, { 1, 0 }, { 5, 0 },
+    { 5, 1 }, { 5, 2 }, { 9, 3 } };
+  EXPECT_EQ(PoseJoint(jitter::MergeEventRuns(runs)), expected);
+  // Empty runs (a process or thread without events) change nothing.
+  const std::vector<std::vector<jitter::Event>> withEmpty = { {}, runs[0], {}, runs[1], {} };
+  EXPECT_EQ(PoseJoint(jitter::MergeEventRuns(withEmpty)), expected);
+  EXPECT_TRUE(jitter::MergeEventRuns({}).empty());
+  EXPECT_EQ(PoseJoint(jitter::MergeEventRuns({ runs[1] })), PoseJoint(runs[1]));
+}
+
+TEST(Counts, AddUp)
+{
+  jitter::Counts total{ 1, 2, 3 };
+  total += jitter::Counts{ 10, 20, 30 };
+  EXPECT_EQ(total.Twitches, 11u);
+  EXPECT_EQ(total.Jumps, 22u);
+  EXPECT_EQ(total.CorrectedPoints, 33u);
+}
+
+} // namespace
