@@ -4,6 +4,7 @@
 // without ever leaving a half-written file.
 #include "GoldenCases.h"
 #include "PipelineTestUtilities.h"
+#include "TemporaryFolder.h"
 #include "vtkJitterCorrectionFilter.h"
 #include "vtkJointSequenceReader.h"
 #include "vtkJointSequenceWriter.h"
@@ -34,18 +35,7 @@ std::string GoldenInput()
   return jitter_testing::GoldenDirectory() + "/steady30.tsv";
 }
 
-class TemporaryFolder
-{
-public:
-  TemporaryFolder()
-  {
-    char pattern[] = "/tmp/jitter-io-XXXXXX";
-    Path = ::mkdtemp(pattern);
-  }
-  ~TemporaryFolder() { std::system(("rm -rf '" + Path + "'").c_str()); }
-  std::string File(const std::string& name) const { return Path + "/" + name; }
-  std::string Path;
-};
+using jitter_testing::TemporaryFolder;
 
 void WriteText(const std::string& path, const std::string& text)
 {

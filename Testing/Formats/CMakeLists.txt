@@ -3,7 +3,7 @@ add_executable(JitterFormatsTests
   FormatsTest.cxx
   JointTableTest.cxx)
 target_link_libraries(JitterFormatsTests PRIVATE
-  JitterCorrectionFormats jitter_warnings GTest::gtest_main)
+  JitterCorrectionFormats JitterTestCommon jitter_warnings GTest::gtest_main)
 target_compile_definitions(JitterFormatsTests PRIVATE
   JITTER_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
 # Listed when ctest runs, not when the program is built: building never needs test data.

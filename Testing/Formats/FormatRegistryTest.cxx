@@ -4,15 +4,13 @@
 #include "FormatRegistry.h"
 #include "AtomicFile.h"
 #include "JitterError.h"
+#include "TemporaryFolder.h"
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <dirent.h>
 #include <fstream>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 namespace
 {
@@ -80,53 +78,13 @@ TEST(FormatRegistry, NameTellsTheWriter)
   EXPECT_EQ(jitter::DelimiterForPath("take.trc"), '\t');
 }
 
-class RecordingWriterTest : public ::testing::Test
+TEST(RecordingWriter, RowsAppearOnlyAtCommitAndReadBack)
 {
-protected:
-  void SetUp() override
-  {
-    char pattern[] = "/tmp/jitter-registry-XXXXXX";
-    ASSERT_NE(::mkdtemp(pattern), nullptr);
-    Directory = pattern;
-  }
-  void TearDown() override
-  {
-    if (DIR* dir = ::opendir(Directory.c_str()))
-    {
-      while (dirent* entry = ::readdir(dir))
-      {
-        const std::string name = entry->d_name;
-        if (name != "." && name != "..")
-        {
-          std::remove((Directory + "/" + name).c_str());
-        }
-      }
-      ::closedir(dir);
-    }
-    ::rmdir(Directory.c_str());
-  }
-  std::size_t Files() const
-  {
-    std::size_t count = 0;
-    if (DIR* dir = ::opendir(Directory.c_str()))
-    {
-      while (dirent* entry = ::readdir(dir))
-      {
-        count += entry->d_name[0] != '.';
-      }
-      ::closedir(dir);
-    }
-    return count;
-  }
-  std::string Directory;
-};
-
-TEST_F(RecordingWriterTest, RowsAppearOnlyAtCommitAndReadBack)
-{
+  const jitter_testing::TemporaryFolder folder;
   jitter::JointTable description;
   description.JointNames = { "Head", "Hand" };
   description.LengthUnit = "cm";
-  const std::string path = Directory + "/out.csv";
+  const std::string path = folder.File("out.csv");
   const double rows[2][6] = { { 1, 2, 3, 4, 5, 6 }, { 0.1, 0.2, 0.3, -4, 1e-300, 6.5 } };
   {
     auto writer = jitter::OpenRecordingWriter(path, description);
@@ -134,13 +92,13 @@ TEST_F(RecordingWriterTest, RowsAppearOnlyAtCommitAndReadBack)
     writer->WriteRow(0.5, rows[1], 6);
     EXPECT_FALSE(std::ifstream(path).good()); // nothing at the target before Commit()
   }
-  EXPECT_EQ(Files(), 0u); // abandoned: the temporary file is gone too
+  EXPECT_EQ(folder.Entries(), 0u); // abandoned: the temporary file is gone too
 
   auto writer = jitter::OpenRecordingWriter(path, description);
   writer->WriteRow(0.0, rows[0], 6);
   writer->WriteRow(0.5, rows[1], 6);
   writer->Commit();
-  EXPECT_EQ(Files(), 1u);
+  EXPECT_EQ(folder.Entries(), 1u);
   const jitter::JointTable back = jitter::ReadJointTableFile(path);
   EXPECT_EQ(back.Format, "table");
   EXPECT_EQ(back.JointNames, description.JointNames);
@@ -153,16 +111,17 @@ TEST_F(RecordingWriterTest, RowsAppearOnlyAtCommitAndReadBack)
   }
 }
 
-TEST_F(RecordingWriterTest, CanReadTellsTablesFromOtherFiles)
+TEST(FormatRegistry, CanReadTellsTablesFromOtherFiles)
 {
-  jitter::WriteFileAtomically(Directory + "/bom.tsv", "\xEF\xBB\xBFTimestamp\tA_X\tA_Y\tA_Z\n");
-  jitter::WriteFileAtomically(Directory + "/take.trc", "PathFileType\t4\n");
-  jitter::WriteFileAtomically(Directory + "/notes.txt", "nothing to see\n");
-  EXPECT_TRUE(jitter::CanReadJointTableFile(Directory + "/bom.tsv"));
-  EXPECT_TRUE(jitter::CanReadJointTableFile(Directory + "/take.trc"));
-  EXPECT_FALSE(jitter::CanReadJointTableFile(Directory + "/notes.txt"));
-  EXPECT_FALSE(jitter::CanReadJointTableFile(Directory + "/missing.tsv"));
-  EXPECT_FALSE(jitter::CanReadJointTableFile(Directory)); // a folder
+  const jitter_testing::TemporaryFolder folder;
+  jitter::WriteFileAtomically(folder.File("bom.tsv"), "\xEF\xBB\xBFTimestamp\tA_X\tA_Y\tA_Z\n");
+  jitter::WriteFileAtomically(folder.File("take.trc"), "PathFileType\t4\n");
+  jitter::WriteFileAtomically(folder.File("notes.txt"), "nothing to see\n");
+  EXPECT_TRUE(jitter::CanReadJointTableFile(folder.File("bom.tsv")));
+  EXPECT_TRUE(jitter::CanReadJointTableFile(folder.File("take.trc")));
+  EXPECT_FALSE(jitter::CanReadJointTableFile(folder.File("notes.txt")));
+  EXPECT_FALSE(jitter::CanReadJointTableFile(folder.File("missing.tsv")));
+  EXPECT_FALSE(jitter::CanReadJointTableFile(folder.Path)); // a folder
 }
 
 } // namespace

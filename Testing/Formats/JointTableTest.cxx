@@ -4,6 +4,7 @@
 #include "AtomicFile.h"
 #include "FormatRegistry.h"
 #include "JitterError.h"
+#include "TemporaryFolder.h"
 
 #include <gtest/gtest.h>
 
@@ -159,18 +160,8 @@ TEST(JointTable, ShortestTextIsWritten)
 class AtomicWrite : public ::testing::Test
 {
 protected:
-  void SetUp() override
-  {
-    char pattern[] = "/tmp/jitter-table-XXXXXX";
-    ASSERT_NE(::mkdtemp(pattern), nullptr);
-    Directory = pattern;
-  }
-  void TearDown() override
-  {
-    std::remove((Directory + "/out.tsv").c_str());
-    ::rmdir(Directory.c_str());
-  }
-  std::string Directory;
+  const jitter_testing::TemporaryFolder Folder;
+  const std::string Directory = Folder.Path;
 };
 
 std::string Slurp(const std::string& path)
