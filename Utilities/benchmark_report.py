@@ -74,12 +74,16 @@ def main():
     ratio = runs[default % 1000000]["real_time"] / runs[default % 100000]["real_time"]
     rows.append("| correction, Default, clean: time of 1M poses / time of 100k (linear: 10) | %.1f |"
                 % ratio)
-    for method in ("Cubic", "PCHIP", "Akima"):
+    for method in ("Cubic", "PCHIP", "Akima", "Nearest", "NearestUp", "Previous", "Next", "Zero",
+                   "SLinear", "Quadratic"):
+        if "CorrectInPlace/%s/poses:100000/dirty:0/real_time" % method not in runs:
+            continue
         worst = max(runs["CorrectInPlace/%s/poses:%d/dirty:%d/real_time" % (method, p, d)]["real_time"]
                     / runs["CorrectInPlace/Default/poses:%d/dirty:%d/real_time" % (p, d)]["real_time"]
                     for p in (100000, 1000000) for d in (0, 1))
+        dirty = rate("CorrectInPlace/%s/poses:1000000/dirty:1/real_time" % method)
         rows.append("| correction, %s time / Default time, worst of 100k and 1M, clean and dirty "
-                    "| %.2fx |" % (method, worst))
+                    "(1M dirty: %.0f M samples/s) | %.2fx |" % (method, dirty, worst))
     for name, label in (("ParseHour", "parse the hour's text in memory"),
                         ("ReadHourFile", "read the hour from a file"),
                         ("FormatHour", "format the hour as text in memory"),
