@@ -63,10 +63,28 @@ const std::vector<std::string>& WindowUnitNames()
   return names;
 }
 
+// The methods by their short names: the interp1d kinds without the prefix (the command
+// line takes both spellings, FindMethod()).
 const std::vector<std::string>& MethodNames()
 {
-  static const std::vector<std::string> names = Names(jitter::MethodTable);
+  static const std::vector<std::string> names = []
+  {
+    std::vector<std::string> all;
+    for (const jitter::MethodInfo& entry : jitter::MethodTable)
+    {
+      const std::string name = entry.Name;
+      all.push_back(name.rfind("interp1d_", 0) == 0 && entry.Alias ? entry.Alias : name);
+    }
+    return all;
+  }();
   return names;
+}
+
+// Part of the method names, for lines of the help text.
+std::string JoinMethods(std::size_t begin, std::size_t end)
+{
+  const std::vector<std::string>& all = MethodNames();
+  return Join(std::vector<std::string>(all.begin() + begin, all.begin() + end));
 }
 
 const std::vector<std::string>& LengthUnitNames()
@@ -92,11 +110,13 @@ std::string JitterCorrectUsage()
          "  --window-unit U        " +
          Join(WindowUnitNames()) +
          " (default poses)\n"
-         "  --method M             " +
-         Join(MethodNames()) +
-         " (default: the straight\n"
-         "                         line across the artifact; the others re-estimate every\n"
-         "                         corrected pose from all the joint's remaining poses)\n"
+         "  --method M             how corrected poses are estimated: default (the straight\n"
+         "                         line across the artifact), or one of these, which\n"
+         "                         re-estimate every corrected pose from all the joint's\n"
+         "                         remaining poses: " +
+         JoinMethods(1, 5) + "|\n                         " + JoinMethods(5, MethodNames().size()) +
+         "\n"
+         "                         (or interp1d_<kind>, as the reference toolbox spells them)\n"
          "  --no-twitches          leave twitches as they are (labelled, not corrected)\n"
          "  --no-jumps             leave jumps as they are (labelled, not corrected)\n"
          "  --length-unit U        " +
@@ -118,7 +138,6 @@ std::string ParseJitterCorrectOptions(
   const std::vector<std::string>& arguments, JitterCorrectOptions& options)
 {
   const std::vector<std::string>& windowUnits = WindowUnitNames();
-  const std::vector<std::string>& methods = MethodNames();
   const std::vector<std::string>& lengthUnits = LengthUnitNames();
   std::vector<std::string> positional;
   for (std::size_t i = 0; i < arguments.size(); ++i)
@@ -172,23 +191,33 @@ std::string ParseJitterCorrectOptions(
       }
       (argument == "--threshold" ? options.Threshold : options.Window) = number;
     }
-    else if (argument == "--window-unit" || argument == "--method" || argument == "--length-unit")
+    else if (argument == "--method")
     {
       if (!(why = value(text)).empty())
       {
         return why;
       }
-      const auto& choices = argument == "--window-unit" ? windowUnits
-                            : argument == "--method"    ? methods
-                                                        : lengthUnits;
+      const jitter::MethodInfo* method = jitter::FindMethod(text);
+      if (!method)
+      {
+        return argument + " expects " + Join(MethodNames()) + " (or interp1d_<kind>), got '" +
+               text + "'";
+      }
+      options.Method = static_cast<int>(method->Value);
+    }
+    else if (argument == "--window-unit" || argument == "--length-unit")
+    {
+      if (!(why = value(text)).empty())
+      {
+        return why;
+      }
+      const auto& choices = argument == "--window-unit" ? windowUnits : lengthUnits;
       const int index = Choose(text, choices);
       if (index < 0)
       {
         return argument + " expects " + Join(choices) + ", got '" + text + "'";
       }
-      (argument == "--window-unit" ? options.WindowUnit
-        : argument == "--method"   ? options.Method
-                                   : options.LengthUnit) = index;
+      (argument == "--window-unit" ? options.WindowUnit : options.LengthUnit) = index;
     }
     else if (argument.size() > 1 && argument[0] == '-')
     {

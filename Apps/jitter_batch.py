@@ -25,7 +25,12 @@ import time
 TABLE_EXTENSIONS = (".tsv", ".csv", ".txt", ".trc")
 WINDOW_UNITS = {"poses": "Poses", "s": "Seconds", "ms": "Milliseconds"}
 METHODS = {"default": "Default", "linear": "Linear", "cubic": "Cubic", "pchip": "PCHIP",
-           "akima": "Akima"}
+           "akima": "Akima", "nearest": "Nearest", "nearest-up": "Nearest Up",
+           "previous": "Previous", "next": "Next", "zero": "Zero", "slinear": "SLinear",
+           "quadratic": "Quadratic"}
+# The reference toolbox's spellings of interp1d's kinds: interp1d_linear, interp1d_nearest, ...
+METHODS.update({"interp1d_" + name: label for name, label in list(METHODS.items())
+                if name not in ("default", "pchip", "akima")})
 LENGTH_UNITS = {"auto": "Auto", "m": "Meters", "cm": "Centimeters", "mm": "Millimeters"}
 # Filled in by the build with the plugin it made; --plugin or PV_PLUGIN_PATH otherwise.
 DEFAULT_PLUGIN = "@JITTER_PLUGIN_FILE@"

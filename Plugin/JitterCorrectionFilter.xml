@@ -77,9 +77,16 @@
           <Entry value="2" text="Cubic"/>
           <Entry value="3" text="PCHIP"/>
           <Entry value="4" text="Akima"/>
+          <Entry value="5" text="Nearest"/>
+          <Entry value="6" text="Nearest Up"/>
+          <Entry value="7" text="Previous"/>
+          <Entry value="8" text="Next"/>
+          <Entry value="9" text="Zero"/>
+          <Entry value="10" text="SLinear"/>
+          <Entry value="11" text="Quadratic"/>
         </EnumerationDomain>
         <Documentation>
-          How corrected poses are estimated, in the input's length unit: Default, the straight line across the artifact; Linear, Cubic, PCHIP or Akima, from all the joint's other poses.
+          How corrected poses are estimated, in the input's length unit: Default, the straight line across the artifact; the others from all the joint's other poses: Linear, Cubic (not-a-knot spline), PCHIP, Akima, or interp1d's Nearest (a midpoint takes the earlier pose), Nearest Up (the later one), Previous, Next, Zero (the previous pose), SLinear (linear B-spline), Quadratic (quadratic B-spline).
         </Documentation>
       </IntVectorProperty>
 

@@ -31,8 +31,10 @@ def main():
         sys.exit(__doc__)
     tool, out_dir = sys.argv[1], sys.argv[2]
     os.makedirs(out_dir, exist_ok=True)
-    with open(os.path.join(REFERENCE, "cases.json")) as handle:
-        cases = json.load(handle)
+    cases = []
+    for name in ("cases.json", "cases-interp1d.json"):
+        with open(os.path.join(REFERENCE, name)) as handle:
+            cases += json.load(handle)
     for case in cases:
         name = os.path.basename(case["expected"])
         run(tool, out_dir, name, [os.path.join(REFERENCE, case["input"]),

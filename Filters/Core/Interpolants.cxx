@@ -2,6 +2,7 @@
 #include "Interpolants.h"
 
 #include "HermiteFormulas.h"
+#include "Interp1dFormulas.h"
 
 #include <cmath>
 
@@ -52,6 +53,73 @@ void EvaluateHermite(const double* x, const double* y, std::size_t n, const doub
   ForEachQuery(x, y, n, queries, values, m,
     [&](std::size_t i, double dx)
     { return HermiteAt(MakeHermitePiece(x[i + 1] - x[i], y[i], d[i], d[i + 1], slopes[i]), dx); });
+}
+
+// Walks the sorted queries and the knot intervals together, as ForEachQuery, giving the
+// interval and the query itself.
+template<typename Evaluate>
+void ForEachQueryAt(const double* x, const double* y, std::size_t n, const double* queries,
+  double* values, std::size_t m, Evaluate evaluate)
+{
+  std::size_t i = 0;
+  for (std::size_t q = 0; q < m; ++q)
+  {
+    while (i + 2 < n && queries[q] >= x[i + 1])
+    {
+      ++i;
+    }
+    values[q] = queries[q] == x[i + 1] ? y[i + 1] : evaluate(i, queries[q]);
+  }
+}
+
+void EvaluateTwoKnot(Interpolant kind, const double* x, const double* y, std::size_t n,
+  const double* queries, double* values, std::size_t m)
+{
+  ForEachQueryAt(x, y, n, queries, values, m,
+    [&](std::size_t i, double v) { return TwoKnotValue(kind, x[i], x[i + 1], y[i], y[i + 1], v); });
+}
+
+// make_interp_spline(k=2) (n >= 3): the coefficients from the collocation system, which is
+// tridiagonal (each site meets three B-splines), by the Thomas algorithm like the cubic
+// spline's; then each query from the three B-splines of its knot span.
+void EvaluateQuadratic(const double* x, const double* y, std::size_t n, const double* queries,
+  double* values, std::size_t m, InterpolationWorkspace& w)
+{
+  const auto site = [x](std::size_t i) { return x[i]; };
+  const auto knot = [&](std::size_t j) { return QuadraticKnot(site, n, j); };
+  std::vector<double>& super = w.Super;
+  std::vector<double>& pivots = w.Pivots; // 1 / pivot
+  std::vector<double>& c = w.Derivatives; // right-hand side, then the coefficients
+  super.assign(n, 0.0);
+  pivots.assign(n, 0.0);
+  c.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const QuadraticRow row = QuadraticCollocationRow(site, knot, i, n);
+    super[i] = row.Super;
+    if (i == 0)
+    {
+      pivots[0] = 1.0 / row.Diagonal;
+      c[0] = y[0];
+      continue;
+    }
+    const double factor = row.Sub * pivots[i - 1];
+    pivots[i] = 1.0 / (row.Diagonal - factor * super[i - 1]);
+    c[i] = y[i] - factor * c[i - 1];
+  }
+  c[n - 1] *= pivots[n - 1];
+  for (std::size_t i = n - 1; i-- > 0;)
+  {
+    c[i] = (c[i] - super[i] * c[i + 1]) * pivots[i];
+  }
+  ForEachQueryAt(x, y, n, queries, values, m,
+    [&](std::size_t k, double v)
+    {
+      const std::size_t j = QuadraticQuerySpan(knot, k, n, v);
+      double b[3];
+      QuadraticBasis(knot, j, v, b);
+      return QuadraticValue(c[j - 2], c[j - 1], c[j], b);
+    });
 }
 
 void ParabolaDerivatives(const double* x, InterpolationWorkspace& w)
@@ -143,9 +211,19 @@ void CubicDerivatives(const double* x, std::size_t n, InterpolationWorkspace& w)
 void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
   const double* queries, double* values, std::size_t m, InterpolationWorkspace& workspace)
 {
+  if (IsTwoKnotKind(kind))
+  {
+    EvaluateTwoKnot(kind, x, y, n, queries, values, m);
+    return;
+  }
   if (kind == Interpolant::Linear || n < 3)
   {
     EvaluateLinear(x, y, n, queries, values, m);
+    return;
+  }
+  if (kind == Interpolant::Quadratic)
+  {
+    EvaluateQuadratic(x, y, n, queries, values, m, workspace);
     return;
   }
   ComputeSlopes(x, y, n, workspace.Slopes);
@@ -167,7 +245,7 @@ void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t
     case Interpolant::Akima:
       AkimaDerivatives(n, workspace);
       break;
-    case Interpolant::Linear:
+    default:
       break;
   }
   EvaluateHermite(x, y, n, workspace.Derivatives.data(), workspace.Slopes, queries, values, m);

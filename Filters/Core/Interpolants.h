@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // One-dimensional interpolants through knots (x[i], y[i]), x strictly increasing, each
 // evaluated at sorted query abscissas inside [x[0], x[n-1]]. They reproduce what SciPy's
-// interp1d('linear'), CubicSpline (not-a-knot), PchipInterpolator and Akima1DInterpolator
-// compute, in O(n + m), with no dense matrix.
+// interp1d('linear'), CubicSpline (not-a-knot), PchipInterpolator, Akima1DInterpolator and
+// interp1d's other kinds compute, in O(n + m), with no dense matrix.
 //
 // The correction itself does not call Interpolate(): it re-estimates the artifacts in one
 // stream over the poses (Reinterpolation.h), built on the same formulas
@@ -22,11 +22,23 @@ enum class Interpolant
   Linear,
   CubicNotAKnot,
   Pchip,
-  Akima
+  Akima,
+  // interp1d's kinds: the nearest knot (a query on the midpoint takes the earlier one, or
+  // the later one for NearestUp), the knot before, the knot after, the degree-0 B-spline
+  // (the knot before), the degree-1 B-spline, and the interpolating degree-2 B-spline
+  // (make_interp_spline(k=2): knots at the midpoints of the sites).
+  Nearest,
+  NearestUp,
+  Previous,
+  Next,
+  Zero,
+  SLinear,
+  Quadratic
 };
 
 // Fewer knots than the interpolant needs fall back to the highest order the knots allow:
-// two knots give a straight line for every kind, three a parabola for the cubic spline.
+// two knots give a straight line for every kind but the constant ones, three a parabola
+// for the cubic spline.
 // Requires n >= 2 and every query within [x[0], x[n-1]].
 void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
   const double* queries, double* values, std::size_t m);

@@ -27,7 +27,15 @@ enum class Method
   Linear = 1,
   Cubic = 2,
   Pchip = 3,
-  Akima = 4
+  Akima = 4,
+  // SciPy's interp1d kinds, as the reference toolbox offers them ("interp1d_<kind>").
+  Nearest = 5,
+  NearestUp = 6,
+  Previous = 7,
+  Next = 8,
+  Zero = 9,
+  SLinear = 10,
+  Quadratic = 11
 };
 
 // Values of the ArtifactType point array; they are part of the file and pipeline

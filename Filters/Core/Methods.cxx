@@ -32,6 +32,18 @@ const Entry* FindName(const Entry (&table)[N], std::string_view name)
   return nullptr;
 }
 
+const MethodInfo* FindNameOrAlias(std::string_view name)
+{
+  for (const MethodInfo& entry : MethodTable)
+  {
+    if (name == entry.Name || (entry.Alias && name == entry.Alias))
+    {
+      return &entry;
+    }
+  }
+  return nullptr;
+}
+
 template<typename Entry, std::size_t N>
 std::string Choices(const Entry (&table)[N])
 {
@@ -59,7 +71,7 @@ const WindowUnitInfo* FindWindowUnit(WindowUnit unit)
 
 const MethodInfo* FindMethod(std::string_view name)
 {
-  return FindName(MethodTable, name);
+  return FindNameOrAlias(name);
 }
 
 const WindowUnitInfo* FindWindowUnit(std::string_view name)

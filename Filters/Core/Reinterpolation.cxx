@@ -2,6 +2,7 @@
 #include "Reinterpolation.h"
 
 #include "HermiteFormulas.h"
+#include "Interp1dFormulas.h"
 #include "JitterTypes.h"
 #include "Labels.h"
 
@@ -67,8 +68,8 @@ private:
   bool Flags[Size];
 };
 
-// Writes value(axis, query - left knot's time) to the samples between two knots (each one
-// to estimate or missing).
+// Writes value(axis, query - left knot's time, query) to the samples between two knots
+// (each one to estimate or missing).
 template<typename Value>
 void WriteInterval(const Recording& recording, std::size_t joint, std::size_t leftPose,
   std::size_t rightPose, Value value)
@@ -80,11 +81,12 @@ void WriteInterval(const Recording& recording, std::size_t joint, std::size_t le
     {
       continue;
     }
-    const double dx = recording.Times[q] - x0;
+    const double t = recording.Times[q];
+    const double dx = t - x0;
     double* target = recording.Positions + (q * recording.Joints + joint) * 3;
     for (int a = 0; a < 3; ++a)
     {
-      const double estimate = value(a, dx);
+      const double estimate = value(a, dx, t);
       if (std::isfinite(estimate))
       {
         target[a] = estimate;
@@ -120,7 +122,22 @@ struct KnotReader
       slope[a] = this->SlopeOf(k, a);
     }
     WriteInterval(this->Data, this->Joint, this->Knots.Pose(k), this->Knots.Pose(k + 1),
-      [&](int a, double dx) { return LineAt(slope[a], y0[a], dx); });
+      [&](int a, double dx, double) { return LineAt(slope[a], y0[a], dx); });
+  }
+  // Interval k of a kind that depends on its two knots only.
+  void TwoKnot(Interpolant kind, std::size_t k) const
+  {
+    const double x0 = this->X(k);
+    const double x1 = this->X(k + 1);
+    double y0[3];
+    double y1[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      y0[a] = this->Y(k, a);
+      y1[a] = this->Y(k + 1, a);
+    }
+    WriteInterval(this->Data, this->Joint, this->Knots.Pose(k), this->Knots.Pose(k + 1),
+      [&](int a, double, double t) { return TwoKnotValue(kind, x0, x1, y0[a], y1[a], t); });
   }
   // The Hermite piece of interval k from the derivatives at its ends and its slope, per
   // axis; its coefficients are made once for all the interval's samples.
@@ -133,7 +150,7 @@ struct KnotReader
       piece[a] = MakeHermitePiece(h, this->Y(k, a), left[a], right[a], slope[a]);
     }
     WriteInterval(this->Data, this->Joint, this->Knots.Pose(k), this->Knots.Pose(k + 1),
-      [&](int a, double dx) { return HermiteAt(piece[a], dx); });
+      [&](int a, double dx, double) { return HermiteAt(piece[a], dx); });
   }
 };
 
@@ -225,15 +242,15 @@ private:
   double Maximum[3] = { 0.0, 0.0, 0.0 };
 };
 
-// Linear, PCHIP and Akima: the estimates of an interval depend on its two knots and on
-// `Ahead` knots after and as many before it, so each is evaluated as soon as those have
-// come, and only the last few knots are kept.
+// Linear, PCHIP, Akima and the two-knot kinds: the estimates of an interval depend on its
+// two knots and on `Ahead` knots after and as many before it, so each is evaluated as soon
+// as those have come, and only the last few knots are kept.
 template<Interpolant Kind>
 class LocalStream
 {
-  static constexpr std::size_t Ahead = Kind == Interpolant::Linear  ? 0
-                                       : Kind == Interpolant::Pchip ? 1
-                                                                    : 2;
+  static constexpr std::size_t Ahead = Kind == Interpolant::Pchip   ? 1
+                                       : Kind == Interpolant::Akima ? 2
+                                                                    : 0;
   using Ring = KnotRing<8>;
 
 public:
@@ -278,6 +295,11 @@ private:
   void Evaluate(const Recording& data, std::size_t k, std::size_t total) const
   {
     const KnotReader<Ring> knots{ data, this->Knots, this->Joint };
+    if constexpr (IsTwoKnotKind(Kind))
+    {
+      knots.TwoKnot(Kind, k);
+      return;
+    }
     if (Kind == Interpolant::Linear || total < 3)
     {
       knots.Line(k);
@@ -634,6 +656,103 @@ void Run(const Recording& data, std::size_t poses, const std::uint8_t* missing,
   Pass(data, poses, missing, listed, streams);
 }
 
+// The quadratic B-spline couples every knot of a joint, and the exact result (SciPy's) is
+// the whole solve: the knots and the samples to estimate of a few joints at a time are
+// gathered in one pass over the poses, then each axis is interpolated whole
+// (Interpolate()), in O(n) per joint axis.
+void ReinterpolateGathered(Interpolant kind, const Recording& data, std::size_t poses,
+  const std::uint8_t* missing, const std::vector<std::size_t>& listed)
+{
+  constexpr std::size_t Block = 8;
+  struct Gathered
+  {
+    std::vector<double> X;
+    std::vector<double> Y[3];
+    std::vector<std::size_t> QueryPoses;
+  };
+  std::vector<Gathered> block(Block);
+  std::vector<double> queries;
+  std::vector<std::size_t> queryPoses;
+  std::vector<double> values;
+  InterpolationWorkspace workspace;
+  for (std::size_t first = 0; first < listed.size(); first += Block)
+  {
+    const std::size_t count = std::min(Block, listed.size() - first);
+    for (std::size_t g = 0; g < count; ++g)
+    {
+      block[g].X.clear();
+      for (auto& y : block[g].Y)
+      {
+        y.clear();
+      }
+      block[g].QueryPoses.clear();
+    }
+    for (std::size_t p = 0; p < poses; ++p)
+    {
+      const std::size_t row = p * data.Joints;
+      for (std::size_t g = 0; g < count; ++g)
+      {
+        const std::size_t joint = listed[first + g];
+        const std::size_t i = row + joint;
+        Gathered& gathered = block[g];
+        if (IsInterpolated(data.Labels[i]))
+        {
+          gathered.QueryPoses.push_back(p);
+        }
+        else if (!missing[i])
+        {
+          gathered.X.push_back(data.Times[p]);
+          const double* xyz = data.At(p, joint);
+          for (int a = 0; a < 3; ++a)
+          {
+            gathered.Y[a].push_back(xyz[a]);
+          }
+        }
+      }
+    }
+    for (std::size_t g = 0; g < count; ++g)
+    {
+      const Gathered& gathered = block[g];
+      const std::size_t n = gathered.X.size();
+      if (n < 2)
+      {
+        continue;
+      }
+      // Samples before the first knot or after the last keep their values, as in the
+      // streams.
+      queries.clear();
+      queryPoses.clear();
+      for (const std::size_t p : gathered.QueryPoses)
+      {
+        const double t = data.Times[p];
+        if (t > gathered.X.front() && t < gathered.X.back())
+        {
+          queries.push_back(t);
+          queryPoses.push_back(p);
+        }
+      }
+      if (queries.empty())
+      {
+        continue;
+      }
+      values.resize(queries.size());
+      const std::size_t joint = listed[first + g];
+      for (int a = 0; a < 3; ++a)
+      {
+        Interpolate(kind, gathered.X.data(), gathered.Y[a].data(), n, queries.data(), values.data(),
+          queries.size(), workspace);
+        for (std::size_t q = 0; q < queries.size(); ++q)
+        {
+          if (std::isfinite(values[q]))
+          {
+            data.Positions[(queryPoses[q] * data.Joints + joint) * 3 + a] = values[q];
+          }
+        }
+      }
+    }
+  }
+}
+
 } // namespace
 
 void Reinterpolate(Interpolant kind, const double* times, std::size_t poses, std::size_t joints,
@@ -655,6 +774,27 @@ void Reinterpolate(Interpolant kind, const double* times, std::size_t poses, std
       break;
     case Interpolant::CubicNotAKnot:
       Run<SplineStream>(data, poses, missing, listed, {});
+      break;
+    case Interpolant::Nearest:
+      Run<LocalStream<Interpolant::Nearest>>(data, poses, missing, listed, {});
+      break;
+    case Interpolant::NearestUp:
+      Run<LocalStream<Interpolant::NearestUp>>(data, poses, missing, listed, {});
+      break;
+    case Interpolant::Previous:
+      Run<LocalStream<Interpolant::Previous>>(data, poses, missing, listed, {});
+      break;
+    case Interpolant::Next:
+      Run<LocalStream<Interpolant::Next>>(data, poses, missing, listed, {});
+      break;
+    case Interpolant::Zero:
+      Run<LocalStream<Interpolant::Zero>>(data, poses, missing, listed, {});
+      break;
+    case Interpolant::SLinear:
+      Run<LocalStream<Interpolant::SLinear>>(data, poses, missing, listed, {});
+      break;
+    case Interpolant::Quadratic:
+      ReinterpolateGathered(kind, data, poses, missing, listed);
       break;
     case Interpolant::Akima:
     {

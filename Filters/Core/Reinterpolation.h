@@ -15,10 +15,13 @@ namespace jitter
 // with the interpolant `kind` through all the joint's other samples that are not missing
 // (its knots), as Interpolate() would from the gathered knots.
 //
-// It makes one pass over the poses (two for Akima, whose threshold needs the largest
+// The quadratic B-spline is solved whole per joint axis instead (Interpolate() on the
+// gathered knots), in O(n). The other kinds stream:
+// it makes one pass over the poses (two for Akima, whose threshold needs the largest
 // weight of the whole axis), visiting the listed joints of each pose together, and
 // evaluates each artifact as soon as the knots it depends on have gone by: PCHIP and Akima
-// depend on the two or three knots either side, so their results are Interpolate()'s to
+// depend on the two or three knots either side (the interp1d kinds on the two around the
+// sample), so their results are Interpolate()'s to
 // the bit. The not-a-knot spline couples every knot: its system is eliminated as the knots
 // come, and each artifact's back-substitution starts where the neglected rest of the
 // recording weighs less than 2^-60 of the derivative there (each row divides it by more

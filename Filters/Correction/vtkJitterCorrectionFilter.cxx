@@ -50,12 +50,20 @@ static_assert(
     vtkJitterCorrectionFilter::MILLISECONDS == static_cast<int>(jitter::WindowUnit::Milliseconds) &&
     jitter::NumberOfWindowUnits == 3,
   "the window units differ from the core's");
-static_assert(vtkJitterCorrectionFilter::DEFAULT == static_cast<int>(jitter::Method::Default) &&
-                vtkJitterCorrectionFilter::LINEAR == static_cast<int>(jitter::Method::Linear) &&
-                vtkJitterCorrectionFilter::CUBIC == static_cast<int>(jitter::Method::Cubic) &&
-                vtkJitterCorrectionFilter::PCHIP == static_cast<int>(jitter::Method::Pchip) &&
-                vtkJitterCorrectionFilter::AKIMA == static_cast<int>(jitter::Method::Akima) &&
-                jitter::NumberOfMethods == 5,
+static_assert(
+  vtkJitterCorrectionFilter::DEFAULT == static_cast<int>(jitter::Method::Default) &&
+    vtkJitterCorrectionFilter::LINEAR == static_cast<int>(jitter::Method::Linear) &&
+    vtkJitterCorrectionFilter::CUBIC == static_cast<int>(jitter::Method::Cubic) &&
+    vtkJitterCorrectionFilter::PCHIP == static_cast<int>(jitter::Method::Pchip) &&
+    vtkJitterCorrectionFilter::AKIMA == static_cast<int>(jitter::Method::Akima) &&
+    vtkJitterCorrectionFilter::NEAREST == static_cast<int>(jitter::Method::Nearest) &&
+    vtkJitterCorrectionFilter::NEAREST_UP == static_cast<int>(jitter::Method::NearestUp) &&
+    vtkJitterCorrectionFilter::PREVIOUS == static_cast<int>(jitter::Method::Previous) &&
+    vtkJitterCorrectionFilter::NEXT == static_cast<int>(jitter::Method::Next) &&
+    vtkJitterCorrectionFilter::ZERO == static_cast<int>(jitter::Method::Zero) &&
+    vtkJitterCorrectionFilter::SLINEAR == static_cast<int>(jitter::Method::SLinear) &&
+    vtkJitterCorrectionFilter::QUADRATIC == static_cast<int>(jitter::Method::Quadratic) &&
+    jitter::NumberOfMethods == 12,
   "the interpolation methods differ from the core's");
 static_assert(
   vtkJitterCorrectionFilter::MILLIMETERS == static_cast<int>(jitter::NumberOfLengthUnits),

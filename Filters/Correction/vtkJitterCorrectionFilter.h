@@ -67,7 +67,14 @@ public:
     LINEAR = 1,
     CUBIC = 2,
     PCHIP = 3,
-    AKIMA = 4
+    AKIMA = 4,
+    NEAREST = 5,
+    NEAREST_UP = 6,
+    PREVIOUS = 7,
+    NEXT = 8,
+    ZERO = 9,
+    SLINEAR = 10,
+    QUADRATIC = 11
   };
 
   enum LengthUnits
@@ -110,8 +117,12 @@ public:
   ///@{
   /**
    * How corrected samples are estimated. DEFAULT: the straight line between the two poses
-   * that bound the artifact. LINEAR, CUBIC (not-a-knot spline), PCHIP (monotone cubic) and
-   * AKIMA re-estimate every corrected sample from all the joint's remaining samples.
+   * that bound the artifact. The others re-estimate every corrected sample from all the
+   * joint's remaining samples: LINEAR, CUBIC (not-a-knot spline), PCHIP (monotone cubic),
+   * AKIMA, and SciPy's interp1d kinds as the reference toolbox offers them: NEAREST (a
+   * sample on the midpoint takes the earlier one), NEAREST_UP (the later one), PREVIOUS,
+   * NEXT, ZERO (the previous sample), SLINEAR (degree-1 B-spline), QUADRATIC (the
+   * interpolating degree-2 B-spline). See Documentation/Algorithm.md.
    */
   vtkSetMacro(InterpolationMethod, int);
   vtkGetMacro(InterpolationMethod, int);

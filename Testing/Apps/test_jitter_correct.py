@@ -35,9 +35,11 @@ def run(*arguments):
 
 class GoldenThroughTheTool(unittest.TestCase):
     def test_every_case(self):
-        with open(os.path.join(GOLDEN, "cases.json")) as handle:
-            cases = json.load(handle)
-        self.assertGreaterEqual(len(cases), 18)
+        cases = []
+        for name in ("cases.json", "cases-interp1d.json"):
+            with open(os.path.join(GOLDEN, name)) as handle:
+                cases += json.load(handle)
+        self.assertGreaterEqual(len(cases), 36)
         folder = tempfile.mkdtemp(prefix="jitter-cli-")
         try:
             for case in cases:

@@ -83,6 +83,13 @@ BENCHMARK_CAPTURE(CorrectInPlace, Default, jitter::Method::Default)->Apply(Sizes
 BENCHMARK_CAPTURE(CorrectInPlace, Cubic, jitter::Method::Cubic)->Apply(Sizes);
 BENCHMARK_CAPTURE(CorrectInPlace, PCHIP, jitter::Method::Pchip)->Apply(Sizes);
 BENCHMARK_CAPTURE(CorrectInPlace, Akima, jitter::Method::Akima)->Apply(Sizes);
+BENCHMARK_CAPTURE(CorrectInPlace, Nearest, jitter::Method::Nearest)->Apply(Sizes);
+BENCHMARK_CAPTURE(CorrectInPlace, NearestUp, jitter::Method::NearestUp)->Apply(Sizes);
+BENCHMARK_CAPTURE(CorrectInPlace, Previous, jitter::Method::Previous)->Apply(Sizes);
+BENCHMARK_CAPTURE(CorrectInPlace, Next, jitter::Method::Next)->Apply(Sizes);
+BENCHMARK_CAPTURE(CorrectInPlace, Zero, jitter::Method::Zero)->Apply(Sizes);
+BENCHMARK_CAPTURE(CorrectInPlace, SLinear, jitter::Method::SLinear)->Apply(Sizes);
+BENCHMARK_CAPTURE(CorrectInPlace, Quadratic, jitter::Method::Quadratic)->Apply(Sizes);
 BENCHMARK_CAPTURE(Correct, Default, jitter::Method::Default)->Apply(Sizes);
 BENCHMARK_CAPTURE(Correct, Cubic, jitter::Method::Cubic)->Apply(Sizes);
 BENCHMARK_CAPTURE(Correct, PCHIP, jitter::Method::Pchip)->Apply(Sizes);

@@ -19,10 +19,14 @@ std::string GoldenDirectory()
   return JITTER_GOLDEN_DIR;
 }
 
-std::vector<GoldenCase> LoadGoldenCases(const std::string& method)
+namespace
 {
-  const std::string directory = GoldenDirectory();
-  const std::string path = directory + "/cases.json";
+
+// The cases of one file of the reference folder.
+void LoadFile(const std::string& directory, const std::string& name, const std::string& method,
+  std::vector<GoldenCase>& cases)
+{
+  const std::string path = directory + "/" + name;
   std::ifstream file(path);
   if (!file)
   {
@@ -35,7 +39,6 @@ std::vector<GoldenCase> LoadGoldenCases(const std::string& method)
   {
     throw std::runtime_error(path + ": not a JSON array of cases: " + errors);
   }
-  std::vector<GoldenCase> cases;
   for (const Json::Value& entry : root)
   {
     GoldenCase c;
@@ -59,9 +62,21 @@ std::vector<GoldenCase> LoadGoldenCases(const std::string& method)
       cases.push_back(c);
     }
   }
+}
+
+} // namespace
+
+std::vector<GoldenCase> LoadGoldenCases(const std::string& method)
+{
+  const std::string directory = GoldenDirectory();
+  std::vector<GoldenCase> cases;
+  for (const char* name : { "cases.json", "cases-interp1d.json" })
+  {
+    LoadFile(directory, name, method, cases);
+  }
   if (cases.empty())
   {
-    throw std::runtime_error(path + ": no case with method '" + method + "'");
+    throw std::runtime_error(directory + ": no case with method '" + method + "'");
   }
   return cases;
 }

@@ -20,7 +20,7 @@ struct GoldenCase
   double VelocityThreshold = 0.0;
   double Window = 0.0;
   std::string WindowUnit; // poses, s, ms
-  std::string Method;     // default, linear, cubic, pchip, akima
+  std::string Method;     // default, linear, cubic, pchip, akima, interp1d_<kind>
   std::size_t Jumps = 0;
   std::size_t Twitches = 0;
   std::size_t CorrectedPoints = 0;
@@ -34,10 +34,25 @@ inline void PrintTo(const GoldenCase& c, std::ostream* os)
   *os << c.Name;
 }
 
+// The case's name as a test name: letters, digits and underscores (nearest-up becomes
+// nearest_up).
+inline std::string TestName(const GoldenCase& c)
+{
+  std::string name = c.Name;
+  for (char& ch : name)
+  {
+    const bool word =
+      (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_';
+    ch = word ? ch : '_';
+  }
+  return name;
+}
+
 // The folder of the golden files (compiled in; JITTER_GOLDEN_DIR in the environment wins).
 std::string GoldenDirectory();
 
-// Every case of cases.json, or only those whose method is `method` when it is not empty.
+// Every case of cases.json and cases-interp1d.json, or only those whose method is `method`
+// when it is not empty.
 // Throws std::runtime_error when the file is missing or malformed.
 std::vector<GoldenCase> LoadGoldenCases(const std::string& method = std::string());
 

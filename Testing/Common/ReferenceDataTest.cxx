@@ -18,7 +18,7 @@ TEST(ReferenceData, CasesAreReadable)
   {
     FAIL() << error.what();
   }
-  EXPECT_GE(cases.size(), 18u);
+  EXPECT_GE(cases.size(), 36u); // 18 of cases.json, 18 of cases-interp1d.json
   for (const auto& c : cases)
   {
     EXPECT_TRUE(std::ifstream(c.Input).good()) << c.Input;

@@ -3,6 +3,7 @@ add_executable(JitterCoreTests
   EffectiveWindowTest.cxx
   GoldenCasesTest.cxx
   InterpolantsTest.cxx
+  Interp1dKindsTest.cxx
   MissingDataTest.cxx
   ReinterpolationTest.cxx
   TablesTest.cxx

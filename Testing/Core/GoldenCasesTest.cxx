@@ -33,10 +33,17 @@ jitter::WindowUnit UnitOf(const std::string& unit)
 
 jitter::Method MethodOf(const std::string& method)
 {
-  const char* const names[] = { "default", "linear", "cubic", "pchip", "akima" };
-  for (int m = 0; m < 5; ++m)
+  // As the reference toolbox spells them, by value; interp1d_linear and interp1d_cubic
+  // are the linear and cubic methods.
+  const char* const names[] = { "default", "linear", "cubic", "pchip", "akima", "interp1d_nearest",
+    "interp1d_nearest-up", "interp1d_previous", "interp1d_next", "interp1d_zero",
+    "interp1d_slinear", "interp1d_quadratic" };
+  const std::string name = method == "interp1d_linear"  ? "linear"
+                           : method == "interp1d_cubic" ? "cubic"
+                                                        : method;
+  for (int m = 0; m < 12; ++m)
   {
-    if (method == names[m])
+    if (name == names[m])
     {
       return static_cast<jitter::Method>(m);
     }
@@ -99,7 +106,7 @@ TEST_P(GoldenCaseTest, MatchesReferenceOutput)
 
 std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
 {
-  return info.param.Name;
+  return jitter_testing::TestName(info.param);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -206,7 +206,11 @@ struct Kind
 };
 
 const Kind Kinds[] = { { Interpolant::Linear, 0.0, "linear" }, { Interpolant::Pchip, 0.0, "pchip" },
-  { Interpolant::Akima, 0.0, "akima" }, { Interpolant::CubicNotAKnot, 1e-15, "cubic" } };
+  { Interpolant::Akima, 0.0, "akima" }, { Interpolant::CubicNotAKnot, 1e-15, "cubic" },
+  { Interpolant::Nearest, 0.0, "nearest" }, { Interpolant::NearestUp, 0.0, "nearest-up" },
+  { Interpolant::Previous, 0.0, "previous" }, { Interpolant::Next, 0.0, "next" },
+  { Interpolant::Zero, 0.0, "zero" }, { Interpolant::SLinear, 0.0, "slinear" },
+  { Interpolant::Quadratic, 0.0, "quadratic" } };
 
 TEST(Reinterpolation, LongDirtyRecordingsMatchTheWholeArrayInterpolants)
 {

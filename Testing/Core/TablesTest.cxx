@@ -21,30 +21,54 @@ using jitter::Method;
 
 TEST(MethodTable, ValuesNamesAndInterpolants)
 {
-  ASSERT_EQ(jitter::NumberOfMethods, 5u);
-  const char* names[] = { "default", "linear", "cubic", "pchip", "akima" };
+  ASSERT_EQ(jitter::NumberOfMethods, 12u);
+  // The reference toolbox's spellings, by value, and the short names the command line
+  // takes too.
+  const char* names[] = { "default", "linear", "cubic", "pchip", "akima", "interp1d_nearest",
+    "interp1d_nearest-up", "interp1d_previous", "interp1d_next", "interp1d_zero",
+    "interp1d_slinear", "interp1d_quadratic" };
+  const char* aliases[] = { nullptr, "interp1d_linear", "interp1d_cubic", nullptr, nullptr,
+    "nearest", "nearest-up", "previous", "next", "zero", "slinear", "quadratic" };
+  const char* labels[] = { "Default", "Linear", "Cubic", "PCHIP", "Akima", "Nearest", "Nearest Up",
+    "Previous", "Next", "Zero", "SLinear", "Quadratic" };
   const jitter::Interpolant kinds[] = { jitter::Interpolant::Linear, jitter::Interpolant::Linear,
-    jitter::Interpolant::CubicNotAKnot, jitter::Interpolant::Pchip, jitter::Interpolant::Akima };
-  for (int i = 0; i < 5; ++i)
+    jitter::Interpolant::CubicNotAKnot, jitter::Interpolant::Pchip, jitter::Interpolant::Akima,
+    jitter::Interpolant::Nearest, jitter::Interpolant::NearestUp, jitter::Interpolant::Previous,
+    jitter::Interpolant::Next, jitter::Interpolant::Zero, jitter::Interpolant::SLinear,
+    jitter::Interpolant::Quadratic };
+  for (int i = 0; i < 12; ++i)
   {
     const jitter::MethodInfo* entry = jitter::FindMethod(static_cast<Method>(i));
     ASSERT_NE(entry, nullptr) << i;
     EXPECT_EQ(static_cast<int>(entry->Value), i);
     EXPECT_STREQ(entry->Name, names[i]);
+    EXPECT_STREQ(entry->Label, labels[i]);
     EXPECT_EQ(entry->Reinterpolates, i != 0) << names[i];
     if (entry->Reinterpolates)
     {
       EXPECT_EQ(entry->Kind, kinds[i]) << names[i];
     }
     EXPECT_EQ(jitter::FindMethod(names[i]), entry);
+    if (aliases[i])
+    {
+      EXPECT_STREQ(entry->Alias, aliases[i]);
+      EXPECT_EQ(jitter::FindMethod(aliases[i]), entry);
+    }
+    else
+    {
+      EXPECT_EQ(entry->Alias, nullptr);
+    }
   }
-  EXPECT_EQ(jitter::FindMethod(static_cast<Method>(5)), nullptr);
+  EXPECT_EQ(jitter::FindMethod(static_cast<Method>(12)), nullptr);
   EXPECT_EQ(jitter::FindMethod(static_cast<Method>(-1)), nullptr);
   // The command line takes the names exactly as the reference toolbox spells them.
   EXPECT_EQ(jitter::FindMethod("PCHIP"), nullptr);
+  EXPECT_EQ(jitter::FindMethod("interp1d_pchip"), nullptr);
   EXPECT_EQ(jitter::FindMethod("spline"), nullptr);
   EXPECT_EQ(jitter::FindMethod(""), nullptr);
-  EXPECT_EQ(jitter::MethodChoices(), "Default (0), Linear (1), Cubic (2), PCHIP (3) or Akima (4)");
+  EXPECT_EQ(jitter::MethodChoices(),
+    "Default (0), Linear (1), Cubic (2), PCHIP (3), Akima (4), Nearest (5), Nearest Up (6), "
+    "Previous (7), Next (8), Zero (9), SLinear (10) or Quadratic (11)");
 }
 
 TEST(WindowUnitTable, ValuesAndNames)

@@ -42,14 +42,24 @@ TEST_P(FilterGoldenTest, EveryTimeStepMatchesTheReference)
   filter->SetWindowUnit(c.WindowUnit == "poses" ? vtkJitterCorrectionFilter::POSES
                         : c.WindowUnit == "s"   ? vtkJitterCorrectionFilter::SECONDS
                                                 : vtkJitterCorrectionFilter::MILLISECONDS);
-  const char* const methods[] = { "default", "linear", "cubic", "pchip", "akima" };
-  for (int m = 0; m < 5; ++m)
+  // As the reference toolbox spells them, by value; interp1d_linear and interp1d_cubic
+  // are the linear and cubic methods.
+  const char* const methods[] = { "default", "linear", "cubic", "pchip", "akima",
+    "interp1d_nearest", "interp1d_nearest-up", "interp1d_previous", "interp1d_next",
+    "interp1d_zero", "interp1d_slinear", "interp1d_quadratic" };
+  const std::string method = c.Method == "interp1d_linear"  ? "linear"
+                             : c.Method == "interp1d_cubic" ? "cubic"
+                                                            : c.Method;
+  int chosen = -1;
+  for (int m = 0; m < 12; ++m)
   {
-    if (c.Method == methods[m])
+    if (method == methods[m])
     {
-      filter->SetInterpolationMethod(m);
+      chosen = m;
     }
   }
+  ASSERT_GE(chosen, 0) << "unknown method " << c.Method;
+  filter->SetInterpolationMethod(chosen);
   vtkNew<jitter_testing::MessageObserver> messages;
   filter->AddObserver(vtkCommand::ErrorEvent, messages);
 
@@ -122,7 +132,7 @@ TEST_P(FilterGoldenTest, EveryTimeStepMatchesTheReference)
 
 std::string CaseName(const ::testing::TestParamInfo<GoldenCase>& info)
 {
-  return info.param.Name;
+  return jitter_testing::TestName(info.param);
 }
 
 INSTANTIATE_TEST_SUITE_P(

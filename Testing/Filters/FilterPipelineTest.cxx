@@ -276,7 +276,7 @@ TEST(FilterPipeline, InvalidPropertiesAreErrorsAndTheOutputIsEmpty)
     { "Window in poses must be a whole number",
       [](vtkJitterCorrectionFilter* f) { f->SetWindow(2.5); } },
     { "WindowUnit", [](vtkJitterCorrectionFilter* f) { f->SetWindowUnit(7); } },
-    { "InterpolationMethod", [](vtkJitterCorrectionFilter* f) { f->SetInterpolationMethod(9); } },
+    { "InterpolationMethod", [](vtkJitterCorrectionFilter* f) { f->SetInterpolationMethod(12); } },
     { "LengthUnit", [](vtkJitterCorrectionFilter* f) { f->SetLengthUnit(-1); } },
   };
   for (const Case& c : cases)
@@ -359,8 +359,11 @@ TEST(FilterPipeline, TreatZerosAsMissing)
 
 TEST(FilterPipeline, EveryInterpolationMethodCorrectsTheTwitch)
 {
-  for (int method = vtkJitterCorrectionFilter::DEFAULT; method <= vtkJitterCorrectionFilter::AKIMA;
-       ++method)
+  // Those that reproduce a straight line (the step kinds of interp1d do not).
+  for (const int method : { vtkJitterCorrectionFilter::DEFAULT, vtkJitterCorrectionFilter::LINEAR,
+         vtkJitterCorrectionFilter::CUBIC, vtkJitterCorrectionFilter::PCHIP,
+         vtkJitterCorrectionFilter::AKIMA, vtkJitterCorrectionFilter::SLINEAR,
+         vtkJitterCorrectionFilter::QUADRATIC })
   {
     Pipeline pipeline;
     pipeline.Filter->SetInterpolationMethod(method);
@@ -401,9 +404,8 @@ TEST(FilterPipeline, SameResultWhateverTheNumberOfThreads)
   };
   const std::string backend = vtkSMPTools::GetBackend();
   ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
-  for (const int method : { vtkJitterCorrectionFilter::DEFAULT, vtkJitterCorrectionFilter::LINEAR,
-         vtkJitterCorrectionFilter::CUBIC, vtkJitterCorrectionFilter::PCHIP,
-         vtkJitterCorrectionFilter::AKIMA })
+  for (int method = vtkJitterCorrectionFilter::DEFAULT;
+       method <= vtkJitterCorrectionFilter::QUADRATIC; ++method)
   {
     std::vector<double> reference;
     std::vector<vtkIdType> referenceRows;

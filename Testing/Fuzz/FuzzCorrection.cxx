@@ -46,7 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   parameters.Window = (flags & 2)                                    ? bytes.Double()
                       : parameters.Unit == jitter::WindowUnit::Poses ? bytes.Byte() % 12
                                                                      : bytes.Byte() / 32.0;
-  parameters.InterpolationMethod = static_cast<jitter::Method>(bytes.Byte() % 5);
+  parameters.InterpolationMethod = static_cast<jitter::Method>(bytes.Byte() % 12);
   parameters.CorrectTwitches = (flags & 4) == 0;
   parameters.CorrectJumps = (flags & 8) == 0;
   parameters.TreatZerosAsMissing = (flags & 16) != 0;

@@ -48,8 +48,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 {
   Bytes bytes(data, size);
   const jitter::Interpolant kinds[] = { jitter::Interpolant::Linear,
-    jitter::Interpolant::CubicNotAKnot, jitter::Interpolant::Pchip, jitter::Interpolant::Akima };
-  const jitter::Interpolant kind = kinds[bytes.Byte() % 4];
+    jitter::Interpolant::CubicNotAKnot, jitter::Interpolant::Pchip, jitter::Interpolant::Akima,
+    jitter::Interpolant::Nearest, jitter::Interpolant::NearestUp, jitter::Interpolant::Previous,
+    jitter::Interpolant::Next, jitter::Interpolant::Zero, jitter::Interpolant::SLinear,
+    jitter::Interpolant::Quadratic };
+  const jitter::Interpolant kind = kinds[bytes.Byte() % (sizeof(kinds) / sizeof(kinds[0]))];
   const std::size_t joints = 1 + bytes.Byte() % 3;
 
   std::vector<double> times;

@@ -39,8 +39,11 @@ def read_table(path):
 
 
 def golden_cases(golden_dir, method=None):
-    with open(os.path.join(golden_dir, "cases.json")) as handle:
-        cases = json.load(handle)
+    """The cases of cases.json and cases-interp1d.json."""
+    cases = []
+    for name in ("cases.json", "cases-interp1d.json"):
+        with open(os.path.join(golden_dir, name)) as handle:
+            cases += json.load(handle)
     return [c for c in cases if method is None or c["method"] == method]
 
 

@@ -118,6 +118,16 @@ _, want, _ = read_table(os.path.join(GOLDEN, "expected", "steady30_1_0p25_s_cubi
 worst = max(abs(a - b) for r, w in zip(rows, want) for a, b in zip(r, w))
 check(worst <= 1e-9, "cubic, 0.25 s: differs from the reference by %g" % worst)
 
+# The reference toolbox's interp1d spellings and their short forms.
+for method, expected in (("interp1d_quadratic", "steady30_1p0_5_poses_interp1d_quadratic.tsv"),
+                         ("nearest-up", "steady30_1p0_5_poses_interp1d_nearest-up.tsv")):
+    folder = os.path.join(WORK, method)
+    result = run([PVBATCH, SCRIPT, inputs, folder, "--method", method])
+    _, rows, _ = read_table(os.path.join(folder, "steady30.tsv"))
+    _, want, _ = read_table(os.path.join(GOLDEN, "expected", expected))
+    worst = max(abs(a - b) for r, w in zip(rows, want) for a, b in zip(r, w))
+    check(worst <= 1e-9, "%s: differs from the reference by %g" % (method, worst))
+
 # Usage errors.
 result = run([PVBATCH, SCRIPT, inputs, inputs])
 check(result.returncode == 2 and "must not be INPUT_DIR" in result.stderr,

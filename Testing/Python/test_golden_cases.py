@@ -13,7 +13,10 @@ PLUGIN, GOLDEN, _ = arguments()
 simple = load_plugin(PLUGIN)
 UNITS = {"poses": "Poses", "s": "Seconds", "ms": "Milliseconds"}
 METHODS = {"default": "Default", "linear": "Linear", "cubic": "Cubic", "pchip": "PCHIP",
-           "akima": "Akima"}
+           "akima": "Akima", "interp1d_linear": "Linear", "interp1d_cubic": "Cubic",
+           "interp1d_nearest": "Nearest", "interp1d_nearest-up": "Nearest Up",
+           "interp1d_previous": "Previous", "interp1d_next": "Next", "interp1d_zero": "Zero",
+           "interp1d_slinear": "SLinear", "interp1d_quadratic": "Quadratic"}
 
 
 class GoldenCases(unittest.TestCase):

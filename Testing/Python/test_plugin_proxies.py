@@ -38,7 +38,8 @@ class Proxies(unittest.TestCase):
         self.assertEqual(c.LengthUnit, "Auto")
         self.assertEqual(c.TreatZerosAsMissing, 0)
         self.assertEqual(c.GetProperty("InterpolationMethod").Available,
-                         ["Default", "Linear", "Cubic", "PCHIP", "Akima"])
+                         ["Default", "Linear", "Cubic", "PCHIP", "Akima", "Nearest",
+                          "Nearest Up", "Previous", "Next", "Zero", "SLinear", "Quadratic"])
         self.assertEqual(c.GetProperty("WindowUnit").Available,
                          ["Poses", "Seconds", "Milliseconds"])
         self.assertEqual(c.GetProperty("LengthUnit").Available,
