@@ -79,49 +79,6 @@ void EvaluateTwoKnot(Interpolant kind, const double* x, const double* y, std::si
     [&](std::size_t i, double v) { return TwoKnotValue(kind, x[i], x[i + 1], y[i], y[i + 1], v); });
 }
 
-// make_interp_spline(k=2) (n >= 3): the coefficients from the collocation system, which is
-// tridiagonal (each site meets three B-splines), by the Thomas algorithm like the cubic
-// spline's; then each query from the three B-splines of its knot span.
-void EvaluateQuadratic(const double* x, const double* y, std::size_t n, const double* queries,
-  double* values, std::size_t m, InterpolationWorkspace& w)
-{
-  const auto site = [x](std::size_t i) { return x[i]; };
-  const auto knot = [&](std::size_t j) { return QuadraticKnot(site, n, j); };
-  std::vector<double>& super = w.Super;
-  std::vector<double>& pivots = w.Pivots; // 1 / pivot
-  std::vector<double>& c = w.Derivatives; // right-hand side, then the coefficients
-  super.assign(n, 0.0);
-  pivots.assign(n, 0.0);
-  c.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const QuadraticRow row = QuadraticCollocationRow(site, knot, i, n);
-    super[i] = row.Super;
-    if (i == 0)
-    {
-      pivots[0] = 1.0 / row.Diagonal;
-      c[0] = y[0];
-      continue;
-    }
-    const double factor = row.Sub * pivots[i - 1];
-    pivots[i] = 1.0 / (row.Diagonal - factor * super[i - 1]);
-    c[i] = y[i] - factor * c[i - 1];
-  }
-  c[n - 1] *= pivots[n - 1];
-  for (std::size_t i = n - 1; i-- > 0;)
-  {
-    c[i] = (c[i] - super[i] * c[i + 1]) * pivots[i];
-  }
-  ForEachQueryAt(x, y, n, queries, values, m,
-    [&](std::size_t k, double v)
-    {
-      const std::size_t j = QuadraticQuerySpan(knot, k, n, v);
-      double b[3];
-      QuadraticBasis(knot, j, v, b);
-      return QuadraticValue(c[j - 2], c[j - 1], c[j], b);
-    });
-}
-
 void ParabolaDerivatives(const double* x, InterpolationWorkspace& w)
 {
   w.Derivatives.resize(3);
@@ -208,6 +165,82 @@ void CubicDerivatives(const double* x, std::size_t n, InterpolationWorkspace& w)
 
 } // namespace
 
+// make_interp_spline(k=2): the coefficients from the collocation system, which is
+// tridiagonal (each site meets three B-splines), by the Thomas algorithm like the cubic
+// spline's, factorized once for every axis; then each query from the three B-splines of
+// its knot span, found once for every axis.
+void InterpolateQuadratic(const double* x, std::size_t n, const double* y, std::size_t stride,
+  std::size_t axes, const double* queries, double* values, std::size_t m, InterpolationWorkspace& w)
+{
+  const auto site = [x](std::size_t i) { return x[i]; };
+  const auto knot = [&](std::size_t j) { return QuadraticKnot(site, n, j); };
+  // One pass makes each row, eliminates it and carries every axis's right-hand side along;
+  // a second substitutes back. Every element is written before it is read: the vectors are
+  // resized, not cleared (the workspace serves many joints).
+  std::vector<double>& super = w.Super;
+  std::vector<double>& pivots = w.Pivots; // 1 / pivot
+  std::vector<double>& c = w.Derivatives; // right-hand sides, then the coefficients
+  super.resize(n);
+  pivots.resize(n);
+  c.resize(n * axes);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const QuadraticRow row = QuadraticCollocationRow(site, knot, i, n);
+    super[i] = row.Super;
+    if (i == 0)
+    {
+      pivots[0] = 1.0 / row.Diagonal;
+      for (std::size_t a = 0; a < axes; ++a)
+      {
+        c[a] = y[a];
+      }
+      continue;
+    }
+    const double factor = row.Sub * pivots[i - 1];
+    pivots[i] = 1.0 / (row.Diagonal - factor * super[i - 1]);
+    for (std::size_t a = 0; a < axes; ++a)
+    {
+      c[i * axes + a] = y[i * stride + a] - factor * c[(i - 1) * axes + a];
+    }
+  }
+  for (std::size_t a = 0; a < axes; ++a)
+  {
+    c[(n - 1) * axes + a] *= pivots[n - 1];
+  }
+  for (std::size_t i = n - 1; i-- > 0;)
+  {
+    for (std::size_t a = 0; a < axes; ++a)
+    {
+      c[i * axes + a] = (c[i * axes + a] - super[i] * c[(i + 1) * axes + a]) * pivots[i];
+    }
+  }
+  std::size_t k = 0;
+  for (std::size_t q = 0; q < m; ++q)
+  {
+    const double v = queries[q];
+    while (k + 2 < n && v >= x[k + 1])
+    {
+      ++k;
+    }
+    if (v == x[k + 1])
+    {
+      for (std::size_t a = 0; a < axes; ++a)
+      {
+        values[q * stride + a] = y[(k + 1) * stride + a];
+      }
+      continue;
+    }
+    const std::size_t j = QuadraticQuerySpan(knot, k, n, v);
+    double b[3];
+    QuadraticBasis(knot, j, v, b);
+    for (std::size_t a = 0; a < axes; ++a)
+    {
+      values[q * stride + a] =
+        QuadraticValue(c[(j - 2) * axes + a], c[(j - 1) * axes + a], c[j * axes + a], b);
+    }
+  }
+}
+
 void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
   const double* queries, double* values, std::size_t m, InterpolationWorkspace& workspace)
 {
@@ -223,7 +256,7 @@ void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t
   }
   if (kind == Interpolant::Quadratic)
   {
-    EvaluateQuadratic(x, y, n, queries, values, m, workspace);
+    InterpolateQuadratic(x, n, y, 1, 1, queries, values, m, workspace);
     return;
   }
   ComputeSlopes(x, y, n, workspace.Slopes);

@@ -6,8 +6,10 @@
 //
 // The correction itself does not call Interpolate(): it re-estimates the artifacts in one
 // stream over the poses (Reinterpolation.h), built on the same formulas
-// (HermiteFormulas.h). Interpolate() is the reference implementation of the whole-array
-// interpolants, kept for the tests and the fuzzers that the stream must equal.
+// (HermiteFormulas.h, Interp1dFormulas.h). Interpolate() is the reference implementation
+// of the whole-array interpolants, kept for the tests and the fuzzers that the stream must
+// equal; only the quadratic B-spline, whose exact result is the whole solve, is computed
+// whole by the correction too (InterpolateQuadratic()).
 #ifndef Interpolants_h
 #define Interpolants_h
 
@@ -54,6 +56,14 @@ struct InterpolationWorkspace
 
 void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t n,
   const double* queries, double* values, std::size_t m, InterpolationWorkspace& workspace);
+
+// The quadratic B-spline of several value sets on the same n >= 3 sites at once, as
+// Interpolate(Quadratic) gives each: axis a of site i is y[i * stride + a], and axis a of
+// query q goes to values[q * stride + a], for a < axes. The collocation system is
+// factorized once for all of them. The correction calls it on three axes.
+void InterpolateQuadratic(const double* x, std::size_t n, const double* y, std::size_t stride,
+  std::size_t axes, const double* queries, double* values, std::size_t m,
+  InterpolationWorkspace& workspace);
 
 } // namespace jitter
 

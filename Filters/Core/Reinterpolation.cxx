@@ -658,33 +658,37 @@ void Run(const Recording& data, std::size_t poses, const std::uint8_t* missing,
 
 // The quadratic B-spline couples every knot of a joint, and the exact result (SciPy's) is
 // the whole solve: the knots and the samples to estimate of a few joints at a time are
-// gathered in one pass over the poses, then each axis is interpolated whole
-// (Interpolate()), in O(n) per joint axis.
-void ReinterpolateGathered(Interpolant kind, const Recording& data, std::size_t poses,
-  const std::uint8_t* missing, const std::vector<std::size_t>& listed)
+// gathered in one pass over the poses, then each joint is interpolated whole, its three
+// axes with one factorization (InterpolateQuadratic()), in O(n) per joint.
+void ReinterpolateGathered(const Recording& data, std::size_t poses, const std::uint8_t* missing,
+  const std::vector<std::size_t>& listed)
 {
   constexpr std::size_t Block = 8;
   struct Gathered
   {
     std::vector<double> X;
-    std::vector<double> Y[3];
+    std::vector<double> Y; // three per knot
     std::vector<std::size_t> QueryPoses;
   };
-  std::vector<Gathered> block(Block);
+  std::vector<Gathered> block(std::min(Block, listed.size()));
+  for (Gathered& gathered : block)
+  {
+    // At most every pose of a joint: reserved once, so that gathering never moves them.
+    gathered.X.reserve(poses);
+    gathered.Y.reserve(3 * poses);
+    gathered.QueryPoses.reserve(poses);
+  }
   std::vector<double> queries;
   std::vector<std::size_t> queryPoses;
-  std::vector<double> values;
+  std::vector<double> values; // three per query
   InterpolationWorkspace workspace;
   for (std::size_t first = 0; first < listed.size(); first += Block)
   {
     const std::size_t count = std::min(Block, listed.size() - first);
     for (std::size_t g = 0; g < count; ++g)
     {
-      block[g].X.clear();
-      for (auto& y : block[g].Y)
-      {
-        y.clear();
-      }
+      block[g].X.clear(); // the capacity stays for the next block
+      block[g].Y.clear();
       block[g].QueryPoses.clear();
     }
     for (std::size_t p = 0; p < poses; ++p)
@@ -703,10 +707,7 @@ void ReinterpolateGathered(Interpolant kind, const Recording& data, std::size_t 
         {
           gathered.X.push_back(data.Times[p]);
           const double* xyz = data.At(p, joint);
-          for (int a = 0; a < 3; ++a)
-          {
-            gathered.Y[a].push_back(xyz[a]);
-          }
+          gathered.Y.insert(gathered.Y.end(), xyz, xyz + 3);
         }
       }
     }
@@ -735,17 +736,34 @@ void ReinterpolateGathered(Interpolant kind, const Recording& data, std::size_t 
       {
         continue;
       }
-      values.resize(queries.size());
-      const std::size_t joint = listed[first + g];
-      for (int a = 0; a < 3; ++a)
+      values.resize(3 * queries.size());
+      if (n >= 3)
       {
-        Interpolate(kind, gathered.X.data(), gathered.Y[a].data(), n, queries.data(), values.data(),
-          queries.size(), workspace);
+        InterpolateQuadratic(gathered.X.data(), n, gathered.Y.data(), 3, 3, queries.data(),
+          values.data(), queries.size(), workspace);
+      }
+      else
+      {
+        // Two knots: the straight line between them, as Interpolate() falls back.
         for (std::size_t q = 0; q < queries.size(); ++q)
         {
-          if (std::isfinite(values[q]))
+          for (int a = 0; a < 3; ++a)
           {
-            data.Positions[(queryPoses[q] * data.Joints + joint) * 3 + a] = values[q];
+            values[3 * q + a] =
+              LineAt(Slope(gathered.X[0], gathered.X[1], gathered.Y[a], gathered.Y[3 + a]),
+                gathered.Y[a], queries[q] - gathered.X[0]);
+          }
+        }
+      }
+      const std::size_t joint = listed[first + g];
+      for (std::size_t q = 0; q < queries.size(); ++q)
+      {
+        double* target = data.Positions + (queryPoses[q] * data.Joints + joint) * 3;
+        for (int a = 0; a < 3; ++a)
+        {
+          if (std::isfinite(values[3 * q + a]))
+          {
+            target[a] = values[3 * q + a];
           }
         }
       }
@@ -794,7 +812,7 @@ void Reinterpolate(Interpolant kind, const double* times, std::size_t poses, std
       Run<LocalStream<Interpolant::SLinear>>(data, poses, missing, listed, {});
       break;
     case Interpolant::Quadratic:
-      ReinterpolateGathered(kind, data, poses, missing, listed);
+      ReinterpolateGathered(data, poses, missing, listed);
       break;
     case Interpolant::Akima:
     {
