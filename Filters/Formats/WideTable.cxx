@@ -41,6 +41,29 @@ private:
     return key == "timestamp" || key == "timestamps";
   }
 
+  // Tab, else semicolon (the reference toolbox's CSV separator where the decimal mark is a
+  // comma; its numbers still use a dot), else comma.
+  static char DelimiterOf(std::string_view line)
+  {
+    return line.find('\t') != std::string_view::npos  ? '\t'
+           : line.find(';') != std::string_view::npos ? ';'
+                                                       : ',';
+  }
+
+  // A line before the header is a `key<sep>value...` metadata line, unless it has several
+  // values that look like a table: joint columns after a misspelt Timestamp, or a data row
+  // with no header before it.
+  static bool IsMetadataLine(const std::vector<std::string_view>& cells)
+  {
+    if (cells.size() <= 2)
+    {
+      return true;
+    }
+    double number = 0.0;
+    return SplitAxisColumn(cells[1]).second < 0 &&
+           ParseDouble(cells[0], number) != NumberText::Valid;
+  }
+
   void ReadPreamble()
   {
     std::string_view line;
@@ -50,22 +73,26 @@ private:
       {
         continue;
       }
-      // The header decides the separator; a metadata line may use either.
-      const char delimiter = line.find('\t') != std::string_view::npos ? '\t' : ',';
+      // The header decides the separator; a metadata line may use any.
+      const char delimiter = DelimiterOf(line);
       const std::vector<std::string_view> cells = Split(line, delimiter);
       if (IsHeaderStart(cells[0]))
       {
         this->ReadHeader(cells, delimiter);
         return;
       }
-      if (cells.size() > 2 || line.find_first_of("\t,") == std::string_view::npos)
+      if (line.find_first_of("\t,;") == std::string_view::npos || !IsMetadataLine(cells))
       {
         this->Text.Fail(this->Text.LineNumber(),
           "expected the header row 'Timestamp<TAB><Joint>_X<TAB><Joint>_Y<TAB><Joint>_Z...' "
           "(or 'key<TAB>value' metadata lines before it), found " +
             Quote(line));
       }
-      this->AddMetadata(std::string(cells[0]), std::string(cells[1]));
+      // A key with several values keeps them all, as the reference toolbox does (a list):
+      // the rest of the line after the key, as it is.
+      const std::string_view value =
+        cells.size() == 2 ? cells[1] : Trim(line.substr(line.find(delimiter) + 1), delimiter);
+      this->AddMetadata(std::string(cells[0]), std::string(value));
     }
     this->Text.Fail(this->Text.LineNumber(), "no header row starting with 'Timestamp' was found");
   }

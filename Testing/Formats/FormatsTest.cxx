@@ -238,3 +238,59 @@ TEST(Skeleton, OtherNamesAreNoKnownSkeleton)
 }
 
 } // namespace
+
+namespace
+{
+
+TEST(WideTable, SemicolonSeparatedAsTheToolboxWritesWhereTheDecimalMarkIsAComma)
+{
+  const jitter::JointTable table = jitter::ParseJointTable(
+    "Subject;anna\nTimestamp;Head_X;Head_Y;Head_Z\n0;1.5;-2;3e-3\n0.1;1.25;2;3\n", "take.csv");
+  EXPECT_EQ(table.Delimiter, ';');
+  EXPECT_EQ(table.JointNames, (std::vector<std::string>{ "Head" }));
+  EXPECT_EQ(table.Times, (std::vector<double>{ 0.0, 0.1 }));
+  EXPECT_EQ(table.Positions, (std::vector<double>{ 1.5, -2.0, 0.003, 1.25, 2.0, 3.0 }));
+  ASSERT_EQ(table.Metadata.size(), 1u);
+  EXPECT_EQ(table.Metadata[0].second, "anna");
+}
+
+TEST(WideTable, MetadataWithSeveralValuesKeepsThemAll)
+{
+  const jitter::JointTable table = jitter::ParseJointTable(
+    "Joints\tHead\tHand\nprocessing_steps,[{'a': 1, 'b': 2}]\nDate\t2024-01-02\n"
+    "Timestamp\tHead_X\tHead_Y\tHead_Z\n0\t1\t2\t3\n",
+    "take.tsv");
+  ASSERT_EQ(table.Metadata.size(), 3u);
+  EXPECT_EQ(table.Metadata[0], (std::pair<std::string, std::string>{ "Joints", "Head\tHand" }));
+  EXPECT_EQ(table.Metadata[1],
+    (std::pair<std::string, std::string>{ "processing_steps", "[{'a': 1, 'b': 2}]" }));
+  EXPECT_EQ(table.Metadata[2], (std::pair<std::string, std::string>{ "Date", "2024-01-02" }));
+  // Written back as read: the values after the key, with the tab the writer puts after it.
+  const std::string text = jitter::FormatJointTable(table, '\t');
+  EXPECT_EQ(text.rfind("Joints\tHead\tHand\nprocessing_steps\t[{'a': 1, 'b': 2}]\n", 0), 0u)
+    << text;
+  EXPECT_EQ(jitter::ParseJointTable(text, "again.tsv").Metadata, table.Metadata);
+}
+
+TEST(WideTable, RowsBeforeTheHeaderAreNotMetadata)
+{
+  // A misspelt Timestamp before joint columns, and a data row with no header, are errors at
+  // their line, not metadata.
+  for (const char* text : { "Time\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n", "0\t1\t2\t3\n0.1\t1\t2\t3\n",
+         "Time;A_X;A_Y;A_Z\n" })
+  {
+    try
+    {
+      jitter::ParseJointTable(text, "take.tsv");
+      ADD_FAILURE() << "parsed " << text;
+    }
+    catch (const jitter::Error& error)
+    {
+      EXPECT_EQ(std::string(error.what()).rfind("take.tsv: line 1: expected the header row", 0),
+        0u)
+        << error.what();
+    }
+  }
+}
+
+} // namespace
