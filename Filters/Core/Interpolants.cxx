@@ -23,42 +23,10 @@ void ComputeSlopes(const double* x, const double* y, std::size_t n, std::vector<
 }
 
 // Walks the sorted queries and the knot intervals together: each query is evaluated on the
-// interval [x[i], x[i+1]) that holds it. A query on a knot gets the knot's value exactly.
+// interval [x[i], x[i+1]) that holds it, as evaluate(i, query). A query on a knot gets the
+// knot's value exactly.
 template<typename Evaluate>
 void ForEachQuery(const double* x, const double* y, std::size_t n, const double* queries,
-  double* values, std::size_t m, Evaluate evaluate)
-{
-  std::size_t i = 0;
-  for (std::size_t q = 0; q < m; ++q)
-  {
-    while (i + 2 < n && queries[q] >= x[i + 1])
-    {
-      ++i;
-    }
-    values[q] = queries[q] == x[i + 1] ? y[i + 1] : evaluate(i, queries[q] - x[i]);
-  }
-}
-
-void EvaluateLinear(const double* x, const double* y, std::size_t n, const double* queries,
-  double* values, std::size_t m)
-{
-  ForEachQuery(x, y, n, queries, values, m,
-    [&](std::size_t i, double dx)
-    { return LineAt(Slope(x[i], x[i + 1], y[i], y[i + 1]), y[i], dx); });
-}
-
-void EvaluateHermite(const double* x, const double* y, std::size_t n, const double* d,
-  const std::vector<double>& slopes, const double* queries, double* values, std::size_t m)
-{
-  ForEachQuery(x, y, n, queries, values, m,
-    [&](std::size_t i, double dx)
-    { return HermiteAt(MakeHermitePiece(x[i + 1] - x[i], y[i], d[i], d[i + 1], slopes[i]), dx); });
-}
-
-// Walks the sorted queries and the knot intervals together, as ForEachQuery, giving the
-// interval and the query itself.
-template<typename Evaluate>
-void ForEachQueryAt(const double* x, const double* y, std::size_t n, const double* queries,
   double* values, std::size_t m, Evaluate evaluate)
 {
   std::size_t i = 0;
@@ -72,10 +40,29 @@ void ForEachQueryAt(const double* x, const double* y, std::size_t n, const doubl
   }
 }
 
+void EvaluateLinear(const double* x, const double* y, std::size_t n, const double* queries,
+  double* values, std::size_t m)
+{
+  ForEachQuery(x, y, n, queries, values, m,
+    [&](std::size_t i, double v)
+    { return LineAt(Slope(x[i], x[i + 1], y[i], y[i + 1]), y[i], v - x[i]); });
+}
+
+void EvaluateHermite(const double* x, const double* y, std::size_t n, const double* d,
+  const std::vector<double>& slopes, const double* queries, double* values, std::size_t m)
+{
+  ForEachQuery(x, y, n, queries, values, m,
+    [&](std::size_t i, double v)
+    {
+      return HermiteAt(
+        MakeHermitePiece(x[i + 1] - x[i], y[i], d[i], d[i + 1], slopes[i]), v - x[i]);
+    });
+}
+
 void EvaluateTwoKnot(Interpolant kind, const double* x, const double* y, std::size_t n,
   const double* queries, double* values, std::size_t m)
 {
-  ForEachQueryAt(x, y, n, queries, values, m,
+  ForEachQuery(x, y, n, queries, values, m,
     [&](std::size_t i, double v) { return TwoKnotValue(kind, x[i], x[i + 1], y[i], y[i + 1], v); });
 }
 
