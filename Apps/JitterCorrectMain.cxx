@@ -121,6 +121,7 @@ int main(int argc, char* argv[])
   }
 
   reader->SetFileName(options.Input.c_str());
+  reader->SetTimeUnit(options.TimeUnit);
   reader->UpdateInformation();
   if (!messages->Errors.empty())
   {

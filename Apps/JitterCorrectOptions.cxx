@@ -87,6 +87,12 @@ std::string JoinMethods(std::size_t begin, std::size_t end)
   return Join(std::vector<std::string>(all.begin() + begin, all.begin() + end));
 }
 
+const std::vector<std::string>& TimeUnitNames()
+{
+  static const std::vector<std::string> names = Names(jitter::TimeUnitTable, { "auto" });
+  return names;
+}
+
 const std::vector<std::string>& LengthUnitNames()
 {
   static const std::vector<std::string> names = Names(jitter::LengthUnitTable, { "auto" });
@@ -123,6 +129,11 @@ std::string JitterCorrectUsage()
          Join(LengthUnitNames()) +
          ": unit of the coordinates (default auto: the\n"
          "                         file's LengthUnit metadata line, else m)\n"
+         "  --time-unit U          " +
+         Join(TimeUnitNames()) +
+         ": unit of the timestamps (default auto: seconds\n"
+         "                         for Qualisys and TRC; for tables, from the first step:\n"
+         "                         1000 or more is 100 ns ticks, 1 or more ms, less s)\n"
          "  --zeros-missing        a joint at (0, 0, 0) is missing, like a NaN coordinate\n"
          "  --quiet                print nothing on success\n"
          "  --help                 print this help\n"
@@ -205,19 +216,24 @@ std::string ParseJitterCorrectOptions(
       }
       options.Method = static_cast<int>(method->Value);
     }
-    else if (argument == "--window-unit" || argument == "--length-unit")
+    else if (argument == "--window-unit" || argument == "--length-unit" ||
+             argument == "--time-unit")
     {
       if (!(why = value(text)).empty())
       {
         return why;
       }
-      const auto& choices = argument == "--window-unit" ? windowUnits : lengthUnits;
+      const auto& choices = argument == "--window-unit" ? windowUnits
+                            : argument == "--time-unit" ? TimeUnitNames()
+                                                        : lengthUnits;
       const int index = Choose(text, choices);
       if (index < 0)
       {
         return argument + " expects " + Join(choices) + ", got '" + text + "'";
       }
-      (argument == "--window-unit" ? options.WindowUnit : options.LengthUnit) = index;
+      (argument == "--window-unit"  ? options.WindowUnit
+        : argument == "--time-unit" ? options.TimeUnit
+                                    : options.LengthUnit) = index;
     }
     else if (argument.size() > 1 && argument[0] == '-')
     {

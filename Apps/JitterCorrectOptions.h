@@ -15,6 +15,7 @@ struct JitterCorrectOptions
   int WindowUnit = 0; // vtkJitterCorrectionFilter::WindowUnits
   int Method = 0;     // vtkJitterCorrectionFilter::InterpolationMethods
   int LengthUnit = 0; // vtkJitterCorrectionFilter::LengthUnits
+  int TimeUnit = 0;   // vtkJointSequenceReader::TimeUnits
   bool CorrectTwitches = true;
   bool CorrectJumps = true;
   bool ZerosMissing = false;

@@ -32,6 +32,8 @@ METHODS = {"default": "Default", "linear": "Linear", "cubic": "Cubic", "pchip": 
 METHODS.update({"interp1d_" + name: label for name, label in list(METHODS.items())
                 if name not in ("default", "pchip", "akima")})
 LENGTH_UNITS = {"auto": "Auto", "m": "Meters", "cm": "Centimeters", "mm": "Millimeters"}
+TIME_UNITS = {"auto": "Auto", "s": "Seconds", "ms": "Milliseconds", "us": "Microseconds",
+              "100ns": "100 Nanoseconds"}
 # Filled in by the build with the plugin it made; --plugin or PV_PLUGIN_PATH otherwise.
 DEFAULT_PLUGIN = "@JITTER_PLUGIN_FILE@"
 
@@ -61,6 +63,9 @@ def parse_arguments(argv):
                         help="leave jumps as they are (labelled, not corrected)")
     parser.add_argument("--length-unit", choices=sorted(LENGTH_UNITS), default="auto",
                         help="unit of the coordinates (default: what the file says, else m)")
+    parser.add_argument("--time-unit", choices=sorted(TIME_UNITS), default="auto",
+                        help="unit of the timestamps (default: seconds for Qualisys and TRC; "
+                             "for tables, from the step between the first two poses)")
     parser.add_argument("--zeros-missing", action="store_true",
                         help="a joint at (0, 0, 0) is missing, like a NaN coordinate")
     parser.add_argument("--plugin", help="the JitterCorrection plugin to load")
@@ -105,6 +110,7 @@ def correct_file(simple, options, source, target):
     errors.watch(reader)
     proxies = [reader]
     try:
+        reader.TimeUnit = TIME_UNITS[options.time_unit]
         reader.FileName = source
         reader.UpdatePipelineInformation()
         if errors.messages:

@@ -32,6 +32,22 @@
           Otherwise, and when off, each joint is a vertex only.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TimeUnit"
+                         label="Time Unit"
+                         command="SetTimeUnit"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="Seconds"/>
+          <Entry value="2" text="Milliseconds"/>
+          <Entry value="3" text="Microseconds"/>
+          <Entry value="4" text="100 Nanoseconds"/>
+        </EnumerationDomain>
+        <Documentation>
+          Unit of the file's timestamps. Auto: seconds where the format states them (Qualisys, TRC), else from the step between the first two poses: 1000 or more is 100 ns ticks, 1 or more milliseconds, less seconds. Time steps are seconds whatever it is.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues"
                             information_only="1"
                             repeatable="1">

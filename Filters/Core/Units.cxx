@@ -46,6 +46,24 @@ double MetresPerUnit(const std::string& unit)
   return 0.0;
 }
 
+const TimeUnitInfo* FindTimeUnit(const std::string& name)
+{
+  for (const TimeUnitInfo& entry : TimeUnitTable)
+  {
+    if (name == entry.Name)
+    {
+      return &entry;
+    }
+  }
+  return nullptr;
+}
+
+const TimeUnitInfo& DetectTimeUnit(const double* times, std::size_t poses)
+{
+  const double step = poses > 1 ? times[1] - times[0] : 0.0;
+  return step >= 1000.0 ? TimeUnitTable[3] : step >= 1.0 ? TimeUnitTable[1] : TimeUnitTable[0];
+}
+
 std::string ResolveLengthUnit(int choice, const std::string& dataUnit, double& metresPerUnit)
 {
   if (choice < 0 || choice > static_cast<int>(NumberOfLengthUnits))

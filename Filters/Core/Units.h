@@ -32,6 +32,31 @@ std::string CanonicalLengthUnit(const std::string& unit);
 // Metres per unit for the units CanonicalLengthUnit() knows; 0 for any other text.
 double MetresPerUnit(const std::string& unit);
 
+// Units of the timestamps a file may hold. Inside, time is always seconds: a timestamp in
+// a unit is divided by the unit's count per second, as the reference toolbox does.
+struct TimeUnitInfo
+{
+  const char* Name;  // as the command line takes it and the TimeUnit field data names it
+  const char* Label; // ParaView
+  double PerSecond;
+};
+
+inline constexpr TimeUnitInfo TimeUnitTable[] = {
+  { "s", "Seconds", 1.0 },
+  { "ms", "Milliseconds", 1e3 },
+  { "us", "Microseconds", 1e6 },
+  { "100ns", "100 Nanoseconds", 1e7 },
+};
+inline constexpr std::size_t NumberOfTimeUnits = sizeof(TimeUnitTable) / sizeof(TimeUnitTable[0]);
+
+// The entry named `name` (exactly), null when there is none.
+const TimeUnitInfo* FindTimeUnit(const std::string& name);
+
+// The reference toolbox's "auto" rule, from the step between the first two timestamps as
+// the file has them: 1000 or more is 100 ns ticks (Kinect), 1 or more milliseconds, less
+// (or a single pose) seconds.
+const TimeUnitInfo& DetectTimeUnit(const double* times, std::size_t poses);
+
 // How a length unit is chosen: from the data (0, "auto"), or the table's entry choice - 1.
 // Gives the metres per unit, or an error naming what is wrong: a choice out of range, or
 // data whose unit is not known (`dataUnit` empty means the data names none: metres).

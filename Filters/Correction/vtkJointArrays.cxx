@@ -47,8 +47,12 @@ void vtkJointArrays::NameUnnamedJoints(std::vector<std::string>& names, vtkIdTyp
 
 std::string vtkJointArrays::LengthUnitOf(vtkDataObject* data)
 {
-  auto* unit = data
-                 ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(LengthUnit))
-                 : nullptr;
-  return unit && unit->GetNumberOfValues() > 0 ? unit->GetValue(0) : std::string();
+  return FieldText(data, LengthUnit);
+}
+
+std::string vtkJointArrays::FieldText(vtkDataObject* data, const char* name)
+{
+  auto* array =
+    data ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name)) : nullptr;
+  return array && array->GetNumberOfValues() > 0 ? array->GetValue(0) : std::string();
 }

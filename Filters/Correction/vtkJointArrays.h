@@ -35,6 +35,9 @@ public:
   /// Field arrays: the unit of the coordinates (a string: m, cm or mm), and the totals
   /// the filter adds.
   static constexpr const char* LengthUnit = "LengthUnit";
+  /// The unit the file's timestamps are in (s, ms, us or 100ns), the one they are written
+  /// back in; TIME_STEPS are seconds whatever it is.
+  static constexpr const char* TimeUnit = "TimeUnit";
   static constexpr const char* NumberOfTwitches = "NumberOfTwitches";
   static constexpr const char* NumberOfJumps = "NumberOfJumps";
   static constexpr const char* NumberOfCorrectedPoints = "NumberOfCorrectedPoints";
@@ -53,6 +56,9 @@ public:
 
   /// The LengthUnit field array's value; empty when there is none.
   static std::string LengthUnitOf(vtkDataObject* data);
+
+  /// The value of the string field array `name`; empty when there is none.
+  static std::string FieldText(vtkDataObject* data, const char* name);
 };
 
 #endif

@@ -175,6 +175,44 @@ bool CanReadJointTableFile(const std::string& path)
   }
 }
 
+void ConvertTimes(JointTable& table, const std::string& choice, const std::string& source)
+{
+  const TimeUnitInfo* unit = nullptr;
+  if (choice == "auto")
+  {
+    unit = table.TimeUnitStated ? &TimeUnitTable[0]
+                                : &DetectTimeUnit(table.Times.data(), table.Times.size());
+  }
+  else if (!(unit = FindTimeUnit(choice)))
+  {
+    std::string names = "auto";
+    for (const TimeUnitInfo& entry : TimeUnitTable)
+    {
+      names += std::string(", ") + entry.Name;
+    }
+    throw Error(source + ": unknown time unit '" + choice + "' (expected " + names + ")");
+  }
+  table.TimeUnit = unit->Name;
+  if (unit->PerSecond == 1.0)
+  {
+    return; // seconds already, exactly
+  }
+  for (std::size_t p = 0; p < table.Times.size(); ++p)
+  {
+    const double raw = table.Times[p];
+    table.Times[p] = raw / unit->PerSecond;
+    if (p > 0 && !(table.Times[p] > table.Times[p - 1]))
+    {
+      throw Error(source + ": timestamps in " + unit->Label +
+                  " must increase strictly in seconds, "
+                  "but pose " +
+                  std::to_string(p) + " (" + detail::Text(raw) + ") gives " +
+                  detail::Text(table.Times[p]) + " s after " + detail::Text(table.Times[p - 1]) +
+                  " s");
+    }
+  }
+}
+
 std::unique_ptr<RecordingWriter> OpenRecordingWriter(
   const std::string& path, const JointTable& description)
 {

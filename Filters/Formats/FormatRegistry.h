@@ -42,7 +42,15 @@ JointTable ReadJointTableFile(const std::string& path);
 // Whether the file exists and some format claims its content.
 bool CanReadJointTableFile(const std::string& path);
 
-// A writer of a recording in the format FormatForWriting() picks for `path`.
+// Takes the table's timestamps, as the file has them, to seconds. `choice` is a name of
+// TimeUnitTable (Units.h), or "auto": seconds where the format states them (Qualisys, TRC),
+// else the reference toolbox's rule (DetectTimeUnit()). Sets TimeUnit to the unit taken.
+// Throws jitter::Error naming `source` when the choice is unknown or the converted
+// timestamps are not finite and strictly increasing.
+void ConvertTimes(JointTable& table, const std::string& choice, const std::string& source);
+
+// A writer of a recording in the format FormatForWriting() picks for `path`. Timestamps
+// are given in seconds and written in `description.TimeUnit`.
 std::unique_ptr<RecordingWriter> OpenRecordingWriter(
   const std::string& path, const JointTable& description);
 

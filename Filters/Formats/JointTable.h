@@ -17,7 +17,11 @@ namespace jitter
 struct JointTable
 {
   std::vector<std::string> JointNames;
-  std::vector<double> Times;     // seconds, one per pose
+  // One per pose: as the file has them, until ConvertTimes() (FormatRegistry.h) makes them
+  // seconds; TimeUnit says which unit the file's are in.
+  std::vector<double> Times;
+  std::string TimeUnit = "s";    // a name of TimeUnitTable (Units.h)
+  bool TimeUnitStated = false;   // whether the format states it (Qualisys, TRC: seconds)
   std::vector<double> Positions; // pose-major: [(pose * joints + joint) * 3 + axis]
   std::string LengthUnit = "m";  // "m", "cm" or "mm"
   // Metadata lines found before the header, in file order (the length unit among them).

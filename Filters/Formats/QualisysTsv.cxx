@@ -31,6 +31,7 @@ public:
   JointTable Run()
   {
     this->Table.Format = "qtm";
+    this->Table.TimeUnitStated = true;
     this->Table.LengthUnit = "mm"; // QTM exports marker positions in millimetres
     this->ReadHeaderBlock();
     this->ReadRows();

@@ -29,6 +29,7 @@ public:
   JointTable Run()
   {
     this->Table.Format = "trc";
+    this->Table.TimeUnitStated = true;
     this->ReadHeader();
     this->ReadRows();
     return std::move(this->Table);

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 
 namespace jitter
@@ -47,7 +49,7 @@ private:
   {
     return line.find('\t') != std::string_view::npos  ? '\t'
            : line.find(';') != std::string_view::npos ? ';'
-                                                       : ',';
+                                                      : ',';
   }
 
   // A line before the header is a `key<sep>value...` metadata line, unless it has several
@@ -284,10 +286,44 @@ void AppendHeader(std::string& out, const JointTable& table, char delimiter)
   out += '\n';
 }
 
-void AppendRow(
-  std::string& out, double time, const double* coordinates, std::size_t count, char delimiter)
+// The file's own time unit: timestamps are written back as they were read.
+double PerSecondOf(const JointTable& table)
 {
-  AppendNumber(out, time);
+  const TimeUnitInfo* unit = FindTimeUnit(table.TimeUnit);
+  return unit ? unit->PerSecond : 1.0;
+}
+
+// A timestamp in the file's unit: the shortest text that reads back to the same seconds
+// (timestamps are read as text / per-second count), so a file read in milliseconds is
+// written back with the values it had (33, not 33.000000000000007), and reads back the same.
+void AppendTime(std::string& out, double seconds, double perSecond)
+{
+  if (perSecond == 1.0)
+  {
+    AppendNumber(out, seconds);
+    return;
+  }
+  // The value in the unit rounded to 1, 2, ... significant digits: the first that reads
+  // back to these seconds, written as its own shortest text.
+  const double inUnit = seconds * perSecond;
+  char buffer[40];
+  for (int digits = 1; digits <= 17; ++digits)
+  {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, inUnit);
+    const double rounded = std::strtod(buffer, nullptr);
+    if (rounded / perSecond == seconds)
+    {
+      AppendNumber(out, rounded);
+      return;
+    }
+  }
+  AppendNumber(out, inUnit);
+}
+
+void AppendRow(std::string& out, double time, double perSecond, const double* coordinates,
+  std::size_t count, char delimiter)
+{
+  AppendTime(out, time, perSecond);
   for (std::size_t i = 0; i < count; ++i)
   {
     out += delimiter;
@@ -314,6 +350,7 @@ public:
   WideTableWriter(const std::string& path, const JointTable& description)
     : File(path)
     , Delimiter(DelimiterForPath(path))
+    , PerSecond(PerSecondOf(description))
   {
     AppendHeader(this->File.Pending(), description, this->Delimiter);
     this->File.Wrote();
@@ -321,7 +358,7 @@ public:
 
   void WriteRow(double time, const double* coordinates, std::size_t count) override
   {
-    AppendRow(this->File.Pending(), time, coordinates, count, this->Delimiter);
+    AppendRow(this->File.Pending(), time, this->PerSecond, coordinates, count, this->Delimiter);
     this->File.Wrote();
   }
 
@@ -330,6 +367,7 @@ public:
 private:
   AtomicFile File;
   char Delimiter;
+  double PerSecond;
 };
 
 bool ClaimsWideTable(std::string_view head)
@@ -381,9 +419,10 @@ std::string FormatJointTable(const JointTable& table, char delimiter)
   std::string out;
   out.reserve(64 + table.Poses() * (1 + count) * 22);
   AppendHeader(out, table, delimiter);
+  const double perSecond = PerSecondOf(table);
   for (std::size_t p = 0; p < table.Poses(); ++p)
   {
-    AppendRow(out, table.Times[p], table.Positions.data() + p * count, count, delimiter);
+    AppendRow(out, table.Times[p], perSecond, table.Positions.data() + p * count, count, delimiter);
   }
   return out;
 }

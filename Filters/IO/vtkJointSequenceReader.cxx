@@ -6,6 +6,7 @@
 #include "ProcessGroup.h"
 #include "Skeleton.h"
 #include "TimeSteps.h"
+#include "Units.h"
 #include "vtkJointArrays.h"
 #include "vtkJointRecordingKeys.h"
 
@@ -27,6 +28,10 @@
 
 vtkStandardNewMacro(vtkJointSequenceReader);
 
+static_assert(
+  vtkJointSequenceReader::HUNDRED_NANOSECONDS == static_cast<int>(jitter::NumberOfTimeUnits),
+  "the time units differ from the core's (0 is Auto, then the core's table)");
+
 struct vtkJointSequenceReader::Internals
 {
   bool Loaded = false;
@@ -35,6 +40,7 @@ struct vtkJointSequenceReader::Internals
   // (vtkJointRecordingKeys), so they take the recording in one execution.
   vtkSmartPointer<vtkDoubleArray> Positions;
   std::vector<std::pair<std::size_t, std::size_t>> Bones; // joint indices of the file
+  vtkSmartPointer<vtkStringArray> TimeUnit;
 
   // The piece last asked for: a contiguous block of joints [FirstJoint, EndJoint).
   int Piece = -1;
@@ -146,6 +152,10 @@ int vtkJointSequenceReader::RequestInformation(
   try
   {
     internal.Table = jitter::ReadJointTableFile(this->FileName);
+    // The property's values: auto, then the core's table of units in order.
+    jitter::ConvertTimes(internal.Table,
+      this->TimeUnit == AUTO ? "auto" : jitter::TimeUnitTable[this->TimeUnit - 1].Name,
+      this->FileName);
   }
   catch (const jitter::Error& error)
   {
@@ -178,6 +188,9 @@ int vtkJointSequenceReader::RequestInformation(
   internal.LengthUnit = vtkSmartPointer<vtkStringArray>::New();
   internal.LengthUnit->SetName(vtkJointArrays::LengthUnit);
   internal.LengthUnit->InsertNextValue(table.LengthUnit);
+  internal.TimeUnit = vtkSmartPointer<vtkStringArray>::New();
+  internal.TimeUnit->SetName(vtkJointArrays::TimeUnit);
+  internal.TimeUnit->InsertNextValue(table.TimeUnit);
   if (this->ConnectSkeleton)
   {
     internal.Bones = jitter::SkeletonBones(table.JointNames);
@@ -241,6 +254,7 @@ int vtkJointSequenceReader::RequestData(
   }
   output->GetPointData()->AddArray(internal.PieceNames);
   output->GetFieldData()->AddArray(internal.LengthUnit);
+  output->GetFieldData()->AddArray(internal.TimeUnit);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), table.Times[step]);
   vtkJointRecordingKeys::Attach(output, internal.Positions, static_cast<int>(internal.FirstJoint),
     static_cast<int>(internal.EndJoint), static_cast<int>(table.Joints()));
@@ -253,6 +267,7 @@ void vtkJointSequenceReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "ConnectSkeleton: " << this->ConnectSkeleton << "\n";
+  os << indent << "TimeUnit: " << this->TimeUnit << "\n";
   os << indent << "NumberOfPoses: " << this->GetNumberOfPoses() << "\n";
   os << indent << "NumberOfJoints: " << this->GetNumberOfJoints() << "\n";
 }

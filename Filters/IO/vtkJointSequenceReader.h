@@ -51,6 +51,27 @@ public:
   vtkBooleanMacro(ConnectSkeleton, vtkTypeBool);
   ///@}
 
+  enum TimeUnits
+  {
+    AUTO = 0,
+    SECONDS = 1,
+    MILLISECONDS = 2,
+    MICROSECONDS = 3,
+    HUNDRED_NANOSECONDS = 4
+  };
+
+  ///@{
+  /**
+   * Unit of the file's timestamps. AUTO (default): seconds where the format states them
+   * (Qualisys, TRC); otherwise the reference toolbox's rule, from the step between the
+   * first two poses: 1000 or more is 100 ns ticks, 1 or more milliseconds, less seconds.
+   * TIME_STEPS are seconds whatever the unit; the string field array `TimeUnit` names the
+   * file's unit (s, ms, us, 100ns), in which vtkJointSequenceWriter writes them back.
+   */
+  vtkSetClampMacro(TimeUnit, int, AUTO, HUNDRED_NANOSECONDS);
+  vtkGetMacro(TimeUnit, int);
+  ///@}
+
   /**
    * Whether the file looks like a joint table (used by ParaView to pick the reader).
    */
@@ -73,6 +94,7 @@ protected:
 
   char* FileName = nullptr;
   vtkTypeBool ConnectSkeleton = 1;
+  int TimeUnit = AUTO;
 
 private:
   vtkJointSequenceReader(const vtkJointSequenceReader&) = delete;

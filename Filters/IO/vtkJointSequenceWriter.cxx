@@ -145,6 +145,7 @@ int vtkJointSequenceWriter::RequestData(
   const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
   std::vector<std::string> names;
   std::string unit;
+  std::string timeUnit;
   if (!this->FileName || !*this->FileName)
   {
     problem = "No FileName set: give the table (.tsv or .csv) to write.";
@@ -154,6 +155,7 @@ int vtkJointSequenceWriter::RequestData(
   {
     names = vtkJointArrays::JointNames(input);
     unit = vtkJointArrays::LengthUnitOf(input);
+    timeUnit = vtkJointArrays::FieldText(input, vtkJointArrays::TimeUnit);
     internal.Joints = static_cast<std::size_t>(points);
   }
   else if (static_cast<std::size_t>(points) != internal.Joints)
@@ -202,6 +204,15 @@ int vtkJointSequenceWriter::RequestData(
     internal.Received.assign(static_cast<std::size_t>(length), 0.0);
     vtkJointArrays::NameUnnamedJoints(names, 0);
     internal.Description.JointNames = std::move(names);
+    // Timestamps go back in the unit they were read in (the first process's word).
+    if (group)
+    {
+      timeUnit = jitter::parallel::AllGather(group, std::vector<std::string>{ timeUnit }).front();
+    }
+    if (jitter::FindTimeUnit(timeUnit))
+    {
+      internal.Description.TimeUnit = timeUnit;
+    }
     for (const std::string& u : units)
     {
       const std::string canonical = jitter::CanonicalLengthUnit(u);

@@ -172,12 +172,55 @@ class Formats(unittest.TestCase):
         self.assertNotEqual(with_zeros, as_missing)
 
 
+class TimeUnits(unittest.TestCase):
+    """Timestamps in milliseconds, as the reference toolbox reads them: auto detection,
+    --time-unit, and the output in the file's own unit."""
+
+    def setUp(self):
+        self.folder = tempfile.mkdtemp(prefix="jitter-cli-")
+        times = [0, 33, 67, 100, 133, 167, 200, 233]
+        lines = ["Timestamp\tA_X\tA_Y\tA_Z"]
+        for p, t in enumerate(times):
+            lines.append("%d\t%s\t0\t0" % (t, "1" if p == 3 else "0"))
+        self.text = "\n".join(lines) + "\n"
+        self.input = os.path.join(self.folder, "ms.tsv")
+        with open(self.input, "w") as handle:
+            handle.write(self.text)
+        self.output = os.path.join(self.folder, "out.tsv")
+
+    def tearDown(self):
+        shutil.rmtree(self.folder)
+
+    def test_auto_reads_milliseconds_and_writes_them_back(self):
+        # 1 m in 33 ms is 30 m/s: a twitch, put back on the line.
+        for option in ([], ["--time-unit", "auto"], ["--time-unit", "ms"]):
+            result = run(self.input, self.output, *option)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertTrue(result.stdout.startswith("jumps=0 twitches=1 corrected_points=1 "),
+                            result.stdout)
+            with open(self.output) as handle:
+                self.assertEqual(handle.read(), self.text.replace("100\t1\t", "100\t0\t"))
+
+    def test_seconds_when_asked(self):
+        # 1 m in 33 s is slow: nothing to correct.
+        result = run(self.input, self.output, "--time-unit", "s")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertTrue(result.stdout.startswith("jumps=0 twitches=0 corrected_points=0 "),
+                        result.stdout)
+
+    def test_unknown_unit(self):
+        result = run(self.input, self.output, "--time-unit", "h")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("--time-unit expects auto|s|ms|us|100ns, got 'h'", result.stderr)
+        self.assertFalse(os.path.exists(self.output))
+
+
 class Usage(unittest.TestCase):
     def test_help(self):
         result = run("--help")
         self.assertEqual(result.returncode, 0)
         for option in ("--threshold", "--window", "--window-unit", "--method", "--no-twitches",
-                       "--no-jumps", "--length-unit", "--quiet"):
+                       "--no-jumps", "--length-unit", "--time-unit", "--quiet"):
             self.assertIn(option, result.stdout)
 
     def test_quiet_and_csv(self):

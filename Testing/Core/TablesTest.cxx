@@ -184,3 +184,31 @@ TEST(Counts, AddUp)
 }
 
 } // namespace
+
+namespace
+{
+
+TEST(TimeUnits, NamesAndTheToolboxsAutoRule)
+{
+  ASSERT_EQ(jitter::NumberOfTimeUnits, 4u);
+  EXPECT_EQ(jitter::FindTimeUnit("s")->PerSecond, 1.0);
+  EXPECT_EQ(jitter::FindTimeUnit("ms")->PerSecond, 1e3);
+  EXPECT_EQ(jitter::FindTimeUnit("us")->PerSecond, 1e6);
+  EXPECT_EQ(jitter::FindTimeUnit("100ns")->PerSecond, 1e7);
+  EXPECT_STREQ(jitter::FindTimeUnit("100ns")->Label, "100 Nanoseconds");
+  EXPECT_EQ(jitter::FindTimeUnit("auto"), nullptr); // a choice, not a unit
+  EXPECT_EQ(jitter::FindTimeUnit("sec"), nullptr);
+  const auto detect = [](std::vector<double> t)
+  { return std::string(jitter::DetectTimeUnit(t.data(), t.size()).Name); };
+  EXPECT_EQ(detect({ 0.0, 0.0333 }), "s");
+  EXPECT_EQ(detect({ 10.0, 10.999 }), "s");
+  EXPECT_EQ(detect({ 0.0, 1.0 }), "ms"); // 1 Hz in seconds reads as milliseconds
+  EXPECT_EQ(detect({ 5.0, 38.0, 100.0 }), "ms");
+  EXPECT_EQ(detect({ 0.0, 999.99 }), "ms");
+  EXPECT_EQ(detect({ 0.0, 1000.0 }), "100ns");
+  EXPECT_EQ(detect({ 1.3e17, 1.3e17 + 333333 }), "100ns");
+  EXPECT_EQ(detect({ 42.0 }), "s"); // a single pose
+  EXPECT_EQ(detect({}), "s");
+}
+
+} // namespace

@@ -293,6 +293,7 @@ TEST(JointSequenceWriter, WritesTheCorrectedRecordingAndKeepsTheUnit)
     "LengthUnit\tcm\nTimestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t500\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n");
   vtkNew<vtkJointSequenceReader> reader;
   reader->SetFileName(input.c_str());
+  reader->SetTimeUnit(vtkJointSequenceReader::SECONDS); // a step of 1 would be ms for Auto
   vtkNew<vtkJitterCorrectionFilter> filter;
   filter->SetInputConnection(reader->GetOutputPort());
   vtkNew<vtkJointSequenceWriter> writer;
@@ -302,6 +303,46 @@ TEST(JointSequenceWriter, WritesTheCorrectedRecordingAndKeepsTheUnit)
   // 5 m in 1 s is a twitch: pose 1 is interpolated back to 0. The unit line is kept.
   EXPECT_EQ(ReadText(folder.File("out.tsv")),
     "LengthUnit\tcm\nTimestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t0\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n");
+}
+
+TEST(JointSequenceIO, TimestampsInTheFilesUnitAreSecondsInsideAndWrittenBackAsTheyWere)
+{
+  TemporaryFolder folder;
+  const std::string input = folder.File("ms.tsv");
+  const std::string text = "Timestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n33\t0\t0\t0\n67\t0\t0\t0\n"
+                           "100\t0\t0\t0\n1001\t0\t0\t0\n";
+  WriteText(input, text);
+  for (const int unit : { vtkJointSequenceReader::AUTO, vtkJointSequenceReader::SECONDS,
+         vtkJointSequenceReader::HUNDRED_NANOSECONDS })
+  {
+    vtkNew<vtkJointSequenceReader> reader;
+    reader->SetFileName(input.c_str());
+    reader->SetTimeUnit(unit);
+    reader->UpdateInformation();
+    vtkInformation* info = reader->GetOutputInformation(0);
+    ASSERT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 5);
+    const double* steps = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    const double perSecond = unit == vtkJointSequenceReader::AUTO      ? 1e3
+                             : unit == vtkJointSequenceReader::SECONDS ? 1.0
+                                                                       : 1e7;
+    EXPECT_EQ(steps[2], 67.0 / perSecond) << unit;
+    EXPECT_EQ(steps[4], 1001.0 / perSecond) << unit;
+    reader->Update();
+    auto* name = vtkStringArray::SafeDownCast(
+      reader->GetOutput()->GetFieldData()->GetAbstractArray("TimeUnit"));
+    ASSERT_NE(name, nullptr);
+    EXPECT_EQ(name->GetValue(0), unit == vtkJointSequenceReader::AUTO      ? "ms"
+                                 : unit == vtkJointSequenceReader::SECONDS ? "s"
+                                                                           : "100ns");
+    // Through the filter and the writer, the timestamps go back in the file's unit.
+    vtkNew<vtkJitterCorrectionFilter> filter;
+    filter->SetInputConnection(reader->GetOutputPort());
+    vtkNew<vtkJointSequenceWriter> writer;
+    writer->SetInputConnection(filter->GetOutputPort());
+    writer->SetFileName(folder.File("out.tsv").c_str());
+    ASSERT_EQ(writer->Write(), 1);
+    EXPECT_EQ(ReadText(folder.File("out.tsv")), text) << unit;
+  }
 }
 
 TEST(JointSequenceWriter, FailureLeavesNoFileAndKeepsAnExistingOne)

@@ -125,3 +125,75 @@ TEST(FormatRegistry, CanReadTellsTablesFromOtherFiles)
 }
 
 } // namespace
+
+namespace
+{
+
+const char* const MillisecondTable = "Timestamp\tHead_X\tHead_Y\tHead_Z\n"
+                                     "0\t1\t2\t3\n33\t1\t2\t3\n67\t1\t2\t3\n1001\t1\t2\t3\n";
+
+TEST(TimeUnits, AutoReadsTheToolboxsUnitsAndTheWriterWritesThemBack)
+{
+  jitter::JointTable table = jitter::ParseJointTable(MillisecondTable, "take.tsv");
+  EXPECT_EQ(table.Times, (std::vector<double>{ 0.0, 33.0, 67.0, 1001.0 })); // as in the file
+  jitter::ConvertTimes(table, "auto", "take.tsv");
+  EXPECT_EQ(table.TimeUnit, "ms");
+  EXPECT_EQ(table.Times, (std::vector<double>{ 0.0, 33.0 / 1000, 67.0 / 1000, 1001.0 / 1000 }));
+  // Written back with the values read (1001, though 1.001 * 1000 is 1000.9999999999999).
+  const std::string text = jitter::FormatJointTable(table, '\t');
+  EXPECT_EQ(text, MillisecondTable);
+}
+
+TEST(TimeUnits, ChoicesOverrideAndFormatsThatStateTheirUnitStayInSeconds)
+{
+  jitter::JointTable seconds = jitter::ParseJointTable(MillisecondTable, "take.tsv");
+  jitter::ConvertTimes(seconds, "s", "take.tsv");
+  EXPECT_EQ(seconds.TimeUnit, "s");
+  EXPECT_EQ(seconds.Times[1], 33.0);
+  jitter::JointTable ticks = jitter::ParseJointTable(MillisecondTable, "take.tsv");
+  jitter::ConvertTimes(ticks, "100ns", "take.tsv");
+  EXPECT_EQ(ticks.Times[3], 1001.0 / 1e7);
+  // A TRC file states seconds: auto keeps them, whatever the step.
+  jitter::JointTable trc = jitter::ParseJointTable(
+    "PathFileType\t4\t(X/Y/Z)\ttake.trc\nDataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\t"
+    "OrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n1\t1\t2\t1\tm\t1\t1\t2\n"
+    "Frame#\tTime\tHead\t\t\n\t\tX1\tY1\tZ1\n\n1\t0\t1\t2\t3\n2\t5\t1\t2\t3\n",
+    "take.trc");
+  ASSERT_TRUE(trc.TimeUnitStated);
+  jitter::ConvertTimes(trc, "auto", "take.trc");
+  EXPECT_EQ(trc.TimeUnit, "s");
+  EXPECT_EQ(trc.Times, (std::vector<double>{ 0.0, 5.0 }));
+}
+
+TEST(TimeUnits, BadChoicesAndCollapsingTimestampsAreErrors)
+{
+  jitter::JointTable table = jitter::ParseJointTable(MillisecondTable, "take.tsv");
+  try
+  {
+    jitter::ConvertTimes(table, "h", "take.tsv");
+    FAIL() << "converted";
+  }
+  catch (const jitter::Error& error)
+  {
+    EXPECT_STREQ(error.what(), "take.tsv: unknown time unit 'h' (expected auto, s, ms, us, 100ns)");
+  }
+  // Two distinct timestamps that are the same number of seconds once converted.
+  jitter::JointTable tiny =
+    jitter::ParseJointTable("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n5e-324\t1\t2\t3\n", "tiny.tsv");
+  try
+  {
+    jitter::ConvertTimes(tiny, "ms", "tiny.tsv");
+    FAIL() << "converted";
+  }
+  catch (const jitter::Error& error)
+  {
+    EXPECT_EQ(std::string(error.what())
+                .rfind("tiny.tsv: timestamps in Milliseconds must increase strictly in seconds, "
+                       "but pose 1",
+                  0),
+      0u)
+      << error.what();
+  }
+}
+
+} // namespace

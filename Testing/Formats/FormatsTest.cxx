@@ -276,8 +276,8 @@ TEST(WideTable, RowsBeforeTheHeaderAreNotMetadata)
 {
   // A misspelt Timestamp before joint columns, and a data row with no header, are errors at
   // their line, not metadata.
-  for (const char* text : { "Time\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n", "0\t1\t2\t3\n0.1\t1\t2\t3\n",
-         "Time;A_X;A_Y;A_Z\n" })
+  for (const char* text :
+    { "Time\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n", "0\t1\t2\t3\n0.1\t1\t2\t3\n", "Time;A_X;A_Y;A_Z\n" })
   {
     try
     {
@@ -286,8 +286,7 @@ TEST(WideTable, RowsBeforeTheHeaderAreNotMetadata)
     }
     catch (const jitter::Error& error)
     {
-      EXPECT_EQ(std::string(error.what()).rfind("take.tsv: line 1: expected the header row", 0),
-        0u)
+      EXPECT_EQ(std::string(error.what()).rfind("take.tsv: line 1: expected the header row", 0), 0u)
         << error.what();
     }
   }

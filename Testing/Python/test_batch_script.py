@@ -128,6 +128,28 @@ for method, expected in (("interp1d_quadratic", "steady30_1p0_5_poses_interp1d_q
     worst = max(abs(a - b) for r, w in zip(rows, want) for a, b in zip(r, w))
     check(worst <= 1e-9, "%s: differs from the reference by %g" % (method, worst))
 
+# Timestamps in milliseconds: the reader's unit is the batch script's --time-unit, as for
+# jitter-correct; the output keeps the file's unit.
+ms_inputs = os.path.join(WORK, "ms-inputs")
+os.makedirs(ms_inputs, exist_ok=True)
+with open(os.path.join(ms_inputs, "ms.tsv"), "w") as handle:
+    handle.write("Timestamp\tA_X\tA_Y\tA_Z\n" + "".join(
+        "%d\t%s\t0\t0\n" % (t, "1" if p == 3 else "0")
+        for p, t in enumerate((0, 33, 67, 100, 133, 167, 200, 233))))
+for unit in ("auto", "s"):
+    folder = os.path.join(WORK, "ms-" + unit)
+    result = run([PVBATCH, SCRIPT, ms_inputs, folder, "--time-unit", unit])
+    check(result.returncode == 0, "--time-unit %s: exit %d, %s" % (unit, result.returncode,
+                                                                    result.stderr))
+    expected = os.path.join(WORK, "tool-ms-%s.tsv" % unit)
+    result = run([TOOL, os.path.join(ms_inputs, "ms.tsv"), expected, "--quiet",
+                  "--time-unit", unit])
+    check(open(expected, "rb").read() == open(os.path.join(folder, "ms.tsv"), "rb").read(),
+          "--time-unit %s: batch output differs from jitter-correct's" % unit)
+check(open(os.path.join(WORK, "ms-auto", "ms.tsv")).read() !=
+      open(os.path.join(WORK, "ms-s", "ms.tsv")).read(),
+      "--time-unit s gives the same correction as milliseconds")
+
 # Usage errors.
 result = run([PVBATCH, SCRIPT, inputs, inputs])
 check(result.returncode == 2 and "must not be INPUT_DIR" in result.stderr,

@@ -46,6 +46,17 @@ class Proxies(unittest.TestCase):
                          ["Auto", "Meters", "Centimeters", "Millimeters"])
         self.assertEqual(len(c.TimestepValues), 400)
 
+    def test_reader_time_unit(self):
+        r = self.reader
+        self.assertEqual(r.TimeUnit, "Auto")
+        self.assertEqual(r.GetProperty("TimeUnit").Available,
+                         ["Auto", "Seconds", "Milliseconds", "Microseconds", "100 Nanoseconds"])
+        in_seconds = list(r.TimestepValues)
+        self.assertAlmostEqual(in_seconds[1] - in_seconds[0], 1 / 30.0, places=9)
+        r.TimeUnit = "Milliseconds"
+        r.UpdatePipelineInformation()
+        self.assertEqual(list(r.TimestepValues), [t / 1000 for t in in_seconds])
+
     def test_every_property_is_documented(self):
         proxy = self.corrector.SMProxy
         names = ["VelocityThreshold", "Window", "WindowUnit", "InterpolationMethod",
