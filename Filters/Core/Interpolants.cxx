@@ -159,6 +159,20 @@ void CubicDerivatives(const double* x, std::size_t n, InterpolationWorkspace& w)
 void InterpolateQuadratic(const double* x, std::size_t n, const double* y, std::size_t stride,
   std::size_t axes, const double* queries, double* values, std::size_t m, InterpolationWorkspace& w)
 {
+  if (n < 3)
+  {
+    // Two sites: the straight line between them, as Interpolate() falls back for every
+    // kind (SciPy refuses fewer than three).
+    for (std::size_t q = 0; q < m; ++q)
+    {
+      for (std::size_t a = 0; a < axes; ++a)
+      {
+        values[q * stride + a] =
+          LineAt(Slope(x[0], x[1], y[a], y[stride + a]), y[a], queries[q] - x[0]);
+      }
+    }
+    return;
+  }
   const auto site = [x](std::size_t i) { return x[i]; };
   const auto knot = [&](std::size_t j) { return QuadraticKnot(site, n, j); };
   // One pass makes each row, eliminates it and carries every axis's right-hand side along;

@@ -32,18 +32,6 @@ const Entry* FindName(const Entry (&table)[N], std::string_view name)
   return nullptr;
 }
 
-const MethodInfo* FindNameOrAlias(std::string_view name)
-{
-  for (const MethodInfo& entry : MethodTable)
-  {
-    if (name == entry.Name || (entry.Alias && name == entry.Alias))
-    {
-      return &entry;
-    }
-  }
-  return nullptr;
-}
-
 template<typename Entry, std::size_t N>
 std::string Choices(const Entry (&table)[N])
 {
@@ -71,7 +59,14 @@ const WindowUnitInfo* FindWindowUnit(WindowUnit unit)
 
 const MethodInfo* FindMethod(std::string_view name)
 {
-  return FindNameOrAlias(name);
+  for (const MethodInfo& entry : MethodTable)
+  {
+    if (name == entry.Name || (entry.Alias && name == entry.Alias))
+    {
+      return &entry;
+    }
+  }
+  return nullptr;
 }
 
 const WindowUnitInfo* FindWindowUnit(std::string_view name)

@@ -737,24 +737,8 @@ void ReinterpolateGathered(const Recording& data, std::size_t poses, const std::
         continue;
       }
       values.resize(3 * queries.size());
-      if (n >= 3)
-      {
-        InterpolateQuadratic(gathered.X.data(), n, gathered.Y.data(), 3, 3, queries.data(),
-          values.data(), queries.size(), workspace);
-      }
-      else
-      {
-        // Two knots: the straight line between them, as Interpolate() falls back.
-        for (std::size_t q = 0; q < queries.size(); ++q)
-        {
-          for (int a = 0; a < 3; ++a)
-          {
-            values[3 * q + a] =
-              LineAt(Slope(gathered.X[0], gathered.X[1], gathered.Y[a], gathered.Y[3 + a]),
-                gathered.Y[a], queries[q] - gathered.X[0]);
-          }
-        }
-      }
+      InterpolateQuadratic(gathered.X.data(), n, gathered.Y.data(), 3, 3, queries.data(),
+        values.data(), queries.size(), workspace);
       const std::size_t joint = listed[first + g];
       for (std::size_t q = 0; q < queries.size(); ++q)
       {
