@@ -8,6 +8,7 @@ add_library(JitterCorrectionCore STATIC
   Interpolants.cxx
   Methods.cxx
   ParameterChecks.cxx
+  ProcessingSteps.cxx
   ReferenceCorrection.cxx
   Reinterpolation.cxx
   Speeds.cxx

@@ -58,9 +58,9 @@ void Interpolate(Interpolant kind, const double* x, const double* y, std::size_t
   const double* queries, double* values, std::size_t m, InterpolationWorkspace& workspace);
 
 // The quadratic B-spline of several value sets on the same n >= 2 sites at once (two
-// sites: the straight line), as Interpolate(Quadratic) gives each: axis a of site i is y[i * stride + a], and axis a of
-// query q goes to values[q * stride + a], for a < axes. The collocation system is
-// factorized once for all of them. The correction calls it on three axes.
+// sites: the straight line), as Interpolate(Quadratic) gives each: axis a of site i is y[i * stride
+// + a], and axis a of query q goes to values[q * stride + a], for a < axes. The collocation system
+// is factorized once for all of them. The correction calls it on three axes.
 void InterpolateQuadratic(const double* x, std::size_t n, const double* y, std::size_t stride,
   std::size_t axes, const double* queries, double* values, std::size_t m,
   InterpolationWorkspace& workspace);

@@ -6,6 +6,19 @@
 namespace jitter
 {
 
+bool IsLengthUnitKey(const std::string& key)
+{
+  std::string normalized;
+  for (const char c : key)
+  {
+    if (std::isalnum(static_cast<unsigned char>(c)))
+    {
+      normalized += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+  }
+  return normalized == "lengthunit" || normalized == "unit" || normalized == "units";
+}
+
 std::string CanonicalLengthUnit(const std::string& unit)
 {
   std::string key;

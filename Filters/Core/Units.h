@@ -29,6 +29,10 @@ inline constexpr std::size_t NumberOfLengthUnits =
 // (metre, meters, centimetres, ...), any case, blanks ignored; empty otherwise.
 std::string CanonicalLengthUnit(const std::string& unit);
 
+// True for the metadata keys that give the length unit ("LengthUnit", "Length unit",
+// "Units"), any case, blanks and punctuation ignored.
+bool IsLengthUnitKey(const std::string& key);
+
 // Metres per unit for the units CanonicalLengthUnit() knows; 0 for any other text.
 double MetresPerUnit(const std::string& unit);
 

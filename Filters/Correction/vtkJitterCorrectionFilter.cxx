@@ -7,6 +7,7 @@
 #include "Methods.h"
 #include "ParameterChecks.h"
 #include "ProcessGroup.h"
+#include "ProcessingSteps.h"
 #include "Speeds.h"
 #include "TimeSteps.h"
 #include "Units.h"
@@ -87,6 +88,41 @@ vtkSmartPointer<vtkIdTypeArray> CountArray(const char* name, std::size_t value)
   array->InsertNextValue(static_cast<vtkIdType>(value));
   return array;
 }
+// The arrays that record a correction with `parameters` in the metadata of `input`, as the
+// reference toolbox records it: MetadataKeys (with processing_steps added when the input
+// has none) and processing_steps with the correction's entry appended. Empty arrays and
+// the reason when the input's processing_steps is not a list.
+std::string RecordCorrection(vtkDataObject* input, const jitter::Parameters& parameters,
+  std::vector<vtkSmartPointer<vtkStringArray>>& history)
+{
+  history.clear();
+  auto metadata = vtkJointArrays::Metadata(input);
+  auto steps = std::find_if(metadata.begin(), metadata.end(),
+    [](const auto& entry) { return entry.first == jitter::ProcessingStepsKey; });
+  if (steps == metadata.end())
+  {
+    steps = metadata.emplace(metadata.end(), jitter::ProcessingStepsKey, std::string());
+  }
+  try
+  {
+    steps->second = jitter::AppendProcessingStep(steps->second, jitter::CorrectionStep(parameters));
+  }
+  catch (const jitter::Error& error)
+  {
+    return error.what();
+  }
+  const std::string stepsArray = vtkJointArrays::MetadataArrayName(jitter::ProcessingStepsKey);
+  for (const auto& array : vtkJointArrays::MetadataArrays(metadata))
+  {
+    const std::string name = array->GetName();
+    if (name == vtkJointArrays::MetadataKeys || name == stepsArray)
+    {
+      history.push_back(array);
+    }
+  }
+  return {};
+}
+
 } // namespace
 
 struct vtkJitterCorrectionFilter::Internals
@@ -118,6 +154,9 @@ struct vtkJitterCorrectionFilter::Internals
   vtkSmartPointer<vtkTable> EventTable; // what output port 1 shows
   vtkIdType JointOffset = 0;            // of this process's first joint in the recording
   jitter::Counts Totals;
+  // The input's metadata with this correction recorded (MetadataKeys and processing_steps),
+  // put over the input's own arrays of those names in every output step.
+  std::vector<vtkSmartPointer<vtkStringArray>> History;
 
   void ForgetInput()
   {
@@ -401,6 +440,14 @@ void vtkJitterCorrectionFilter::Correct()
       blocks.push_back(std::move(run.Events));
     }
     internal.Events = jitter::MergeEventRuns(blocks);
+    const std::string unrecorded =
+      RecordCorrection(internal.Recording.GetStructure(), parameters, internal.History);
+    if (!unrecorded.empty())
+    {
+      // The correction stands; only its record cannot join what the input holds.
+      vtkWarningMacro(<< "The input's metadata: " << unrecorded
+                      << "; it is kept as it is, without a record of this correction.");
+    }
     ++this->NumberOfCorrections;
   }
   catch (const jitter::Error& error)
@@ -545,6 +592,10 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   fd->AddArray(CountArray(vtkJointArrays::NumberOfTwitches, totals.Twitches));
   fd->AddArray(CountArray(vtkJointArrays::NumberOfJumps, totals.Jumps));
   fd->AddArray(CountArray(vtkJointArrays::NumberOfCorrectedPoints, totals.CorrectedPoints));
+  for (vtkStringArray* array : internal.History)
+  {
+    fd->AddArray(array); // in place of the input's array of that name, if any
+  }
   // Every corrected step, for a consumer that needs them all (the writer).
   if (vtkDoubleArray* all = recording.GetPositionArray())
   {

@@ -17,7 +17,11 @@
  * 0 none, 1 twitch, 2 jump, 3 held, 4 detected but left), `Speed` (m/s along the
  * corrected trajectory, 0 at the first pose) and `Missing` (unsigned char, 1 where the
  * input sample is missing), and the field arrays `NumberOfTwitches`,
- * `NumberOfJumps` and `NumberOfCorrectedPoints` (totals over the whole recording).
+ * `NumberOfJumps` and `NumberOfCorrectedPoints` (totals over the whole recording). The
+ * correction is recorded in the recording's metadata as the reference toolbox records it:
+ * the string field array `processing_steps` (a Python literal list of dicts) gets the
+ * entry `{'processing_type': 'correct_jitter', 'velocity_threshold': ..., ...}` appended,
+ * and is added, with its key in `MetadataKeys`, when the input has none.
  *
  * Cells and cell data come from the first time step; point arrays that differ between
  * steps are kept per step.

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkJointArrays.h"
 
+#include "Units.h"
+
 #include "vtkDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+
+#include <cctype>
 
 std::vector<double> vtkJointArrays::TimeSteps(vtkInformation* info)
 {
@@ -55,4 +59,73 @@ std::string vtkJointArrays::FieldText(vtkDataObject* data, const char* name)
   auto* array =
     data ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name)) : nullptr;
   return array && array->GetNumberOfValues() > 0 ? array->GetValue(0) : std::string();
+}
+
+std::string vtkJointArrays::MetadataArrayName(const std::string& key)
+{
+  if (jitter::IsLengthUnitKey(key))
+  {
+    return LengthUnit;
+  }
+  bool taken = key.empty();
+  for (const char* own : { JointName, ArtifactType, Speed, Missing, LengthUnit, TimeUnit,
+         NumberOfTwitches, NumberOfJumps, NumberOfCorrectedPoints, MetadataKeys })
+  {
+    taken = taken || key == own;
+  }
+  // VTK's legacy format, which ParaView uses to move data between processes, reads a
+  // field array whose name starts with "metadata" (any case) as its own METADATA keyword.
+  std::string lower;
+  for (const char c : key.substr(0, 8))
+  {
+    lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  taken = taken || lower == "metadata" || key.rfind(EscapedKeyPrefix, 0) == 0;
+  return taken ? EscapedKeyPrefix + key : key;
+}
+
+std::vector<std::pair<std::string, std::string>> vtkJointArrays::Metadata(vtkDataObject* data)
+{
+  auto* keys =
+    data ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(MetadataKeys))
+         : nullptr;
+  std::vector<std::pair<std::string, std::string>> metadata;
+  for (vtkIdType k = 0; keys && k < keys->GetNumberOfValues(); ++k)
+  {
+    const std::string key = keys->GetValue(k);
+    metadata.emplace_back(key, FieldText(data, MetadataArrayName(key).c_str()));
+  }
+  return metadata;
+}
+
+std::vector<vtkSmartPointer<vtkStringArray>> vtkJointArrays::MetadataArrays(
+  const std::vector<std::pair<std::string, std::string>>& metadata)
+{
+  std::vector<vtkSmartPointer<vtkStringArray>> arrays;
+  if (metadata.empty())
+  {
+    return arrays;
+  }
+  auto keys = vtkSmartPointer<vtkStringArray>::New();
+  keys->SetName(MetadataKeys);
+  arrays.push_back(keys);
+  for (const auto& [key, value] : metadata)
+  {
+    keys->InsertNextValue(key);
+    const std::string name = MetadataArrayName(key);
+    if (name != LengthUnit)
+    {
+      arrays.push_back(TextArray(name, value));
+    }
+  }
+  return arrays;
+}
+
+vtkSmartPointer<vtkStringArray> vtkJointArrays::TextArray(
+  const std::string& name, const std::string& value)
+{
+  auto array = vtkSmartPointer<vtkStringArray>::New();
+  array->SetName(name.c_str());
+  array->InsertNextValue(value);
+  return array;
 }

@@ -11,9 +11,12 @@
 #define vtkJointArrays_h
 
 #include "JitterCorrectionFiltersModule.h"
+#include "vtkSmartPointer.h" // for the arrays made
+#include "vtkStringArray.h"  // for the arrays made
 #include "vtkType.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkDataObject;
@@ -42,6 +45,33 @@ public:
   static constexpr const char* NumberOfJumps = "NumberOfJumps";
   static constexpr const char* NumberOfCorrectedPoints = "NumberOfCorrectedPoints";
   ///@}
+
+  /// Field array: the keys of the recording's metadata (strings), in the file's order.
+  /// The value of each key is the one-value string field array MetadataArrayName(key), so
+  /// that ParaView's Information panel shows every key beside its value. (Not named
+  /// "Metadata...": see MetadataArrayName.)
+  static constexpr const char* MetadataKeys = "RecordingMetadataKeys";
+
+  /// The field array holding the value of metadata `key`: `LengthUnit` for the keys that
+  /// give the length unit, else the key itself, but `Key:<key>` for a key that is empty,
+  /// named like an array above, starting with "Key:", or starting with "metadata" in any
+  /// case (VTK's legacy format, which ParaView uses to move data between processes, would
+  /// read such an array's name as its METADATA keyword).
+  static std::string MetadataArrayName(const std::string& key);
+  static constexpr const char* EscapedKeyPrefix = "Key:";
+
+  /// The metadata of `data`, (key, value) in order; empty without a MetadataKeys array.
+  static std::vector<std::pair<std::string, std::string>> Metadata(vtkDataObject* data);
+
+  /// The field arrays that give `metadata` (what Metadata() reads back): MetadataKeys,
+  /// then one array per key, but for the length unit's keys (the LengthUnit array says it);
+  /// none for no metadata.
+  static std::vector<vtkSmartPointer<vtkStringArray>> MetadataArrays(
+    const std::vector<std::pair<std::string, std::string>>& metadata);
+
+  /// A one-value string array.
+  static vtkSmartPointer<vtkStringArray> TextArray(
+    const std::string& name, const std::string& value);
 
   /// The TIME_STEPS of a pipeline information object; empty when it has none.
   static std::vector<double> TimeSteps(vtkInformation* info);

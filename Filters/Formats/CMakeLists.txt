@@ -5,7 +5,6 @@
 add_library(JitterCorrectionFormats STATIC
   AtomicFile.cxx
   FormatRegistry.cxx
-  JointTable.cxx
   Skeleton.cxx
   TableText.cxx
   # The formats.

@@ -2,7 +2,7 @@
 #ifndef JointTable_h
 #define JointTable_h
 
-#include "Units.h" // the length units a table may be in
+#include "Units.h" // the length units a table may be in, and the keys that give it
 
 #include <cstddef>
 #include <string>
@@ -35,9 +35,6 @@ struct JointTable
   std::size_t Poses() const { return Times.size(); }
   std::size_t Joints() const { return JointNames.size(); }
 };
-
-// True for the metadata keys that carry the length unit ("LengthUnit", "Length unit", "Units").
-bool IsLengthUnitKey(const std::string& key);
 
 } // namespace jitter
 

@@ -5,6 +5,7 @@
 #include "AtomicFile.h"
 #include "Format.h"
 #include "FormatRegistry.h"
+#include "JitterError.h"
 
 #include <algorithm>
 #include <cctype>
@@ -75,12 +76,12 @@ private:
       {
         continue;
       }
-      // The header decides the separator; a metadata line may use any.
       const char delimiter = DelimiterOf(line);
       const std::vector<std::string_view> cells = Split(line, delimiter);
       if (IsHeaderStart(cells[0]))
       {
         this->ReadHeader(cells, delimiter);
+        this->ReadMetadata();
         return;
       }
       if (line.find_first_of("\t,;") == std::string_view::npos || !IsMetadataLine(cells))
@@ -90,29 +91,48 @@ private:
           "(or 'key<TAB>value' metadata lines before it), found " +
             Quote(line));
       }
-      // A key with several values keeps them all, as the reference toolbox does (a list):
-      // the rest of the line after the key, as it is.
-      const std::string_view value =
-        cells.size() == 2 ? cells[1] : Trim(line.substr(line.find(delimiter) + 1), delimiter);
-      this->AddMetadata(std::string(cells[0]), std::string(value));
+      this->Preamble.emplace_back(this->Text.LineNumber(), std::string(line));
     }
     this->Text.Fail(this->Text.LineNumber(), "no header row starting with 'Timestamp' was found");
   }
 
-  void AddMetadata(const std::string& key, const std::string& value)
+  // The metadata lines, split once the header has told the table's separator: a line
+  // holding it is `key<sep>value...`, any other is split at its own (a tab, say, in a
+  // comma-separated table). A key with several values keeps them all, as the reference
+  // toolbox does (a list): the rest of the line after the key, as it is. A key met again
+  // takes its later value at its first place, as the toolbox's dictionary does.
+  void ReadMetadata()
   {
-    if (IsLengthUnitKey(key))
+    for (const auto& [number, line] : this->Preamble)
     {
-      const std::string unit = CanonicalLengthUnit(value);
-      if (unit.empty())
+      const char delimiter = line.find(this->Table.Delimiter) != std::string::npos
+                               ? this->Table.Delimiter
+                               : DelimiterOf(line);
+      const std::size_t end = line.find(delimiter);
+      const std::string key(Trim(std::string_view(line).substr(0, end), delimiter));
+      const std::string value(Trim(std::string_view(line).substr(end + 1), delimiter));
+      if (IsLengthUnitKey(key))
       {
-        this->Text.Fail(this->Text.LineNumber(),
-          "unknown length unit " + Quote(value) + " (expected m, cm or mm)");
+        const std::string unit = CanonicalLengthUnit(value);
+        if (unit.empty())
+        {
+          this->Text.Fail(
+            number, "unknown length unit " + Quote(value) + " (expected m, cm or mm)");
+        }
+        this->Table.LengthUnit = unit;
       }
-      this->Table.LengthUnit = unit;
-      return; // kept as Table.LengthUnit, the one place writers take it from
+      auto known = std::find_if(this->Table.Metadata.begin(), this->Table.Metadata.end(),
+        [&key](const auto& entry) { return entry.first == key; });
+      if (known == this->Table.Metadata.end())
+      {
+        this->Table.Metadata.emplace_back(key, value);
+        continue;
+      }
+      this->Table.Warnings.push_back(this->Text.Source() + ": line " + std::to_string(number) +
+                                     ": the metadata key " + Quote(key) +
+                                     " appears again; its later value is kept");
+      known->second = value;
     }
-    this->Table.Metadata.emplace_back(key, value);
   }
 
   void ReadHeader(const std::vector<std::string_view>& cells, char delimiter)
@@ -234,6 +254,7 @@ private:
   }
 
   TableText& Text;
+  std::vector<std::pair<std::size_t, std::string>> Preamble; // metadata lines and their numbers
   std::size_t HeaderLine = 0;
   JointTable Table;
 };
@@ -252,34 +273,69 @@ void AppendNumber(std::string& out, double value)
   out.append(buffer, result.ptr);
 }
 
-void AppendHeader(std::string& out, const JointTable& table, char delimiter)
+// Why a metadata key or value cannot be written as a line of a table with `delimiter`, so
+// that it would not read back the same; empty when it can.
+std::string UnwritableMetadata(const std::string& key, const std::string& value, char delimiter)
 {
-  for (const auto& [key, value] : table.Metadata)
+  if (key.find_first_of("\r\n") != std::string::npos ||
+      value.find_first_of("\r\n") != std::string::npos)
   {
-    if (IsLengthUnitKey(key))
+    return "holds a line break";
+  }
+  if (key.find('\t') != std::string::npos || key.find(delimiter) != std::string::npos)
+  {
+    return "has a separator in its key";
+  }
+  const std::string lower = detail::Lower(detail::Trim(key, delimiter));
+  if (lower == "timestamp" || lower == "timestamps")
+  {
+    return "would be read as the header";
+  }
+  return {};
+}
+
+// Metadata lines, in their order, then the header. Each line is `key<sep>value` with the
+// table's own separator, as the reference toolbox writes and reads them; the length-unit
+// key says the table's unit, and is added after the others when the unit is not metres.
+void AppendHeader(
+  std::string& out, const JointTable& table, char delimiter, const std::string& name)
+{
+  bool unitWritten = false;
+  for (const auto& [key, given] : table.Metadata)
+  {
+    const bool unitKey = IsLengthUnitKey(key);
+    std::string value = unitKey ? table.LengthUnit : given;
+    const std::string problem = UnwritableMetadata(key, value, delimiter);
+    if (!problem.empty())
     {
-      continue; // Table.LengthUnit is authoritative
+      throw Error(
+        name + ": cannot write the metadata key " + detail::Quote(key) + ": it " + problem);
     }
-    // Metadata lines always use a tab: the reader accepts it in any table, and a value
-    // may hold commas.
+    // A value of several cells read from a tab-separated table keeps them as cells.
+    if (delimiter != '\t')
+    {
+      std::replace(value.begin(), value.end(), '\t', delimiter);
+    }
     out += key;
-    out += '\t';
+    out += delimiter;
     out += value;
     out += '\n';
+    unitWritten = unitWritten || unitKey;
   }
-  if (table.LengthUnit != "m")
+  if (!unitWritten && table.LengthUnit != "m")
   {
-    out += "LengthUnit\t";
+    out += "LengthUnit";
+    out += delimiter;
     out += table.LengthUnit;
     out += '\n';
   }
   out += "Timestamp";
-  for (const std::string& name : table.JointNames)
+  for (const std::string& joint : table.JointNames)
   {
     for (const char* axis : { "_X", "_Y", "_Z" })
     {
       out += delimiter;
-      out += name;
+      out += joint;
       out += axis;
     }
   }
@@ -352,7 +408,7 @@ public:
     , Delimiter(DelimiterForPath(path))
     , PerSecond(PerSecondOf(description))
   {
-    AppendHeader(this->File.Pending(), description, this->Delimiter);
+    AppendHeader(this->File.Pending(), description, this->Delimiter, path);
     this->File.Wrote();
   }
 
@@ -418,7 +474,7 @@ std::string FormatJointTable(const JointTable& table, char delimiter)
   const std::size_t count = 3 * table.Joints();
   std::string out;
   out.reserve(64 + table.Poses() * (1 + count) * 22);
-  AppendHeader(out, table, delimiter);
+  AppendHeader(out, table, delimiter, "the table");
   const double perSecond = PerSecondOf(table);
   for (std::size_t p = 0; p < table.Poses(); ++p)
   {

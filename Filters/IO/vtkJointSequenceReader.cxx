@@ -41,6 +41,7 @@ struct vtkJointSequenceReader::Internals
   vtkSmartPointer<vtkDoubleArray> Positions;
   std::vector<std::pair<std::size_t, std::size_t>> Bones; // joint indices of the file
   vtkSmartPointer<vtkStringArray> TimeUnit;
+  std::vector<vtkSmartPointer<vtkStringArray>> Metadata; // MetadataKeys, then the values
 
   // The piece last asked for: a contiguous block of joints [FirstJoint, EndJoint).
   int Piece = -1;
@@ -138,6 +139,7 @@ int vtkJointSequenceReader::RequestInformation(
   internal.Table = jitter::JointTable();
   internal.Bones.clear();
   internal.Positions = nullptr;
+  internal.Metadata.clear();
   internal.Piece = -1;
   this->SetErrorCode(vtkErrorCode::NoError);
   // A bad file is reported once, clearly, and gives an empty output; the pipeline itself
@@ -191,6 +193,7 @@ int vtkJointSequenceReader::RequestInformation(
   internal.TimeUnit = vtkSmartPointer<vtkStringArray>::New();
   internal.TimeUnit->SetName(vtkJointArrays::TimeUnit);
   internal.TimeUnit->InsertNextValue(table.TimeUnit);
+  internal.Metadata = vtkJointArrays::MetadataArrays(table.Metadata);
   if (this->ConnectSkeleton)
   {
     internal.Bones = jitter::SkeletonBones(table.JointNames);
@@ -255,6 +258,10 @@ int vtkJointSequenceReader::RequestData(
   output->GetPointData()->AddArray(internal.PieceNames);
   output->GetFieldData()->AddArray(internal.LengthUnit);
   output->GetFieldData()->AddArray(internal.TimeUnit);
+  for (vtkStringArray* array : internal.Metadata)
+  {
+    output->GetFieldData()->AddArray(array);
+  }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), table.Times[step]);
   vtkJointRecordingKeys::Attach(output, internal.Positions, static_cast<int>(internal.FirstJoint),
     static_cast<int>(internal.EndJoint), static_cast<int>(table.Joints()));

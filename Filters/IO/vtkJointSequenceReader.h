@@ -9,11 +9,13 @@
  * Track Manager TSV exports (millimetres) and TRC files (OpenSim; empty cells are missing
  * samples, NaN). The output holds one point (double precision)
  * and one vertex per joint, the string point array `JointName`, the string field array
- * `LengthUnit` ("m" unless the file says otherwise), and announces the timestamps as
- * TIME_STEPS. It honours piece requests: piece r of N holds the r-th of N contiguous
- * blocks of joints (bones whose ends fall in different pieces are left out), so that MPI
- * processes each read and correct a share of the joints. Every output also carries the
- * whole recording, by reference, for consumers that need every time step at once
+ * `LengthUnit` ("m" unless the file says otherwise), the file's metadata (every key, in
+ * the file's order, in the string field array `MetadataKeys`, and the value of each in a
+ * string field array named by the key: see vtkJointArrays::MetadataArrayName), and
+ * announces the timestamps as TIME_STEPS. It honours piece requests: piece r of N holds the r-th of
+ * N contiguous blocks of joints (bones whose ends fall in different pieces are left out), so that
+ * MPI processes each read and correct a share of the joints. Every output also carries the whole
+ * recording, by reference, for consumers that need every time step at once
  * (vtkJitterCorrectionFilter, vtkJointSequenceWriter). A malformed file is an error naming the
  * file and the line; the output is then empty and GetErrorCode() is not vtkErrorCode::NoError.
  */

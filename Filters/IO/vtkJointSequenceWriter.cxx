@@ -27,6 +27,42 @@
 
 vtkStandardNewMacro(vtkJointSequenceWriter);
 
+namespace
+{
+
+using MetadataList = std::vector<std::pair<std::string, std::string>>;
+
+// Every process holds the recording's metadata, but one whose piece is empty may hold
+// none: the first process's that has any.
+MetadataList GatherMetadata(vtkMultiProcessController* group, const MetadataList& local)
+{
+  const std::vector<vtkIdType> counts =
+    jitter::parallel::AllGather(group, static_cast<vtkIdType>(local.size()));
+  std::vector<std::string> texts;
+  for (const auto& [key, value] : local)
+  {
+    texts.push_back(key);
+    texts.push_back(value);
+  }
+  texts = jitter::parallel::AllGather(group, texts);
+  std::size_t offset = 0;
+  for (const vtkIdType count : counts)
+  {
+    if (count > 0)
+    {
+      MetadataList metadata;
+      for (vtkIdType k = 0; k < count; ++k, offset += 2)
+      {
+        metadata.emplace_back(texts[offset], texts[offset + 1]);
+      }
+      return metadata;
+    }
+  }
+  return {};
+}
+
+} // namespace
+
 struct vtkJointSequenceWriter::Internals
 {
   std::vector<double> Times; // the input's TIME_STEPS; empty for a single step
@@ -146,6 +182,7 @@ int vtkJointSequenceWriter::RequestData(
   std::vector<std::string> names;
   std::string unit;
   std::string timeUnit;
+  std::vector<std::pair<std::string, std::string>> metadata;
   if (!this->FileName || !*this->FileName)
   {
     problem = "No FileName set: give the table (.tsv or .csv) to write.";
@@ -156,6 +193,7 @@ int vtkJointSequenceWriter::RequestData(
     names = vtkJointArrays::JointNames(input);
     unit = vtkJointArrays::LengthUnitOf(input);
     timeUnit = vtkJointArrays::FieldText(input, vtkJointArrays::TimeUnit);
+    metadata = vtkJointArrays::Metadata(input);
     internal.Joints = static_cast<std::size_t>(points);
   }
   else if (static_cast<std::size_t>(points) != internal.Joints)
@@ -213,6 +251,7 @@ int vtkJointSequenceWriter::RequestData(
     {
       internal.Description.TimeUnit = timeUnit;
     }
+    internal.Description.Metadata = group ? GatherMetadata(group, metadata) : std::move(metadata);
     for (const std::string& u : units)
     {
       const std::string canonical = jitter::CanonicalLengthUnit(u);

@@ -6,6 +6,7 @@ line, a non-zero exit and no output file left behind.
 
     python3 test_jitter_correct.py TOOL GOLDEN_DIR
 """
+import ast
 import csv
 import json
 import os
@@ -199,7 +200,12 @@ class TimeUnits(unittest.TestCase):
             self.assertTrue(result.stdout.startswith("jumps=0 twitches=1 corrected_points=1 "),
                             result.stdout)
             with open(self.output) as handle:
-                self.assertEqual(handle.read(), self.text.replace("100\t1\t", "100\t0\t"))
+                written = handle.read()
+            # The timestamps as they were; the record of the correction before the header.
+            self.assertEqual(written[written.index("Timestamp"):],
+                             self.text.replace("100\t1\t", "100\t0\t"))
+            self.assertTrue(written.startswith("processing_steps\t[{'processing_type': "
+                                               "'correct_jitter', "), written)
 
     def test_seconds_when_asked(self):
         # 1 m in 33 s is slow: nothing to correct.
@@ -213,6 +219,90 @@ class TimeUnits(unittest.TestCase):
         self.assertEqual(result.returncode, 2)
         self.assertIn("--time-unit expects auto|s|ms|us|100ns, got 'h'", result.stderr)
         self.assertFalse(os.path.exists(self.output))
+
+
+def metadata_of(path):
+    """The metadata lines of a table as the reference toolbox reads them: key, then the rest
+    of the line, each value through ast.literal_eval when it is a Python literal."""
+    separator = "," if path.endswith(".csv") else "\t"
+    metadata = {}
+    with open(path) as handle:
+        for line in handle:
+            key, _, value = line.rstrip("\n").partition(separator)
+            if key == "Timestamp":
+                break
+            try:
+                metadata[key] = ast.literal_eval(value)
+            except (ValueError, SyntaxError):
+                metadata[key] = value
+    return metadata
+
+
+class Metadata(unittest.TestCase):
+    """Every metadata line survives a correction, in order, and the correction is recorded
+    in processing_steps as the reference toolbox's own correct_jitter() records it."""
+
+    def setUp(self):
+        self.folder = tempfile.mkdtemp(prefix="jitter-cli-")
+        with open(os.path.join(GOLDEN, "steady30.tsv")) as handle:
+            table = handle.read()
+        self.input = os.path.join(self.folder, "in.tsv")
+        with open(self.input, "w") as handle:
+            handle.write("Subject\tanna\nDate recording\t2024-03-01 10:15:00.000\n"
+                         "processing_steps\t[{'processing_type': 'trim', 'start': 0.5}]\n"
+                         "system\tkinect\n" + table)
+
+    def tearDown(self):
+        shutil.rmtree(self.folder)
+
+    def test_kept_in_order_and_the_correction_appended(self):
+        first = os.path.join(self.folder, "once.tsv")
+        result = run(self.input, first, "--threshold", "2", "--window", "250",
+                     "--window-unit", "ms", "--method", "interp1d_nearest-up", "--no-jumps")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        metadata = metadata_of(first)
+        self.assertEqual(list(metadata), ["Subject", "Date recording", "processing_steps",
+                                          "system"])
+        self.assertEqual(metadata["Subject"], "anna")
+        self.assertEqual(metadata["Date recording"], "2024-03-01 10:15:00.000")
+        self.assertEqual(metadata["system"], "kinect")
+        self.assertEqual(metadata["processing_steps"], [
+            {"processing_type": "trim", "start": 0.5},
+            {"processing_type": "correct_jitter", "velocity_threshold": 2.0, "window": 0.25,
+             "window_unit": "s", "method": "interp1d_nearest-up", "correct_twitches": True,
+             "correct_jumps": False}])
+
+        # Corrected again, into a comma-separated table: a second entry.
+        second = os.path.join(self.folder, "twice.csv")
+        result = run(first, second, "--window", "3")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        steps = metadata_of(second)["processing_steps"]
+        self.assertEqual(len(steps), 3)
+        self.assertEqual(steps[2], {"processing_type": "correct_jitter",
+                                    "velocity_threshold": 1.0, "window": 3,
+                                    "window_unit": "poses", "method": "default",
+                                    "correct_twitches": True, "correct_jumps": True})
+
+    def test_a_table_without_a_history_gets_one(self):
+        output = os.path.join(self.folder, "out.tsv")
+        result = run(os.path.join(GOLDEN, "steady30.tsv"), output, "--method", "pchip")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(metadata_of(output), {"processing_steps": [
+            {"processing_type": "correct_jitter", "velocity_threshold": 1.0, "window": 5,
+             "window_unit": "poses", "method": "pchip", "correct_twitches": True,
+             "correct_jumps": True}]})
+
+    def test_a_history_that_is_not_a_list_is_kept_and_said(self):
+        with open(self.input) as handle:
+            text = handle.read().replace("[{'processing_type': 'trim', 'start': 0.5}]", "trimmed")
+        with open(self.input, "w") as handle:
+            handle.write(text)
+        output = os.path.join(self.folder, "out.tsv")
+        result = run(self.input, output)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("processing_steps is not a list: expected '[...]', found 'trimmed'",
+                      result.stderr)
+        self.assertEqual(metadata_of(output)["processing_steps"], "trimmed")
 
 
 class Usage(unittest.TestCase):
@@ -230,6 +320,7 @@ class Usage(unittest.TestCase):
             result = run(os.path.join(GOLDEN, "steady30.tsv"), output, "--quiet")
             self.assertEqual((result.returncode, result.stdout, result.stderr), (0, "", ""))
             with open(output) as handle:
+                self.assertTrue(handle.readline().startswith("processing_steps,[{"))
                 self.assertTrue(handle.readline().startswith("Timestamp,Head_X,Head_Y,Head_Z,"))
         finally:
             shutil.rmtree(folder)

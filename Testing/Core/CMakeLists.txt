@@ -5,6 +5,7 @@ add_executable(JitterCoreTests
   InterpolantsTest.cxx
   Interp1dKindsTest.cxx
   MissingDataTest.cxx
+  ProcessingStepsTest.cxx
   ReinterpolationTest.cxx
   TablesTest.cxx
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")

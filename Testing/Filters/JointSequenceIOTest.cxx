@@ -300,9 +300,14 @@ TEST(JointSequenceWriter, WritesTheCorrectedRecordingAndKeepsTheUnit)
   writer->SetInputConnection(filter->GetOutputPort());
   writer->SetFileName(folder.File("out.tsv").c_str());
   ASSERT_EQ(writer->Write(), 1);
-  // 5 m in 1 s is a twitch: pose 1 is interpolated back to 0. The unit line is kept.
+  // 5 m in 1 s is a twitch: pose 1 is interpolated back to 0. The unit line is kept, and
+  // the correction is recorded after it.
   EXPECT_EQ(ReadText(folder.File("out.tsv")),
-    "LengthUnit\tcm\nTimestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t0\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n");
+    "LengthUnit\tcm\n"
+    "processing_steps\t[{'processing_type': 'correct_jitter', 'velocity_threshold': 1.0, "
+    "'window': 5, 'window_unit': 'poses', 'method': 'default', 'correct_twitches': True, "
+    "'correct_jumps': True}]\n"
+    "Timestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t0\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n");
 }
 
 TEST(JointSequenceIO, TimestampsInTheFilesUnitAreSecondsInsideAndWrittenBackAsTheyWere)
@@ -334,11 +339,9 @@ TEST(JointSequenceIO, TimestampsInTheFilesUnitAreSecondsInsideAndWrittenBackAsTh
     EXPECT_EQ(name->GetValue(0), unit == vtkJointSequenceReader::AUTO      ? "ms"
                                  : unit == vtkJointSequenceReader::SECONDS ? "s"
                                                                            : "100ns");
-    // Through the filter and the writer, the timestamps go back in the file's unit.
-    vtkNew<vtkJitterCorrectionFilter> filter;
-    filter->SetInputConnection(reader->GetOutputPort());
+    // Through the writer, the timestamps go back in the file's unit.
     vtkNew<vtkJointSequenceWriter> writer;
-    writer->SetInputConnection(filter->GetOutputPort());
+    writer->SetInputConnection(reader->GetOutputPort());
     writer->SetFileName(folder.File("out.tsv").c_str());
     ASSERT_EQ(writer->Write(), 1);
     EXPECT_EQ(ReadText(folder.File("out.tsv")), text) << unit;

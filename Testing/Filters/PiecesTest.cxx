@@ -231,6 +231,12 @@ TEST(Pieces, WriterWritesThePieceItAsksFor)
   writer->SetPiece(1);
   ASSERT_EQ(writer->Write(), 1);
   std::ifstream in(pattern);
+  // The sample's metadata line, then the header of the piece's joints only.
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "Subject\tsynthetic sample");
+  std::getline(in, line);
+  EXPECT_EQ(line, "LengthUnit\tm");
   std::string header;
   std::getline(in, header);
   EXPECT_EQ(header,

@@ -1,7 +1,8 @@
 add_executable(JitterFormatsTests
   FormatRegistryTest.cxx
   FormatsTest.cxx
-  JointTableTest.cxx)
+  JointTableTest.cxx
+  MetadataTest.cxx)
 target_link_libraries(JitterFormatsTests PRIVATE
   JitterCorrectionFormats JitterTestCommon jitter_warnings GTest::gtest_main)
 target_compile_definitions(JitterFormatsTests PRIVATE

@@ -64,9 +64,11 @@ TEST(JointTable, ReadsMetadataLinesAndTheLengthUnit)
   const auto table = ParseJointTable(
     "Name\tsubject 12\nLengthUnit\tcm\n\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n", "a.tsv");
   EXPECT_EQ(table.LengthUnit, "cm");
-  ASSERT_EQ(table.Metadata.size(), 1u);
+  // Every key in file order, the length unit's among them.
+  ASSERT_EQ(table.Metadata.size(), 2u);
   EXPECT_EQ(table.Metadata[0].first, "Name");
   EXPECT_EQ(table.Metadata[0].second, "subject 12");
+  EXPECT_EQ(table.Metadata[1], (std::pair<std::string, std::string>{ "LengthUnit", "cm" }));
   EXPECT_EQ(ParseJointTable("Length unit\tmillimetres\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n", "a")
               .LengthUnit,
     "mm");
@@ -137,7 +139,9 @@ TEST(JointTable, WritingThenReadingGivesBackEveryBit)
     const auto back = ParseJointTable(text, "round trip");
     EXPECT_EQ(back.JointNames, table.JointNames);
     EXPECT_EQ(back.LengthUnit, "mm");
-    EXPECT_EQ(back.Metadata, table.Metadata);
+    // The unit, not metres, is written after the other keys.
+    EXPECT_EQ(back.Metadata, (std::vector<std::pair<std::string, std::string>>{
+                               { "Subject", "S01" }, { "LengthUnit", "mm" } }));
     ASSERT_EQ(back.Times.size(), table.Times.size());
     EXPECT_EQ(
       0, std::memcmp(back.Times.data(), table.Times.data(), sizeof(double) * table.Times.size()));

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A recording's description in a wide table: every metadata key and value, in file order,
+// read and written back as the reference toolbox reads and writes them.
+#include "FormatRegistry.h"
+#include "JitterError.h"
+#include "TemporaryFolder.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace
+{
+
+using Metadata = std::vector<std::pair<std::string, std::string>>;
+
+const char* const Preamble = "Subject\tanna\n"
+                             "Units\tmillimetres\n"
+                             "Date recording\t2024-03-01 10:15:00.000\n"
+                             "system\tkinect\n"
+                             "processing_steps\t[{'processing_type': 'trim', 'start': 0.5}]\n";
+const char* const Rows = "Timestamp\tHead_X\tHead_Y\tHead_Z\n0\t1\t2\t3\n0.1\t1\t2\t3\n";
+
+std::string ReadWhole(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+TEST(Metadata, EveryKeyInFileOrder)
+{
+  const jitter::JointTable table = jitter::ParseJointTable(std::string(Preamble) + Rows, "a.tsv");
+  EXPECT_EQ(table.LengthUnit, "mm");
+  EXPECT_EQ(
+    table.Metadata, (Metadata{ { "Subject", "anna" }, { "Units", "millimetres" },
+                      { "Date recording", "2024-03-01 10:15:00.000" }, { "system", "kinect" },
+                      { "processing_steps", "[{'processing_type': 'trim', 'start': 0.5}]" } }));
+  EXPECT_TRUE(table.Warnings.empty());
+}
+
+TEST(Metadata, WrittenBackInOrderWithTheUnitAtItsPlace)
+{
+  const jitter::JointTable table = jitter::ParseJointTable(std::string(Preamble) + Rows, "a.tsv");
+  const std::string text = jitter::FormatJointTable(table, '\t');
+  // The unit's key keeps its place and says the unit the table is written in.
+  EXPECT_EQ(text.substr(0, text.find("Timestamp")),
+    "Subject\tanna\nUnits\tmm\nDate recording\t2024-03-01 10:15:00.000\nsystem\tkinect\n"
+    "processing_steps\t[{'processing_type': 'trim', 'start': 0.5}]\n");
+  const jitter::JointTable back = jitter::ParseJointTable(text, "b.tsv");
+  Metadata expected = table.Metadata;
+  expected[1].second = "mm";
+  EXPECT_EQ(back.Metadata, expected);
+}
+
+TEST(Metadata, CommaSeparatedTablesUseTheirSeparatorAsTheToolboxDoes)
+{
+  const jitter::JointTable table = jitter::ParseJointTable(std::string(Preamble) + Rows, "a.tsv");
+  const std::string text = jitter::FormatJointTable(table, ',');
+  EXPECT_EQ(text.rfind("Subject,anna\nUnits,mm\n", 0), 0u) << text;
+  EXPECT_NE(text.find("\nprocessing_steps,[{'processing_type': 'trim', 'start': 0.5}]\n"),
+    std::string::npos)
+    << text;
+  // The list keeps its commas: the value is the rest of the line after the key.
+  const jitter::JointTable back = jitter::ParseJointTable(text, "b.csv");
+  EXPECT_EQ(back.Metadata[4].second, "[{'processing_type': 'trim', 'start': 0.5}]");
+  EXPECT_EQ(back.Delimiter, ',');
+}
+
+TEST(Metadata, TheHeaderDecidesHowAMetadataLineIsSplit)
+{
+  // In a comma-separated table a ';' inside a value is text, and a tab-separated metadata
+  // line is still read.
+  const jitter::JointTable table = jitter::ParseJointTable(
+    "Note,left; right\nSubject\tanna\nTimestamp,A_X,A_Y,A_Z\n0,1,2,3\n", "a.csv");
+  EXPECT_EQ(table.Metadata, (Metadata{ { "Note", "left; right" }, { "Subject", "anna" } }));
+}
+
+TEST(Metadata, SeveralCellsOfATabTableBecomeCellsOfACommaTable)
+{
+  const jitter::JointTable table =
+    jitter::ParseJointTable("Joints\tHead\tHand\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n", "a.tsv");
+  EXPECT_EQ(table.Metadata, (Metadata{ { "Joints", "Head\tHand" } }));
+  const std::string text = jitter::FormatJointTable(table, ';');
+  EXPECT_EQ(text.rfind("Joints;Head;Hand\n", 0), 0u) << text;
+}
+
+TEST(Metadata, AKeyMetAgainKeepsItsLaterValueAtItsFirstPlace)
+{
+  const jitter::JointTable table = jitter::ParseJointTable(
+    "Subject\tanna\nsystem\tkinect\nSubject\tbob\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n", "a.tsv");
+  EXPECT_EQ(table.Metadata, (Metadata{ { "Subject", "bob" }, { "system", "kinect" } }));
+  ASSERT_EQ(table.Warnings.size(), 1u);
+  EXPECT_EQ(table.Warnings[0], "a.tsv: line 3: the metadata key 'Subject' appears again; its "
+                               "later value is kept");
+}
+
+TEST(Metadata, ATableInMetresWithoutAUnitKeyGetsNone)
+{
+  jitter::JointTable table;
+  table.JointNames = { "A" };
+  table.Times = { 0.0 };
+  table.Positions = { 1, 2, 3 };
+  table.Metadata = { { "Subject", "anna" } };
+  EXPECT_EQ(
+    jitter::FormatJointTable(table, '\t'), "Subject\tanna\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n");
+  table.LengthUnit = "cm";
+  EXPECT_EQ(jitter::FormatJointTable(table, '\t'),
+    "Subject\tanna\nLengthUnit\tcm\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n");
+}
+
+TEST(Metadata, WhatCannotBeReadBackIsRefusedAndNothingIsWritten)
+{
+  jitter_testing::TemporaryFolder folder;
+  const std::string path = folder.File("out.csv");
+  {
+    std::ofstream existing(path);
+    existing << "kept\n";
+  }
+  const std::pair<Metadata, std::string> cases[] = {
+    { { { "Note", "two\nlines" } }, "cannot write the metadata key 'Note': it holds a line break" },
+    { { { "a\tb", "x" } },
+      "cannot write the metadata key 'a\\x09b': it has a separator in its key" },
+    { { { "a,b", "x" } }, "cannot write the metadata key 'a,b': it has a separator in its key" },
+    { { { "Timestamp", "x" } },
+      "cannot write the metadata key 'Timestamp': it would be read as the header" },
+  };
+  for (const auto& [metadata, message] : cases)
+  {
+    jitter::JointTable table;
+    table.JointNames = { "A" };
+    table.Times = { 0.0 };
+    table.Positions = { 1, 2, 3 };
+    table.Metadata = metadata;
+    try
+    {
+      jitter::WriteJointTableFile(path, table);
+      ADD_FAILURE() << "wrote " << metadata[0].first;
+    }
+    catch (const jitter::Error& error)
+    {
+      EXPECT_EQ(std::string(error.what()), path + ": " + message);
+    }
+    EXPECT_EQ(ReadWhole(path), "kept\n");
+    EXPECT_EQ(folder.Entries(), 1u);
+  }
+}
+
+} // namespace
