@@ -3,6 +3,7 @@ add_executable(JitterFilterTests
   FilterGoldenTest.cxx
   JointArraysTest.cxx
   JointSequenceIOTest.cxx
+  MetadataPipelineTest.cxx
   PiecesTest.cxx
   PipelineTestUtilities.cxx
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
@@ -15,6 +16,7 @@ target_link_libraries(JitterFilterTests PRIVATE
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel
+  VTK::ParallelCore
   GTest::gtest_main)
 target_compile_definitions(JitterFilterTests PRIVATE
   JITTER_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")

@@ -81,6 +81,8 @@ for name in wanted:
         report["pieces"].append({
             "joints": [names.GetValue(j) for j in range(piece.GetNumberOfPoints())],
             "totals": field_totals(piece),
+            "processing_steps": piece.GetFieldData().GetAbstractArray(
+                "processing_steps").GetValue(0),
             "events": table_rows(events),
         })
     with open(os.path.join(target, "report.json"), "w") as handle:

@@ -117,6 +117,17 @@ _, rows, _ = read_table(os.path.join(cubic, "steady30.tsv"))
 _, want, _ = read_table(os.path.join(GOLDEN, "expected", "steady30_1_0p25_s_cubic.tsv"))
 worst = max(abs(a - b) for r, w in zip(rows, want) for a, b in zip(r, w))
 check(worst <= 1e-9, "cubic, 0.25 s: differs from the reference by %g" % worst)
+# ... and the correction is recorded with them; the sample's own metadata line is kept.
+with open(os.path.join(cubic, "steady30.tsv")) as handle:
+    first = handle.readline()
+check(first == "processing_steps\t[{'processing_type': 'correct_jitter', 'velocity_threshold': "
+      "1.0, 'window': 0.25, 'window_unit': 's', 'method': 'cubic', 'correct_twitches': True, "
+      "'correct_jumps': True}]\n", "cubic, 0.25 s: the correction is recorded as %r" % first)
+with open(os.path.join(cubic, "walk_comma.csv")) as handle:
+    lines = [handle.readline() for _ in range(3)]
+check(lines[0] == "Subject,synthetic sample\n" and lines[1] == "LengthUnit,m\n" and
+      lines[2].startswith("processing_steps,[{'processing_type': 'correct_jitter', "),
+      "walk_comma.csv: the metadata lines are %r" % lines)
 
 # The reference toolbox's interp1d spellings and their short forms.
 for method, expected in (("interp1d_quadratic", "steady30_1p0_5_poses_interp1d_quadratic.tsv"),

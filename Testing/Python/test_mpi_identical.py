@@ -7,6 +7,7 @@ artifact table.
 
     python3 test_mpi_identical.py MPIRUN PVBATCH PVSERVER PVPYTHON PLUGIN GOLDEN_DIR WORK_DIR
 """
+import ast
 import json
 import os
 import shutil
@@ -102,6 +103,21 @@ for name, case in sorted(CASES.items()):
         if worst > 1e-9:
             failures.append("%s: serial table differs from the reference by %g" % (name, worst))
 
+    # The correction is recorded as the reference toolbox records it, before the header.
+    first_line = reference_bytes.decode().split("\n", 1)[0]
+    key, _, steps = first_line.partition("\t")
+    window = {"poses": int(case["window"]), "s": float(case["window"]),
+              "ms": case["window"] / 1000}[case["window_unit"]]
+    want_steps = [{"processing_type": "correct_jitter",
+                   "velocity_threshold": float(case["velocity_threshold"]), "window": window,
+                   "window_unit": "poses" if case["window_unit"] == "poses" else "s",
+                   "method": {"interp1d_linear": "linear", "interp1d_cubic": "cubic"}.get(
+                       case["method"], case["method"]),
+                   "correct_twitches": True, "correct_jumps": True}]
+    if key != "processing_steps" or ast.literal_eval(steps) != want_steps:
+        failures.append("%s: the table's first line is %r, expected processing_steps %r"
+                        % (name, first_line, want_steps))
+
     for label, (directory, processes) in sorted(runs.items()):
         with open(os.path.join(directory, name, "corrected.tsv"), "rb") as handle:
             if handle.read() != reference_bytes:
@@ -124,6 +140,9 @@ for name, case in sorted(CASES.items()):
             if totals != want:
                 failures.append("%s, %s, process %d: totals %s, expected %s"
                                 % (name, label, rank, totals, want))
+            if piece["processing_steps"] != steps:
+                failures.append("%s, %s, process %d: processing_steps %r, the file has %r"
+                                % (name, label, rank, piece["processing_steps"], steps))
             header, events = piece["events"]
             types = [row[header.index("Type")] for row in events]
             if types.count("twitch") != case["twitches"] or types.count("jump") != case["jumps"]:
