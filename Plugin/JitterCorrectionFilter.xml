@@ -13,7 +13,9 @@
         Either way the poses in between are re-estimated by interpolation. The whole
         recording is corrected once; scrubbing through time then costs nothing. Output point
         arrays: ArtifactType (0 none, 1 twitch, 2 jump, 3 held, 4 detected but left),
-        Speed (m/s) and Missing (1 where the input pose is missing); field data: NumberOfTwitches, NumberOfJumps, NumberOfCorrectedPoints.
+        Speed (m/s) and Missing (1 where the input pose is missing); field data: NumberOfTwitches, NumberOfJumps, NumberOfCorrectedPoints,
+        and the recording's metadata with this correction appended to processing_steps, as
+        the reference toolbox records it.
       </Documentation>
 
       <OutputPort name="Corrected" index="0"/>

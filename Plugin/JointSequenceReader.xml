@@ -11,7 +11,9 @@
         "LengthUnit" line gives m, cm or mm), Qualisys Track Manager TSV exports (mm) and
         TRC files (empty cells are missing samples), told apart by their content. The output
         is one point and one vertex per joint at every time step (and a line per bone for a
-        known skeleton), with the point array JointName and the field data LengthUnit.
+        known skeleton), with the point array JointName and the field data LengthUnit,
+        TimeUnit and the file's metadata: every key, in order, in RecordingMetadataKeys, and
+        each key's value in a string array named by the key.
       </Documentation>
       <StringVectorProperty name="FileName"
                             animateable="0"
