@@ -74,17 +74,26 @@ std::vector<std::string> Keys(vtkDataObject* data)
   return keys;
 }
 
+// A reader of `path` (timestamps in seconds) into a filter with the default properties.
+struct ReadAndCorrect
+{
+  explicit ReadAndCorrect(const std::string& path)
+  {
+    this->Reader->SetFileName(path.c_str());
+    this->Reader->SetTimeUnit(vtkJointSequenceReader::SECONDS);
+    this->Filter->SetInputConnection(this->Reader->GetOutputPort());
+  }
+  vtkNew<vtkJointSequenceReader> Reader;
+  vtkNew<vtkJitterCorrectionFilter> Filter;
+};
+
 // read -> correct -> write, with the reader's time unit in seconds.
 void Correct(const std::string& input, const std::string& output, int method)
 {
-  vtkNew<vtkJointSequenceReader> reader;
-  reader->SetFileName(input.c_str());
-  reader->SetTimeUnit(vtkJointSequenceReader::SECONDS);
-  vtkNew<vtkJitterCorrectionFilter> filter;
-  filter->SetInputConnection(reader->GetOutputPort());
-  filter->SetInterpolationMethod(method);
+  ReadAndCorrect pipeline(input);
+  pipeline.Filter->SetInterpolationMethod(method);
   vtkNew<vtkJointSequenceWriter> writer;
-  writer->SetInputConnection(filter->GetOutputPort());
+  writer->SetInputConnection(pipeline.Filter->GetOutputPort());
   writer->SetFileName(output.c_str());
   ASSERT_EQ(writer->Write(), 1);
 }
@@ -118,11 +127,9 @@ TEST(MetadataPipeline, TheFilterAppendsItsEntryAndLeavesTheInputAlone)
   TemporaryFolder folder;
   const std::string input = folder.File("in.tsv");
   WriteText(input, Recording("Subject\tanna\nprocessing_steps\t" + Trim + "\n"));
-  vtkNew<vtkJointSequenceReader> reader;
-  reader->SetFileName(input.c_str());
-  reader->SetTimeUnit(vtkJointSequenceReader::SECONDS);
-  vtkNew<vtkJitterCorrectionFilter> filter;
-  filter->SetInputConnection(reader->GetOutputPort());
+  ReadAndCorrect pipeline(input);
+  vtkJointSequenceReader* reader = pipeline.Reader;
+  vtkJitterCorrectionFilter* filter = pipeline.Filter;
   filter->Update();
   const std::string once = "[{'processing_type': 'trim', 'start': 0.5}, " + DefaultStep + "]";
   EXPECT_EQ(FieldText(filter->GetOutput(), "processing_steps"), once);
@@ -208,11 +215,8 @@ TEST(MetadataPipeline, EveryKeySurvivesTheSerializationParaViewMovesDataWith)
   WriteText(input,
     Recording(
       "Subject\tanna\nmetadata_version\t2\nMetaData\tx y\nprocessing_steps\t" + Trim + "\n"));
-  vtkNew<vtkJointSequenceReader> reader;
-  reader->SetFileName(input.c_str());
-  reader->SetTimeUnit(vtkJointSequenceReader::SECONDS);
-  vtkNew<vtkJitterCorrectionFilter> filter;
-  filter->SetInputConnection(reader->GetOutputPort());
+  ReadAndCorrect pipeline(input);
+  vtkJitterCorrectionFilter* filter = pipeline.Filter;
   filter->Update();
   vtkNew<vtkCharArray> buffer;
   ASSERT_EQ(vtkCommunicator::MarshalDataObject(filter->GetOutput(), buffer), 1);
