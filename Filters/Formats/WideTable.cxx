@@ -273,20 +273,15 @@ void AppendNumber(std::string& out, double value)
   out.append(buffer, result.ptr);
 }
 
-// Why a metadata key or value cannot be written as a line of a table with `delimiter`, so
-// that it would not read back the same; empty when it can.
-std::string UnwritableMetadata(const std::string& key, const std::string& value, char delimiter)
+// Why a metadata key or value cannot be written as a line of a table, so that it would not
+// read back; empty when it can. Whatever a table read by this format holds can be written.
+std::string UnwritableMetadata(const std::string& key, const std::string& value)
 {
-  if (key.find_first_of("\r\n") != std::string::npos ||
-      value.find_first_of("\r\n") != std::string::npos)
+  if (key.find('\n') != std::string::npos || value.find('\n') != std::string::npos)
   {
     return "holds a line break";
   }
-  if (key.find('\t') != std::string::npos || key.find(delimiter) != std::string::npos)
-  {
-    return "has a separator in its key";
-  }
-  const std::string lower = detail::Lower(detail::Trim(key, delimiter));
+  const std::string lower = detail::Lower(detail::Trim(key, '\t'));
   if (lower == "timestamp" || lower == "timestamps")
   {
     return "would be read as the header";
@@ -305,7 +300,7 @@ void AppendHeader(
   {
     const bool unitKey = IsLengthUnitKey(key);
     std::string value = unitKey ? table.LengthUnit : given;
-    const std::string problem = UnwritableMetadata(key, value, delimiter);
+    const std::string problem = UnwritableMetadata(key, value);
     if (!problem.empty())
     {
       throw Error(

@@ -90,6 +90,15 @@ TEST(Metadata, SeveralCellsOfATabTableBecomeCellsOfACommaTable)
   EXPECT_EQ(text.rfind("Joints;Head;Hand\n", 0), 0u) << text;
 }
 
+TEST(Metadata, ACarriageReturnInsideALineIsText)
+{
+  const jitter::JointTable table =
+    jitter::ParseJointTable("Note\ta\rb\r\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n", "a.tsv");
+  EXPECT_EQ(table.Metadata, (Metadata{ { "Note", "a\rb" } }));
+  EXPECT_EQ(jitter::ParseJointTable(jitter::FormatJointTable(table, '\t'), "b.tsv").Metadata,
+    table.Metadata);
+}
+
 TEST(Metadata, AKeyMetAgainKeepsItsLaterValueAtItsFirstPlace)
 {
   const jitter::JointTable table = jitter::ParseJointTable(
@@ -124,9 +133,6 @@ TEST(Metadata, WhatCannotBeReadBackIsRefusedAndNothingIsWritten)
   }
   const std::pair<Metadata, std::string> cases[] = {
     { { { "Note", "two\nlines" } }, "cannot write the metadata key 'Note': it holds a line break" },
-    { { { "a\tb", "x" } },
-      "cannot write the metadata key 'a\\x09b': it has a separator in its key" },
-    { { { "a,b", "x" } }, "cannot write the metadata key 'a,b': it has a separator in its key" },
     { { { "Timestamp", "x" } },
       "cannot write the metadata key 'Timestamp': it would be read as the header" },
   };
