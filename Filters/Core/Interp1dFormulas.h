@@ -69,34 +69,52 @@ double QuadraticKnot(const Sites& x, std::size_t n, std::size_t j)
   return (x(j - 2) + x(j - 1)) / 2.0;
 }
 
-// The three degree-2 B-splines that do not vanish on knot span j (knot[j] <= v <=
-// knot[j+1], 2 <= j <= n - 1), at v: the values of B[j-2], B[j-1], B[j], by de Boor's
-// recursion as SciPy's BSpline evaluates them.
+// The three degree-2 B-splines that do not vanish on the knot span [t[1], t[2]] of the
+// knots t[0..3] (knots j-1 .. j+2 of span j), at v: the values of B[j-2], B[j-1], B[j], by
+// de Boor's recursion as SciPy's BSpline evaluates them (a B-spline over equal knots is 0).
+inline void QuadraticBasisOf(const double t[4], double v, double b[3])
+{
+  // Degree 1, on [t1, t2].
+  double h0 = 0.0;
+  double h1 = 0.0;
+  if (t[2] != t[1])
+  {
+    const double w = 1.0 / (t[2] - t[1]);
+    h0 = 0.0 + w * (t[2] - v);
+    h1 = w * (v - t[1]);
+  }
+  // Degree 2, on [t0, t2] and [t1, t3].
+  double h2 = 0.0;
+  const double hh0 = h0;
+  const double hh1 = h1;
+  h0 = 0.0;
+  if (t[2] != t[0])
+  {
+    const double w = hh0 / (t[2] - t[0]);
+    h0 += w * (t[2] - v);
+    h1 = w * (v - t[0]);
+  }
+  else
+  {
+    h1 = 0.0;
+  }
+  if (t[3] != t[1])
+  {
+    const double w = hh1 / (t[3] - t[1]);
+    h1 += w * (t[3] - v);
+    h2 = w * (v - t[1]);
+  }
+  b[0] = h0;
+  b[1] = h1;
+  b[2] = h2;
+}
+
+// The same on knot span j (knot[j] <= v <= knot[j+1], 2 <= j <= n - 1).
 template<typename Knot>
 void QuadraticBasis(const Knot& knot, std::size_t j, double v, double b[3])
 {
-  double h[3] = { 1.0, 0.0, 0.0 };
-  for (std::size_t degree = 1; degree <= 2; ++degree)
-  {
-    const double hh[2] = { h[0], h[1] };
-    h[0] = 0.0;
-    for (std::size_t r = 1; r <= degree; ++r)
-    {
-      const double xb = knot(j + r);
-      const double xa = knot(j + r - degree);
-      if (xb == xa)
-      {
-        h[r] = 0.0;
-        continue;
-      }
-      const double w = hh[r - 1] / (xb - xa);
-      h[r - 1] += w * (xb - v);
-      h[r] = w * (v - xa);
-    }
-  }
-  b[0] = h[0];
-  b[1] = h[1];
-  b[2] = h[2];
+  const double t[4] = { knot(j - 1), knot(j), knot(j + 1), knot(j + 2) };
+  QuadraticBasisOf(t, v, b);
 }
 
 // Row i of the collocation system of n sites: the B-splines i-1, i, i+1 at site i (the
@@ -120,14 +138,10 @@ std::size_t QuadraticQuerySpan(const Knot& knot, std::size_t k, std::size_t n, d
   return j < 2 ? 2 : (j > n - 1 ? n - 1 : j);
 }
 
-// Row i of the collocation system (n >= 3 sites), as SciPy's _colloc fills it: the
-// B-splines j-2 .. j of the site's span j, each in the column of its index.
-template<typename Site, typename Knot>
-QuadraticRow QuadraticCollocationRow(const Site& x, const Knot& knot, std::size_t i, std::size_t n)
+// Row i of the collocation system from the B-splines j-2 .. j of the site's span j at the
+// site, each in the column of its index, as SciPy's _colloc fills it.
+inline QuadraticRow QuadraticRowOf(std::size_t i, std::size_t j, const double b[3])
 {
-  const std::size_t j = QuadraticSiteSpan(i, n);
-  double b[3];
-  QuadraticBasis(knot, j, x(i), b);
   QuadraticRow row{ 0.0, 0.0, 0.0 };
   for (std::size_t a = 0; a < 3; ++a)
   {
@@ -146,6 +160,16 @@ QuadraticRow QuadraticCollocationRow(const Site& x, const Knot& knot, std::size_
     }
   }
   return row;
+}
+
+// Row i of the collocation system of n >= 3 sites.
+template<typename Site, typename Knot>
+QuadraticRow QuadraticCollocationRow(const Site& x, const Knot& knot, std::size_t i, std::size_t n)
+{
+  const std::size_t j = QuadraticSiteSpan(i, n);
+  double b[3];
+  QuadraticBasis(knot, j, x(i), b);
+  return QuadraticRowOf(i, j, b);
 }
 
 // The spline's value from the coefficients of the span's three B-splines and their values.

@@ -602,6 +602,248 @@ private:
   double Product = 1.0;
 };
 
+// The interpolating quadratic B-spline (SciPy's make_interp_spline, k=2): its collocation
+// system is tridiagonal, one row per knot, and is eliminated as the knots come, row for
+// row as the whole solve (InterpolateQuadratic()) does. A row is made once the knots its
+// B-splines span are known to be midpoints, not the repeated end knots. What is left per
+// artifact is the back-substitution, c[i] = (r[i] - Super[i] c[i+1]) / pivot[i], from the
+// newest row down to the coefficients of the artifact's interval: it is evaluated once
+// what the rows not yet eliminated could change there, the product of Super[i] / pivot[i]
+// over the rows between, is below 2^-60 of it, or before the ring drops a knot it needs;
+// the rest waits for the end, where the back-substitution starts at the last row, as the
+// whole solve's does.
+class QuadraticStream
+{
+  using Ring = KnotRing<128>;
+  static constexpr std::size_t Mask = Ring::Capacity - 1;
+  // Interval k reads knots k - 2 .. k + 3 and rows k - 1 .. newest: it is evaluated at the
+  // latest when that many knots follow it.
+  static constexpr std::size_t Reach = Ring::Capacity - 8;
+
+public:
+  QuadraticStream(std::size_t joint, const double*)
+    : Joint(joint)
+  {
+  }
+
+  void Query() { this->Knots.MarkQuery(); }
+
+  void Knot(const Recording& data, std::size_t pose)
+  {
+    this->Knots.Add(pose);
+    const std::size_t count = this->Knots.Count();
+    const KnotReader<Ring> knots{ data, this->Knots, this->Joint };
+    // The sites and the knots between them, as the whole solve computes them.
+    const double x = data.Times[pose];
+    if (count == 1)
+    {
+      this->First = x;
+    }
+    else
+    {
+      this->Midpoints[(count - 2) & Mask] = (this->Sites[(count - 2) & Mask] + x) / 2.0;
+    }
+    this->Sites[(count - 1) & Mask] = x;
+    // Row i spans knots up to max(i + 3, 4), each a midpoint once a knot follows it.
+    while (count >= 5 && this->Rows + 4 <= count)
+    {
+      this->Eliminate(knots, this->Rows, Unbounded);
+    }
+    while (this->Next + 1 < count)
+    {
+      const std::size_t k = this->Next;
+      if (this->Knots.HasQueries(k))
+      {
+        const bool ready = this->Rows >= k + 3;
+        if (!ready || (count < k + Reach && !this->Settled(k)))
+        {
+          break;
+        }
+        this->Evaluate(knots, k, this->Rows - 1, Unbounded);
+      }
+      ++this->Next;
+    }
+  }
+
+  void Finish(const Recording& data)
+  {
+    const std::size_t total = this->Knots.Count();
+    const KnotReader<Ring> knots{ data, this->Knots, this->Joint };
+    if (total >= 3)
+    {
+      while (this->Rows < total)
+      {
+        this->Eliminate(knots, this->Rows, total);
+      }
+    }
+    for (; this->Next + 1 < total; ++this->Next)
+    {
+      if (!this->Knots.HasQueries(this->Next))
+      {
+        continue;
+      }
+      if (total >= 3)
+      {
+        this->Evaluate(knots, this->Next, total - 1, total);
+      }
+      else
+      {
+        knots.Line(this->Next); // two knots: the straight line, as InterpolateQuadratic()
+      }
+    }
+  }
+
+private:
+  // Knot j of the B-splines of n sites (Unbounded while the pass goes on): the first site
+  // three times, the midpoints, the last site three times (QuadraticKnot()).
+  double KnotAt(std::size_t j, std::size_t n) const
+  {
+    if (j <= 2)
+    {
+      return this->First;
+    }
+    if (j >= n)
+    {
+      return this->Sites[(n - 1) & Mask];
+    }
+    return this->Midpoints[(j - 2) & Mask];
+  }
+
+  void Basis(std::size_t j, std::size_t n, double v, double b[3]) const
+  {
+    const double t[4] = { this->KnotAt(j - 1, n), this->KnotAt(j, n), this->KnotAt(j + 1, n),
+      this->KnotAt(j + 2, n) };
+    QuadraticBasisOf(t, v, b);
+  }
+
+  // Row i of the system of n sites, eliminated.
+  void Eliminate(const KnotReader<Ring>& knots, std::size_t i, std::size_t n)
+  {
+    const std::size_t j = QuadraticSiteSpan(i, n);
+    double b[3];
+    this->Basis(j, n, this->Sites[i & Mask], b);
+    const QuadraticRow row = QuadraticRowOf(i, j, b);
+    const std::size_t slot = i & Mask;
+    if (i == 0)
+    {
+      this->PivotInverse[slot] = 1.0 / row.Diagonal;
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Right[slot][a] = knots.Y(0, a);
+      }
+    }
+    else
+    {
+      const std::size_t previous = (i - 1) & Mask;
+      const double factor = row.Sub * this->PivotInverse[previous];
+      this->PivotInverse[slot] = 1.0 / (row.Diagonal - factor * this->Super[previous]);
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Right[slot][a] = knots.Y(i, a) - factor * this->Right[previous][a];
+      }
+    }
+    this->Super[slot] = row.Super;
+    this->Rows = i + 1;
+  }
+
+  double Ratio(std::size_t row) const
+  {
+    return std::fabs(this->Super[row & Mask] * this->PivotInverse[row & Mask]);
+  }
+
+  // Whether the rows eliminated so far decide the coefficients of interval k (rows k - 1 ..
+  // k + 2) to within 2^-60 of the next row's.
+  bool Settled(std::size_t k)
+  {
+    static const double Negligible = std::ldexp(1.0, -60);
+    const std::size_t newest = this->Rows - 1;
+    if (this->ProductOf != k)
+    {
+      // The rows of the interval's own coefficients may carry an error on to the lower ones.
+      this->ProductOf = k;
+      this->Product = 1.0;
+      for (std::size_t r = k == 0 ? 0 : k - 1; r < k + 2; ++r)
+      {
+        this->Product *= std::fmax(1.0, this->Ratio(r));
+      }
+      this->ProductTo = k + 1;
+    }
+    for (; this->ProductTo < newest; ++this->ProductTo)
+    {
+      this->Product *= this->Ratio(this->ProductTo + 1);
+    }
+    return this->Product <= Negligible;
+  }
+
+  // Interval k's samples from the back-substitution started at row `from` (the unknown
+  // after it taken as 0 unless `from` is the last row, whose Super is 0).
+  void Evaluate(const KnotReader<Ring>& knots, std::size_t k, std::size_t from, std::size_t n) const
+  {
+    const std::size_t lo = k == 0 ? 0 : k - 1;
+    const std::size_t hi = std::min(k + 2, from);
+    double c[4][3]; // the coefficients of rows lo .. hi
+    double s[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      s[a] = this->Right[from & Mask][a] * this->PivotInverse[from & Mask];
+    }
+    for (std::size_t i = from + 1; i-- > lo;)
+    {
+      if (i < from)
+      {
+        const std::size_t slot = i & Mask;
+        for (int a = 0; a < 3; ++a)
+        {
+          s[a] = (this->Right[slot][a] - this->Super[slot] * s[a]) * this->PivotInverse[slot];
+        }
+      }
+      if (i <= hi)
+      {
+        std::copy_n(s, 3, c[i - lo]);
+      }
+    }
+    const auto knot = [this, n](std::size_t j) { return this->KnotAt(j, n); };
+    const Recording& data = knots.Data;
+    const std::size_t left = this->Knots.Pose(k);
+    const std::size_t right = this->Knots.Pose(k + 1);
+    for (std::size_t q = left + 1; q < right; ++q)
+    {
+      if (!IsInterpolated(data.Labels[q * data.Joints + this->Joint]))
+      {
+        continue;
+      }
+      const double v = data.Times[q];
+      const std::size_t j = QuadraticQuerySpan(knot, k, n, v);
+      double b[3];
+      this->Basis(j, n, v, b);
+      double* target = data.Positions + (q * data.Joints + this->Joint) * 3;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double value = QuadraticValue(c[j - 2 - lo][a], c[j - 1 - lo][a], c[j - lo][a], b);
+        if (std::isfinite(value))
+        {
+          target[a] = value;
+        }
+      }
+    }
+  }
+
+  std::size_t Joint;
+  Ring Knots;
+  std::size_t Next = 0; // the first interval not evaluated yet
+  std::size_t Rows = 0; // rows eliminated
+  double First = 0.0;   // the first site
+  double Sites[Ring::Capacity];
+  double Midpoints[Ring::Capacity]; // of sites k and k + 1, at k
+  double PivotInverse[Ring::Capacity];
+  double Super[Ring::Capacity];
+  double Right[Ring::Capacity][3];
+  // The bound on what the rows after ProductTo can change in interval ProductOf.
+  std::size_t ProductOf = Unbounded;
+  std::size_t ProductTo = 0;
+  double Product = 1.0;
+};
+
 // Visits the listed joints of every pose together, in memory order.
 template<typename Stream>
 void Pass(const Recording& data, std::size_t poses, const std::uint8_t* missing,
@@ -656,105 +898,6 @@ void Run(const Recording& data, std::size_t poses, const std::uint8_t* missing,
   Pass(data, poses, missing, listed, streams);
 }
 
-// The quadratic B-spline couples every knot of a joint, and the exact result (SciPy's) is
-// the whole solve: the knots and the samples to estimate of a few joints at a time are
-// gathered in one pass over the poses, then each joint is interpolated whole, its three
-// axes with one factorization (InterpolateQuadratic()), in O(n) per joint.
-void ReinterpolateGathered(const Recording& data, std::size_t poses, const std::uint8_t* missing,
-  const std::vector<std::size_t>& listed)
-{
-  constexpr std::size_t Block = 8;
-  struct Gathered
-  {
-    std::vector<double> X;
-    std::vector<double> Y; // three per knot
-    std::vector<std::size_t> QueryPoses;
-  };
-  std::vector<Gathered> block(std::min(Block, listed.size()));
-  for (Gathered& gathered : block)
-  {
-    // At most every pose of a joint: reserved once, so that gathering never moves them.
-    gathered.X.reserve(poses);
-    gathered.Y.reserve(3 * poses);
-    gathered.QueryPoses.reserve(poses);
-  }
-  std::vector<double> queries;
-  std::vector<std::size_t> queryPoses;
-  std::vector<double> values; // three per query
-  InterpolationWorkspace workspace;
-  for (std::size_t first = 0; first < listed.size(); first += Block)
-  {
-    const std::size_t count = std::min(Block, listed.size() - first);
-    for (std::size_t g = 0; g < count; ++g)
-    {
-      block[g].X.clear(); // the capacity stays for the next block
-      block[g].Y.clear();
-      block[g].QueryPoses.clear();
-    }
-    for (std::size_t p = 0; p < poses; ++p)
-    {
-      const std::size_t row = p * data.Joints;
-      for (std::size_t g = 0; g < count; ++g)
-      {
-        const std::size_t joint = listed[first + g];
-        const std::size_t i = row + joint;
-        Gathered& gathered = block[g];
-        if (IsInterpolated(data.Labels[i]))
-        {
-          gathered.QueryPoses.push_back(p);
-        }
-        else if (!missing[i])
-        {
-          gathered.X.push_back(data.Times[p]);
-          const double* xyz = data.At(p, joint);
-          gathered.Y.insert(gathered.Y.end(), xyz, xyz + 3);
-        }
-      }
-    }
-    for (std::size_t g = 0; g < count; ++g)
-    {
-      const Gathered& gathered = block[g];
-      const std::size_t n = gathered.X.size();
-      if (n < 2)
-      {
-        continue;
-      }
-      // Samples before the first knot or after the last keep their values, as in the
-      // streams.
-      queries.clear();
-      queryPoses.clear();
-      for (const std::size_t p : gathered.QueryPoses)
-      {
-        const double t = data.Times[p];
-        if (t > gathered.X.front() && t < gathered.X.back())
-        {
-          queries.push_back(t);
-          queryPoses.push_back(p);
-        }
-      }
-      if (queries.empty())
-      {
-        continue;
-      }
-      values.resize(3 * queries.size());
-      InterpolateQuadratic(gathered.X.data(), n, gathered.Y.data(), 3, 3, queries.data(),
-        values.data(), queries.size(), workspace);
-      const std::size_t joint = listed[first + g];
-      for (std::size_t q = 0; q < queries.size(); ++q)
-      {
-        double* target = data.Positions + (queryPoses[q] * data.Joints + joint) * 3;
-        for (int a = 0; a < 3; ++a)
-        {
-          if (std::isfinite(values[3 * q + a]))
-          {
-            target[a] = values[3 * q + a];
-          }
-        }
-      }
-    }
-  }
-}
-
 } // namespace
 
 void Reinterpolate(Interpolant kind, const double* times, std::size_t poses, std::size_t joints,
@@ -796,7 +939,7 @@ void Reinterpolate(Interpolant kind, const double* times, std::size_t poses, std
       Run<LocalStream<Interpolant::SLinear>>(data, poses, missing, listed, {});
       break;
     case Interpolant::Quadratic:
-      ReinterpolateGathered(data, poses, missing, listed);
+      Run<QuadraticStream>(data, poses, missing, listed, {});
       break;
     case Interpolant::Akima:
     {

@@ -210,7 +210,7 @@ const Kind Kinds[] = { { Interpolant::Linear, 0.0, "linear" }, { Interpolant::Pc
   { Interpolant::Nearest, 0.0, "nearest" }, { Interpolant::NearestUp, 0.0, "nearest-up" },
   { Interpolant::Previous, 0.0, "previous" }, { Interpolant::Next, 0.0, "next" },
   { Interpolant::Zero, 0.0, "zero" }, { Interpolant::SLinear, 0.0, "slinear" },
-  { Interpolant::Quadratic, 0.0, "quadratic" } };
+  { Interpolant::Quadratic, 1e-15, "quadratic" } };
 
 TEST(Reinterpolation, LongDirtyRecordingsMatchTheWholeArrayInterpolants)
 {

@@ -2,9 +2,9 @@
 // libFuzzer target comparing the streaming re-estimation with the whole-array
 // interpolants: the bytes choose the interpolant, timestamps from 2^-40 s to 2^23 s apart,
 // values up to the double range, and which samples are knots, to estimate or missing.
-// The line, PCHIP and Akima must give the whole-array doubles exactly; the spline, whose
-// back-substitution is cut, must leave everything but the samples to estimate alone and
-// write only finite estimates. Samples to estimate with no knot on one side keep their
+// The line, PCHIP, Akima and the two-knot kinds must give the whole-array doubles exactly;
+// the cubic spline and the quadratic B-spline, whose back-substitutions are cut, must leave
+// everything but the samples to estimate alone and write only finite estimates. Samples to estimate with no knot on one side keep their
 // value.
 #include "Interpolants.h"
 #include "Reinterpolation.h"
@@ -104,7 +104,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   jitter::Reinterpolate(
     kind, times.data(), poses, joints, streamed.data(), labels.data(), missing.data(), listed);
 
-  const bool exact = kind != jitter::Interpolant::CubicNotAKnot;
+  const bool exact =
+    kind != jitter::Interpolant::CubicNotAKnot && kind != jitter::Interpolant::Quadratic;
   for (std::size_t j = 0; j < joints; ++j)
   {
     std::vector<double> x;
