@@ -383,6 +383,85 @@ private:
   std::size_t Next = 0; // the first interval not evaluated yet
 };
 
+// A tridiagonal system with three right-hand sides (one per axis), eliminated row by row
+// as its rows come (the forward pass of the Thomas algorithm), its last Size rows kept for
+// back-substitutions from any of them.
+template<std::size_t Size>
+class EliminatedRows
+{
+  static_assert((Size & (Size - 1)) == 0, "the number of rows kept is a power of two");
+  static constexpr std::size_t Mask = Size - 1;
+
+public:
+  std::size_t Count() const { return this->Rows; }
+
+  // Row i (the next one): sub * u[i-1] + diagonal * u[i] + super * u[i+1] = right.
+  void Eliminate(std::size_t i, double sub, double diagonal, double super, const double* right)
+  {
+    const std::size_t slot = i & Mask;
+    if (i == 0)
+    {
+      this->PivotInverse[slot] = 1.0 / diagonal;
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Right[slot][a] = right[a];
+      }
+    }
+    else
+    {
+      const std::size_t previous = (i - 1) & Mask;
+      const double factor = sub * this->PivotInverse[previous];
+      const double pivot = diagonal - factor * this->Super[previous];
+      this->PivotInverse[slot] = 1.0 / pivot;
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Right[slot][a] = right[a] - factor * this->Right[previous][a];
+      }
+    }
+    this->Super[slot] = super;
+    this->Rows = i + 1;
+  }
+
+  // How much of the unknown after `row` reaches the unknown of `row` in the
+  // back-substitution.
+  double Ratio(std::size_t row) const
+  {
+    return std::fabs(this->Super[row & Mask] * this->PivotInverse[row & Mask]);
+  }
+
+  // The unknowns of rows lo .. hi (hi <= from), substituted back from row `from`, the unknown
+  // after it taken as 0 (exact when `from` is the last row, whose super is 0).
+  void Solve(std::size_t from, std::size_t lo, std::size_t hi, double (*out)[3]) const
+  {
+    double u[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      u[a] = this->Right[from & Mask][a] * this->PivotInverse[from & Mask];
+    }
+    for (std::size_t i = from + 1; i-- > lo;)
+    {
+      if (i < from)
+      {
+        const std::size_t slot = i & Mask;
+        for (int a = 0; a < 3; ++a)
+        {
+          u[a] = (this->Right[slot][a] - this->Super[slot] * u[a]) * this->PivotInverse[slot];
+        }
+      }
+      if (i <= hi)
+      {
+        std::copy_n(u, 3, out[i - lo]);
+      }
+    }
+  }
+
+private:
+  std::size_t Rows = 0;
+  double PivotInverse[Size];
+  double Super[Size];
+  double Right[Size][3];
+};
+
 // The not-a-knot spline. Its tridiagonal system (one row per knot) is eliminated as the
 // knots come, exactly as the whole solve does; what is left per artifact is the
 // back-substitution, s[i] = (r[i] - Super[i] s[i+1]) / pivot[i], from the newest row down.
@@ -393,7 +472,6 @@ private:
 class SplineStream
 {
   using Ring = KnotRing<64>;
-  static constexpr std::size_t Mask = Ring::Capacity - 1;
 
 public:
   SplineStream(std::size_t joint, const double*)
@@ -452,7 +530,7 @@ public:
         {
           break;
         }
-        this->Evaluate(knots, this->Next, this->Rows - 1);
+        this->Evaluate(knots, this->Next, this->System.Count() - 1);
       }
       ++this->Next;
     }
@@ -507,34 +585,11 @@ public:
 private:
   void Eliminate(std::size_t i, const SplineRow* row)
   {
-    const std::size_t slot = i & Mask;
-    if (i == 0)
-    {
-      this->PivotInverse[slot] = 1.0 / row[0].Diagonal;
-      for (int a = 0; a < 3; ++a)
-      {
-        this->Right[slot][a] = row[a].Right;
-      }
-    }
-    else
-    {
-      const std::size_t previous = (i - 1) & Mask;
-      const double factor = row[0].Sub * this->PivotInverse[previous];
-      const double pivot = row[0].Diagonal - factor * this->Super[previous];
-      this->PivotInverse[slot] = 1.0 / pivot;
-      for (int a = 0; a < 3; ++a)
-      {
-        this->Right[slot][a] = row[a].Right - factor * this->Right[previous][a];
-      }
-    }
-    this->Super[slot] = row[0].Super;
-    this->Rows = i + 1;
+    const double right[3] = { row[0].Right, row[1].Right, row[2].Right };
+    this->System.Eliminate(i, row[0].Sub, row[0].Diagonal, row[0].Super, right);
   }
 
-  double Ratio(std::size_t row) const
-  {
-    return std::fabs(this->Super[row & Mask] * this->PivotInverse[row & Mask]);
-  }
+  double Ratio(std::size_t row) const { return this->System.Ratio(row); }
 
   // Whether the rows eliminated so far decide the derivatives of interval k to within
   // 2^-60 of the next one's. Only once the recording has at least four knots: with three
@@ -542,8 +597,9 @@ private:
   bool Settled(std::size_t k)
   {
     static const double Negligible = std::ldexp(1.0, -60);
-    const std::size_t newest = this->Rows - 1;
-    if (this->Rows < 3 || newest < k + 1)
+    const std::size_t rows = this->System.Count();
+    const std::size_t newest = rows - 1;
+    if (rows < 3 || newest < k + 1)
     {
       return false;
     }
@@ -564,38 +620,17 @@ private:
   // taken as 0 unless `from` is the last row, whose Super is 0).
   void Evaluate(const KnotReader<Ring>& knots, std::size_t k, std::size_t from) const
   {
-    double s[3];
-    double next[3];
-    const double pivotInverse = this->PivotInverse[from & Mask];
-    for (int a = 0; a < 3; ++a)
-    {
-      s[a] = this->Right[from & Mask][a] * pivotInverse;
-      next[a] = s[a];
-    }
-    for (std::size_t i = from; i-- > k;)
-    {
-      const std::size_t slot = i & Mask;
-      if (i == k)
-      {
-        std::copy_n(s, 3, next);
-      }
-      for (int a = 0; a < 3; ++a)
-      {
-        s[a] = (this->Right[slot][a] - this->Super[slot] * s[a]) * this->PivotInverse[slot];
-      }
-    }
+    double d[2][3]; // the derivatives at knots k and k + 1
+    this->System.Solve(from, k, k + 1, d);
     const double slope[3] = { knots.SlopeOf(k, 0), knots.SlopeOf(k, 1), knots.SlopeOf(k, 2) };
-    knots.Hermite(k, s, next, slope);
+    knots.Hermite(k, d[0], d[1], slope);
   }
 
   std::size_t Joint;
   Ring Knots;
   std::size_t Next = 0;     // the first interval not evaluated yet
-  std::size_t Rows = 0;     // rows eliminated
   double Slopes[2][3] = {}; // the slopes of the two newest intervals, per axis
-  double PivotInverse[Ring::Capacity];
-  double Super[Ring::Capacity];
-  double Right[Ring::Capacity][3];
+  EliminatedRows<Ring::Capacity> System;
   // The product of the ratios of rows k+1 .. ProductTo for interval ProductOf.
   std::size_t ProductOf = Unbounded;
   std::size_t ProductTo = 0;
@@ -645,21 +680,21 @@ public:
     }
     this->Sites[(count - 1) & Mask] = x;
     // Row i spans knots up to max(i + 3, 4), each a midpoint once a knot follows it.
-    while (count >= 5 && this->Rows + 4 <= count)
+    while (count >= 5 && this->System.Count() + 4 <= count)
     {
-      this->Eliminate(knots, this->Rows, Unbounded);
+      this->Eliminate(knots, this->System.Count(), Unbounded);
     }
     while (this->Next + 1 < count)
     {
       const std::size_t k = this->Next;
       if (this->Knots.HasQueries(k))
       {
-        const bool ready = this->Rows >= k + 3;
+        const bool ready = this->System.Count() >= k + 3;
         if (!ready || (count < k + Reach && !this->Settled(k)))
         {
           break;
         }
-        this->Evaluate(knots, k, this->Rows - 1, Unbounded);
+        this->Evaluate(knots, k, this->System.Count() - 1, Unbounded);
       }
       ++this->Next;
     }
@@ -671,9 +706,9 @@ public:
     const KnotReader<Ring> knots{ data, this->Knots, this->Joint };
     if (total >= 3)
     {
-      while (this->Rows < total)
+      while (this->System.Count() < total)
       {
-        this->Eliminate(knots, this->Rows, total);
+        this->Eliminate(knots, this->System.Count(), total);
       }
     }
     for (; this->Next + 1 < total; ++this->Next)
@@ -723,40 +758,18 @@ private:
     double b[3];
     this->Basis(j, n, this->Sites[i & Mask], b);
     const QuadraticRow row = QuadraticRowOf(i, j, b);
-    const std::size_t slot = i & Mask;
-    if (i == 0)
-    {
-      this->PivotInverse[slot] = 1.0 / row.Diagonal;
-      for (int a = 0; a < 3; ++a)
-      {
-        this->Right[slot][a] = knots.Y(0, a);
-      }
-    }
-    else
-    {
-      const std::size_t previous = (i - 1) & Mask;
-      const double factor = row.Sub * this->PivotInverse[previous];
-      this->PivotInverse[slot] = 1.0 / (row.Diagonal - factor * this->Super[previous]);
-      for (int a = 0; a < 3; ++a)
-      {
-        this->Right[slot][a] = knots.Y(i, a) - factor * this->Right[previous][a];
-      }
-    }
-    this->Super[slot] = row.Super;
-    this->Rows = i + 1;
+    const double right[3] = { knots.Y(i, 0), knots.Y(i, 1), knots.Y(i, 2) };
+    this->System.Eliminate(i, row.Sub, row.Diagonal, row.Super, right);
   }
 
-  double Ratio(std::size_t row) const
-  {
-    return std::fabs(this->Super[row & Mask] * this->PivotInverse[row & Mask]);
-  }
+  double Ratio(std::size_t row) const { return this->System.Ratio(row); }
 
   // Whether the rows eliminated so far decide the coefficients of interval k (rows k - 1 ..
   // k + 2) to within 2^-60 of the next row's.
   bool Settled(std::size_t k)
   {
     static const double Negligible = std::ldexp(1.0, -60);
-    const std::size_t newest = this->Rows - 1;
+    const std::size_t newest = this->System.Count() - 1;
     if (this->ProductOf != k)
     {
       // The rows of the interval's own coefficients may carry an error on to the lower ones.
@@ -782,26 +795,7 @@ private:
     const std::size_t lo = k == 0 ? 0 : k - 1;
     const std::size_t hi = std::min(k + 2, from);
     double c[4][3]; // the coefficients of rows lo .. hi
-    double s[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      s[a] = this->Right[from & Mask][a] * this->PivotInverse[from & Mask];
-    }
-    for (std::size_t i = from + 1; i-- > lo;)
-    {
-      if (i < from)
-      {
-        const std::size_t slot = i & Mask;
-        for (int a = 0; a < 3; ++a)
-        {
-          s[a] = (this->Right[slot][a] - this->Super[slot] * s[a]) * this->PivotInverse[slot];
-        }
-      }
-      if (i <= hi)
-      {
-        std::copy_n(s, 3, c[i - lo]);
-      }
-    }
+    this->System.Solve(from, lo, hi, c);
     const auto knot = [this, n](std::size_t j) { return this->KnotAt(j, n); };
     const Recording& data = knots.Data;
     const std::size_t left = this->Knots.Pose(k);
@@ -831,13 +825,10 @@ private:
   std::size_t Joint;
   Ring Knots;
   std::size_t Next = 0; // the first interval not evaluated yet
-  std::size_t Rows = 0; // rows eliminated
   double First = 0.0;   // the first site
   double Sites[Ring::Capacity];
   double Midpoints[Ring::Capacity]; // of sites k and k + 1, at k
-  double PivotInverse[Ring::Capacity];
-  double Super[Ring::Capacity];
-  double Right[Ring::Capacity][3];
+  EliminatedRows<Ring::Capacity> System;
   // The bound on what the rows after ProductTo can change in interval ProductOf.
   std::size_t ProductOf = Unbounded;
   std::size_t ProductTo = 0;
