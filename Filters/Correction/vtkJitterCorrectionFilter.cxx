@@ -111,15 +111,10 @@ std::string RecordCorrection(vtkDataObject* input, const jitter::Parameters& par
   {
     return error.what();
   }
-  const std::string stepsArray = vtkJointArrays::MetadataArrayName(jitter::ProcessingStepsKey);
-  for (const auto& array : vtkJointArrays::MetadataArrays(metadata))
-  {
-    const std::string name = array->GetName();
-    if (name == vtkJointArrays::MetadataKeys || name == stepsArray)
-    {
-      history.push_back(array);
-    }
-  }
+  // The keys in order (MetadataArrays' first array), and the list that changed.
+  history = { vtkJointArrays::MetadataArrays(metadata).front(),
+    vtkJointArrays::TextArray(
+      vtkJointArrays::MetadataArrayName(jitter::ProcessingStepsKey), steps->second) };
   return {};
 }
 

@@ -21,7 +21,7 @@
  * correction is recorded in the recording's metadata as the reference toolbox records it:
  * the string field array `processing_steps` (a Python literal list of dicts) gets the
  * entry `{'processing_type': 'correct_jitter', 'velocity_threshold': ..., ...}` appended,
- * and is added, with its key in `MetadataKeys`, when the input has none.
+ * and is added, with its key in `RecordingMetadataKeys`, when the input has none.
  *
  * Cells and cell data come from the first time step; point arrays that differ between
  * steps are kept per step.

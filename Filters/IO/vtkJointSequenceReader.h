@@ -10,7 +10,7 @@
  * samples, NaN). The output holds one point (double precision)
  * and one vertex per joint, the string point array `JointName`, the string field array
  * `LengthUnit` ("m" unless the file says otherwise), the file's metadata (every key, in
- * the file's order, in the string field array `MetadataKeys`, and the value of each in a
+ * the file's order, in the string field array `RecordingMetadataKeys`, and the value of each in a
  * string field array named by the key: see vtkJointArrays::MetadataArrayName), and
  * announces the timestamps as TIME_STEPS. It honours piece requests: piece r of N holds the r-th of
  * N contiguous blocks of joints (bones whose ends fall in different pieces are left out), so that

@@ -7,7 +7,7 @@
  * reads: a format of the formats library chosen by FileName's extension (a wide table: tab
  * separated, or comma separated when FileName ends in `.csv`). Joint names come
  * from the point array `JointName` (Joint<i> without it), the unit from the field array
- * `LengthUnit`, the metadata lines before the header from `MetadataKeys` and the arrays
+ * `LengthUnit`, the metadata lines before the header from `RecordingMetadataKeys` and the arrays
  * of their values (vtkJointArrays::Metadata), in their order. Every number is written as the
  * shortest text that reads back to the same double. The table goes to a temporary file that
  * replaces FileName only once it is complete, so a failure never leaves a half-written or clobbered
