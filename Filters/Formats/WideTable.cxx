@@ -21,6 +21,54 @@ namespace detail
 namespace
 {
 
+bool IsHeaderStart(std::string_view firstCell)
+{
+  const std::string key = Lower(firstCell);
+  return key == "timestamp" || key == "timestamps";
+}
+
+// Tab, else semicolon (the reference toolbox's CSV separator where the decimal mark is a
+// comma; its numbers still use a dot), else comma.
+char DelimiterOf(std::string_view line)
+{
+  return line.find('\t') != std::string_view::npos  ? '\t'
+         : line.find(';') != std::string_view::npos ? ';'
+                                                    : ',';
+}
+
+// A line before the header is a `key<sep>value...` metadata line, unless it has several
+// values that look like a table: joint columns after a misspelt Timestamp, or a data row
+// with no header before it.
+bool IsMetadataLine(const std::vector<std::string_view>& cells)
+{
+  if (cells.size() <= 2)
+  {
+    return true;
+  }
+  double number = 0.0;
+  return SplitAxisColumn(cells[1]).second < 0 && ParseDouble(cells[0], number) != NumberText::Valid;
+}
+
+// Whether the reader stops at this line before the header, as not a metadata line.
+bool IsTableLikeLine(std::string_view line)
+{
+  return line.find_first_of("\t,;") == std::string_view::npos ||
+         !IsMetadataLine(Split(line, DelimiterOf(line)));
+}
+
+// A metadata line's key and value, once the header has told the table's separator: a line
+// holding it is `key<sep>value...`, any other is split at its own (a tab, say, in a
+// comma-separated table). A key with several values keeps them all, as the reference
+// toolbox does (a list): the rest of the line after the key, as it is.
+std::pair<std::string, std::string> SplitMetadataLine(std::string_view line, char separator)
+{
+  const char delimiter =
+    line.find(separator) != std::string_view::npos ? separator : DelimiterOf(line);
+  const std::size_t end = line.find(delimiter);
+  return { std::string(Trim(line.substr(0, end), delimiter)),
+    std::string(Trim(line.substr(end + 1), delimiter)) };
+}
+
 class WideTable
 {
 public:
@@ -38,35 +86,6 @@ public:
   }
 
 private:
-  static bool IsHeaderStart(std::string_view firstCell)
-  {
-    const std::string key = Lower(firstCell);
-    return key == "timestamp" || key == "timestamps";
-  }
-
-  // Tab, else semicolon (the reference toolbox's CSV separator where the decimal mark is a
-  // comma; its numbers still use a dot), else comma.
-  static char DelimiterOf(std::string_view line)
-  {
-    return line.find('\t') != std::string_view::npos  ? '\t'
-           : line.find(';') != std::string_view::npos ? ';'
-                                                      : ',';
-  }
-
-  // A line before the header is a `key<sep>value...` metadata line, unless it has several
-  // values that look like a table: joint columns after a misspelt Timestamp, or a data row
-  // with no header before it.
-  static bool IsMetadataLine(const std::vector<std::string_view>& cells)
-  {
-    if (cells.size() <= 2)
-    {
-      return true;
-    }
-    double number = 0.0;
-    return SplitAxisColumn(cells[1]).second < 0 &&
-           ParseDouble(cells[0], number) != NumberText::Valid;
-  }
-
   void ReadPreamble()
   {
     std::string_view line;
@@ -84,7 +103,7 @@ private:
         this->ReadMetadata();
         return;
       }
-      if (line.find_first_of("\t,;") == std::string_view::npos || !IsMetadataLine(cells))
+      if (IsTableLikeLine(line))
       {
         this->Text.Fail(this->Text.LineNumber(),
           "expected the header row 'Timestamp<TAB><Joint>_X<TAB><Joint>_Y<TAB><Joint>_Z...' "
@@ -96,21 +115,16 @@ private:
     this->Text.Fail(this->Text.LineNumber(), "no header row starting with 'Timestamp' was found");
   }
 
-  // The metadata lines, split once the header has told the table's separator: a line
-  // holding it is `key<sep>value...`, any other is split at its own (a tab, say, in a
-  // comma-separated table). A key with several values keeps them all, as the reference
-  // toolbox does (a list): the rest of the line after the key, as it is. A key met again
-  // takes its later value at its first place, as the toolbox's dictionary does.
+  // The metadata lines, split once the header has told the table's separator. A key met
+  // again takes its later value at its first place, as the toolbox's dictionary does.
   void ReadMetadata()
   {
     for (const auto& [number, line] : this->Preamble)
     {
-      const char delimiter = line.find(this->Table.Delimiter) != std::string::npos
-                               ? this->Table.Delimiter
-                               : DelimiterOf(line);
-      const std::size_t end = line.find(delimiter);
-      const std::string key(Trim(std::string_view(line).substr(0, end), delimiter));
-      const std::string value(Trim(std::string_view(line).substr(end + 1), delimiter));
+      const std::pair<std::string, std::string> cells =
+        SplitMetadataLine(line, this->Table.Delimiter);
+      const std::string& key = cells.first;
+      const std::string& value = cells.second;
       if (IsLengthUnitKey(key))
       {
         const std::string unit = CanonicalLengthUnit(value);
@@ -273,18 +287,32 @@ void AppendNumber(std::string& out, double value)
   out.append(buffer, result.ptr);
 }
 
-// Why a metadata key or value cannot be written as a line of a table, so that it would not
-// read back; empty when it can. Whatever a table read by this format holds can be written.
-std::string UnwritableMetadata(const std::string& key, const std::string& value)
+// Why a metadata line cannot be written, so that the reader would not give back this key
+// and value; empty when it can. The reader's own rules judge the line.
+std::string UnwritableMetadata(
+  const std::string& key, const std::string& value, const std::string& line, char delimiter)
 {
-  if (key.find('\n') != std::string::npos || value.find('\n') != std::string::npos)
+  if (line.find('\n') != std::string::npos)
   {
     return "holds a line break";
   }
-  const std::string lower = detail::Lower(detail::Trim(key, '\t'));
-  if (lower == "timestamp" || lower == "timestamps")
+  if (detail::IsBlankLine(line))
+  {
+    return "and its value are empty";
+  }
+  if (detail::IsHeaderStart(detail::Split(line, detail::DelimiterOf(line))[0]))
   {
     return "would be read as the header";
+  }
+  if (detail::IsTableLikeLine(line))
+  {
+    return "would be read as a row of the table (" + detail::Quote(line) + ")";
+  }
+  const std::pair<std::string, std::string> back = detail::SplitMetadataLine(line, delimiter);
+  if (back.first != key || back.second != value)
+  {
+    return "would read back as the key " + detail::Quote(back.first) + " with the value " +
+           detail::Quote(back.second);
   }
   return {};
 }
@@ -292,28 +320,30 @@ std::string UnwritableMetadata(const std::string& key, const std::string& value)
 // Metadata lines, in their order, then the header. Each line is `key<sep>value` with the
 // table's own separator, as the reference toolbox writes and reads them; the length-unit
 // key says the table's unit, and is added after the others when the unit is not metres.
+// A value of several cells read from a tab-separated table keeps them as cells.
 void AppendHeader(
   std::string& out, const JointTable& table, char delimiter, const std::string& name)
 {
   bool unitWritten = false;
+  std::string line;
   for (const auto& [key, given] : table.Metadata)
   {
     const bool unitKey = IsLengthUnitKey(key);
     std::string value = unitKey ? table.LengthUnit : given;
-    const std::string problem = UnwritableMetadata(key, value);
+    if (delimiter != '\t')
+    {
+      std::replace(value.begin(), value.end(), '\t', delimiter);
+    }
+    line = key;
+    line += delimiter;
+    line += value;
+    const std::string problem = UnwritableMetadata(key, value, line, delimiter);
     if (!problem.empty())
     {
       throw Error(
         name + ": cannot write the metadata key " + detail::Quote(key) + ": it " + problem);
     }
-    // A value of several cells read from a tab-separated table keeps them as cells.
-    if (delimiter != '\t')
-    {
-      std::replace(value.begin(), value.end(), '\t', delimiter);
-    }
-    out += key;
-    out += delimiter;
-    out += value;
+    out += line;
     out += '\n';
     unitWritten = unitWritten || unitKey;
   }

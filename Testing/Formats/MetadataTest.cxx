@@ -135,6 +135,10 @@ TEST(Metadata, WhatCannotBeReadBackIsRefusedAndNothingIsWritten)
     { { { "Note", "two\nlines" } }, "cannot write the metadata key 'Note': it holds a line break" },
     { { { "Timestamp", "x" } },
       "cannot write the metadata key 'Timestamp': it would be read as the header" },
+    { { { "0", "1\t2" } },
+      "cannot write the metadata key '0': it would be read as a row of the table ('0,1,2')" },
+    { { { "Note", "\"quoted\"" } }, "cannot write the metadata key 'Note': it would read back "
+                                    "as the key 'Note' with the value 'quoted'" },
   };
   for (const auto& [metadata, message] : cases)
   {
@@ -154,6 +158,29 @@ TEST(Metadata, WhatCannotBeReadBackIsRefusedAndNothingIsWritten)
     }
     EXPECT_EQ(ReadWhole(path), "kept\n");
     EXPECT_EQ(folder.Entries(), 1u);
+  }
+}
+
+// An empty key with an empty value is a line of its own in a comma-separated table, but a
+// blank line, which the reader skips, in a tab-separated one.
+TEST(Metadata, AnEmptyKeyAndValueAreRefusedOnlyWhereTheyWouldVanish)
+{
+  jitter::JointTable table;
+  table.JointNames = { "A" };
+  table.Times = { 0.0 };
+  table.Positions = { 1, 2, 3 };
+  table.Metadata = { { "", "" } };
+  EXPECT_EQ(
+    jitter::ParseJointTable(jitter::FormatJointTable(table, ','), "csv").Metadata, table.Metadata);
+  try
+  {
+    jitter::FormatJointTable(table, '\t');
+    ADD_FAILURE() << "wrote a blank metadata line";
+  }
+  catch (const jitter::Error& error)
+  {
+    EXPECT_STREQ(
+      error.what(), "the table: cannot write the metadata key '': it and its value are empty");
   }
 }
 

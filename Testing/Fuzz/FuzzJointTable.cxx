@@ -6,7 +6,9 @@
 #include "Format.h"
 #include "FormatRegistry.h"
 #include "JitterError.h"
+#include "Units.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -41,6 +43,63 @@ void Check(bool condition, const char* what)
   }
 }
 
+bool IsMetadataRefusal(const jitter::Error& error)
+{
+  return std::strncmp(error.what(), "the table: cannot write the metadata key ", 40) == 0;
+}
+
+void CheckRoundTrip(const jitter::JointTable& table, char delimiter)
+{
+  std::string written;
+  try
+  {
+    written = jitter::FormatJointTable(table, delimiter);
+  }
+  catch (const jitter::Error& error)
+  {
+    Check(IsMetadataRefusal(error), "only a metadata line is refused");
+    return;
+  }
+  jitter::JointTable back;
+  try
+  {
+    back = jitter::ParseJointTable(written, "fuzz round trip");
+  }
+  catch (const jitter::Error& error)
+  {
+    std::fprintf(stderr, "%s\n", error.what());
+    Check(false, "a written table reads back");
+  }
+  Check(back.JointNames == table.JointNames, "joint names");
+  Check(back.LengthUnit == table.LengthUnit, "length unit");
+  Check(back.Times.size() == table.Times.size(), "pose count");
+  for (std::size_t i = 0; i < table.Times.size(); ++i)
+  {
+    Check(SameNumber(back.Times[i], table.Times[i]), "timestamps");
+  }
+  for (std::size_t i = 0; i < table.Positions.size(); ++i)
+  {
+    Check(SameNumber(back.Positions[i], table.Positions[i]), "coordinates");
+  }
+  // Every key in its order; the unit key says the unit; a value keeps its text (its tabs
+  // become the separator of a table that is not tab-separated).
+  Check(back.Metadata.size() >= table.Metadata.size(), "metadata count");
+  for (std::size_t i = 0; i < table.Metadata.size(); ++i)
+  {
+    const auto& [key, value] = table.Metadata[i];
+    Check(back.Metadata[i].first == key, "metadata keys");
+    if (!jitter::IsLengthUnitKey(key))
+    {
+      std::string expected = value;
+      if (delimiter != '\t')
+      {
+        std::replace(expected.begin(), expected.end(), '\t', delimiter);
+      }
+      Check(back.Metadata[i].second == expected, "metadata values");
+    }
+  }
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
@@ -66,27 +125,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Check(!std::isinf(value), "no infinite coordinate");
   }
 
-  const std::string written = jitter::FormatJointTable(table, '\t');
-  jitter::JointTable back;
-  try
+  // Written with a tab and with the table's own separator: either it reads back the same,
+  // metadata included, or the writer refuses a metadata line it names, before writing.
+  for (const char delimiter : { '\t', table.Delimiter })
   {
-    back = jitter::ParseJointTable(written, "fuzz round trip");
-  }
-  catch (const jitter::Error& error)
-  {
-    std::fprintf(stderr, "%s\n", error.what());
-    Check(false, "a written table reads back");
-  }
-  Check(back.JointNames == table.JointNames, "joint names");
-  Check(back.LengthUnit == table.LengthUnit, "length unit");
-  Check(back.Times.size() == table.Times.size(), "pose count");
-  for (std::size_t i = 0; i < table.Times.size(); ++i)
-  {
-    Check(SameNumber(back.Times[i], table.Times[i]), "timestamps");
-  }
-  for (std::size_t i = 0; i < table.Positions.size(); ++i)
-  {
-    Check(SameNumber(back.Positions[i], table.Positions[i]), "coordinates");
+    CheckRoundTrip(table, delimiter);
   }
   return 0;
 }
