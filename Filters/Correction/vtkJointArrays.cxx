@@ -69,7 +69,7 @@ std::string vtkJointArrays::MetadataArrayName(const std::string& key)
   }
   bool taken = key.empty();
   for (const char* own : { JointName, ArtifactType, Speed, Missing, LengthUnit, TimeUnit,
-         NumberOfTwitches, NumberOfJumps, NumberOfCorrectedPoints, MetadataKeys })
+         SourceFile, NumberOfTwitches, NumberOfJumps, NumberOfCorrectedPoints, MetadataKeys })
   {
     taken = taken || key == own;
   }

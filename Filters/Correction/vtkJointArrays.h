@@ -41,6 +41,9 @@ public:
   /// The unit the file's timestamps are in (s, ms, us or 100ns), the one they are written
   /// back in; TIME_STEPS are seconds whatever it is.
   static constexpr const char* TimeUnit = "TimeUnit";
+  /// The C3D file the recording was read from (a string; none for other formats): a C3D
+  /// written from the recording is that file with the changed samples replaced.
+  static constexpr const char* SourceFile = "SourceFile";
   static constexpr const char* NumberOfTwitches = "NumberOfTwitches";
   static constexpr const char* NumberOfJumps = "NumberOfJumps";
   static constexpr const char* NumberOfCorrectedPoints = "NumberOfCorrectedPoints";

@@ -8,6 +8,7 @@ add_library(JitterCorrectionFormats STATIC
   Skeleton.cxx
   TableText.cxx
   # The formats.
+  C3d.cxx
   QualisysTsv.cxx
   Trc.cxx
   WideTable.cxx)

@@ -82,6 +82,7 @@ struct Format
 const Format& WideTableFormat();   // WideTable.cxx
 const Format& QualisysTsvFormat(); // QualisysTsv.cxx
 const Format& TrcFormat();         // Trc.cxx
+const Format& C3dFormat();         // C3d.cxx
 
 namespace detail
 {

@@ -119,8 +119,8 @@ const std::vector<const Format*>& Formats()
 {
   // The wide table claims last: its signature (a Timestamp header) may follow metadata
   // lines, while the exports' signatures open the file.
-  static const std::vector<const Format*> formats = { &TrcFormat(), &QualisysTsvFormat(),
-    &WideTableFormat() };
+  static const std::vector<const Format*> formats = { &C3dFormat(), &TrcFormat(),
+    &QualisysTsvFormat(), &WideTableFormat() };
   return formats;
 }
 

@@ -27,7 +27,10 @@ struct JointTable
   // Metadata lines found before the header, in file order (the length unit among them).
   std::vector<std::pair<std::string, std::string>> Metadata;
   char Delimiter = '\t';
-  std::string Format = "table"; // what the file was: "table", "qtm" (Qualisys TSV) or "trc"
+  std::string Format = "table"; // what the file was: "table", "qtm" (Qualisys TSV), "trc", "c3d"
+  // The C3D file the recording was read from, whose analog data, parameters and events a
+  // C3D written from it carries over; empty for every other source.
+  std::string SourceFile;
   // Things worth telling the user that did not stop the reading, e.g. a header whose frame
   // count disagrees with the rows present.
   std::vector<std::string> Warnings;

@@ -41,7 +41,8 @@ struct vtkJointSequenceReader::Internals
   vtkSmartPointer<vtkDoubleArray> Positions;
   std::vector<std::pair<std::size_t, std::size_t>> Bones; // joint indices of the file
   vtkSmartPointer<vtkStringArray> TimeUnit;
-  std::vector<vtkSmartPointer<vtkStringArray>> Metadata; // MetadataKeys, then the values
+  // MetadataKeys, the values, then SourceFile (a C3D read): made once, shared by every step.
+  std::vector<vtkSmartPointer<vtkStringArray>> TextFields;
 
   // The piece last asked for: a contiguous block of joints [FirstJoint, EndJoint).
   int Piece = -1;
@@ -139,7 +140,7 @@ int vtkJointSequenceReader::RequestInformation(
   internal.Table = jitter::JointTable();
   internal.Bones.clear();
   internal.Positions = nullptr;
-  internal.Metadata.clear();
+  internal.TextFields.clear();
   internal.Piece = -1;
   this->SetErrorCode(vtkErrorCode::NoError);
   // A bad file is reported once, clearly, and gives an empty output; the pipeline itself
@@ -193,7 +194,12 @@ int vtkJointSequenceReader::RequestInformation(
   internal.TimeUnit = vtkSmartPointer<vtkStringArray>::New();
   internal.TimeUnit->SetName(vtkJointArrays::TimeUnit);
   internal.TimeUnit->InsertNextValue(table.TimeUnit);
-  internal.Metadata = vtkJointArrays::MetadataArrays(table.Metadata);
+  internal.TextFields = vtkJointArrays::MetadataArrays(table.Metadata);
+  if (!table.SourceFile.empty())
+  {
+    internal.TextFields.push_back(
+      vtkJointArrays::TextArray(vtkJointArrays::SourceFile, table.SourceFile));
+  }
   if (this->ConnectSkeleton)
   {
     internal.Bones = jitter::SkeletonBones(table.JointNames);
@@ -258,7 +264,7 @@ int vtkJointSequenceReader::RequestData(
   output->GetPointData()->AddArray(internal.PieceNames);
   output->GetFieldData()->AddArray(internal.LengthUnit);
   output->GetFieldData()->AddArray(internal.TimeUnit);
-  for (vtkStringArray* array : internal.Metadata)
+  for (vtkStringArray* array : internal.TextFields)
   {
     output->GetFieldData()->AddArray(array);
   }

@@ -183,6 +183,7 @@ int vtkJointSequenceWriter::RequestData(
   std::string unit;
   std::string timeUnit;
   std::vector<std::pair<std::string, std::string>> metadata;
+  std::string source;
   if (!this->FileName || !*this->FileName)
   {
     problem = "No FileName set: give the table (.tsv or .csv) to write.";
@@ -194,6 +195,7 @@ int vtkJointSequenceWriter::RequestData(
     unit = vtkJointArrays::LengthUnitOf(input);
     timeUnit = vtkJointArrays::FieldText(input, vtkJointArrays::TimeUnit);
     metadata = vtkJointArrays::Metadata(input);
+    source = vtkJointArrays::FieldText(input, vtkJointArrays::SourceFile);
     internal.Joints = static_cast<std::size_t>(points);
   }
   else if (static_cast<std::size_t>(points) != internal.Joints)
@@ -252,6 +254,12 @@ int vtkJointSequenceWriter::RequestData(
       internal.Description.TimeUnit = timeUnit;
     }
     internal.Description.Metadata = group ? GatherMetadata(group, metadata) : std::move(metadata);
+    // The first process's word: every process has the same.
+    if (group)
+    {
+      source = jitter::parallel::AllGather(group, std::vector<std::string>{ source }).front();
+    }
+    internal.Description.SourceFile = source;
     for (const std::string& u : units)
     {
       const std::string canonical = jitter::CanonicalLengthUnit(u);

@@ -1,4 +1,5 @@
 add_executable(JitterFormatsTests
+  C3dTest.cxx
   FormatRegistryTest.cxx
   FormatsTest.cxx
   JointTableTest.cxx

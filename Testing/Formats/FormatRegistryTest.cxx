@@ -38,7 +38,7 @@ TEST(FormatRegistry, EveryFormatKeepsTheInterface)
       EXPECT_EQ(extension.find('.'), std::string::npos) << format->Name;
     }
   }
-  EXPECT_EQ(names, (std::set<std::string>{ "table", "qtm", "trc" }));
+  EXPECT_EQ(names, (std::set<std::string>{ "table", "qtm", "trc", "c3d" }));
 }
 
 TEST(FormatRegistry, ContentTellsTheFormat)
@@ -51,6 +51,17 @@ TEST(FormatRegistry, ContentTellsTheFormat)
   EXPECT_EQ(ClaimedBy("Time\tHead_X\n"), "none");
   EXPECT_EQ(ClaimedBy("hello, world\n"), "none");
   EXPECT_EQ(ClaimedBy(""), "none");
+  // C3D: the parameter section's block, then the key 0x50; or a processor byte (84 to 86)
+  // at the start of the parameter section, so that a wrong key is C3D's own error.
+  EXPECT_EQ(ClaimedBy(std::string("\x02\x50", 2)), "c3d");
+  std::string wrongKey(1024, '\0');
+  wrongKey[0] = 2;
+  wrongKey[1] = 0x51;
+  wrongKey[512 + 3] = 85;
+  EXPECT_EQ(ClaimedBy(wrongKey), "c3d");
+  wrongKey[512 + 3] = 87;
+  EXPECT_EQ(ClaimedBy(wrongKey), "none");
+  EXPECT_EQ(ClaimedBy("2P"), "none"); // text starting like a C3D's bytes
 }
 
 TEST(FormatRegistry, UnclaimedContentGetsTheWideTablesReasons)
@@ -75,6 +86,7 @@ TEST(FormatRegistry, NameTellsTheWriter)
   EXPECT_STREQ(jitter::FormatForWriting("dir.v2/out").Name, "table");
   // A format that is read only is never picked to write: a wide table is written instead.
   EXPECT_STREQ(jitter::FormatForWriting("take.trc").Name, "table");
+  EXPECT_STREQ(jitter::FormatForWriting("Walk01.C3D").Name, "c3d");
   EXPECT_EQ(jitter::DelimiterForPath("take.trc"), '\t');
 }
 
