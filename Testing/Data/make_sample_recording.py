@@ -11,13 +11,17 @@ not tracked for five poses). Deterministic: the same files every time it is run.
 - sample_recording_qtm.tsv: the same take as a Qualisys TSV export, in millimetres; the
   dropout is written 0.000 as QTM does for an untracked marker;
 - sample_recording.trc: the same take as a TRC file, in millimetres; the dropout is empty
-  cells.
+  cells;
+- sample_recording.c3d: the same take as a C3D file (Intel, 16-bit integers in steps of
+  0.1 mm, as many capture systems store them), with two analog channels sampled four times
+  per frame; the dropout is invalid samples (a negative residual word).
 
     python3 make_sample_recording.py [FOLDER]
 """
 import math
 import os
 import random
+import struct
 import sys
 
 RATE = 30.0
@@ -75,6 +79,7 @@ def main():
     write_table(os.path.join(folder, "sample_recording.tsv"), names, rows)
     write_qtm(os.path.join(folder, "sample_recording_qtm.tsv"), names, rows)
     write_trc(os.path.join(folder, "sample_recording.trc"), names, rows)
+    write_c3d(os.path.join(folder, "sample_recording.c3d"), names, rows)
 
 
 def millimetres(value, missing):
@@ -122,6 +127,73 @@ def write_trc(path, names, rows):
         for p, row in enumerate(rows):
             cells = [str(p + 1), repr(row[0])] + [millimetres(v, "") for v in row[1:]]
             handle.write("\t".join(cells) + "\n")
+
+
+C3D_SCALE = 0.1  # mm per integer step
+C3D_ANALOG_CHANNELS = 2
+C3D_ANALOG_PER_FRAME = 4
+
+
+def c3d_record(group, name, body):
+    """A parameter record (group > 0) or a group record (group < 0), Intel numbers."""
+    return struct.pack("<bb", len(name), group) + name.encode() + struct.pack(
+        "<h", len(body) + 2) + body
+
+
+def c3d_words(values):
+    return struct.pack("<bB", 2, 1) + bytes([len(values)]) + struct.pack(
+        "<%dh" % len(values), *values) + b"\0"
+
+
+def c3d_word(value):
+    return struct.pack("<bBh", 2, 0, value) + b"\0"
+
+
+def c3d_real(value):
+    return struct.pack("<bBf", 4, 0, value) + b"\0"
+
+
+def c3d_text(values):
+    width = max(len(v) for v in values)
+    return struct.pack("<bBBB", -1, 2, width, len(values)) + b"".join(
+        v.ljust(width).encode() for v in values) + b"\0"
+
+
+def write_c3d(path, names, rows):
+    parameters = b"".join([
+        c3d_record(-1, "POINT", b"\0"), c3d_record(-2, "ANALOG", b"\0"),
+        c3d_record(1, "USED", c3d_word(len(names))),
+        c3d_record(1, "SCALE", c3d_real(C3D_SCALE)),
+        c3d_record(1, "RATE", c3d_real(RATE)),
+        c3d_record(1, "DATA_START", c3d_word(3)),
+        c3d_record(1, "FRAMES", c3d_word(len(rows))),
+        c3d_record(1, "LABELS", c3d_text(names)),
+        c3d_record(1, "UNITS", c3d_text(["mm"])),
+        c3d_record(2, "USED", c3d_word(C3D_ANALOG_CHANNELS)),
+        c3d_record(2, "RATE", c3d_real(RATE * C3D_ANALOG_PER_FRAME)),
+        c3d_record(2, "LABELS", c3d_text(["Force", "Trigger"])),
+    ]) + b"\0\0"
+    section = struct.pack("<BBBB", 1, 0x50, 1, 84) + parameters
+    assert len(section) <= 512
+    header = struct.pack("<BBhhhhhfhhf", 2, 0x50, len(names),
+                         C3D_ANALOG_CHANNELS * C3D_ANALOG_PER_FRAME, 1, len(rows), 10,
+                         C3D_SCALE, 3, C3D_ANALOG_PER_FRAME, RATE)
+    frames = []
+    for p, row in enumerate(rows):
+        words = []
+        for j in range(len(names)):
+            x, y, z = row[1 + 3 * j:4 + 3 * j]
+            if x is None:
+                words += [0, 0, 0, -1]
+            else:
+                # Cameras 1 to 4 in the high byte, a residual of 5 steps in the low one.
+                words += [round(v * 1000.0 / C3D_SCALE) for v in (x, y, z)] + [0x0F05]
+        for sample in range(C3D_ANALOG_PER_FRAME):
+            t = (p * C3D_ANALOG_PER_FRAME + sample) / (RATE * C3D_ANALOG_PER_FRAME)
+            words += [round(1000.0 * math.sin(2.0 * math.pi * 1.5 * t)), 1 if p % 30 == 0 else 0]
+        frames.append(struct.pack("<%dh" % len(words), *words))
+    with open(path, "wb") as handle:
+        handle.write(header.ljust(512, b"\0") + section.ljust(512, b"\0") + b"".join(frames))
 
 
 if __name__ == "__main__":

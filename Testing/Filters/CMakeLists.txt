@@ -1,4 +1,5 @@
 add_executable(JitterFilterTests
+  C3dPipelineTest.cxx
   FilterPipelineTest.cxx
   FilterGoldenTest.cxx
   JointArraysTest.cxx
