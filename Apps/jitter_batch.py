@@ -1,14 +1,14 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Corrects every joint table in a folder with the JitterCorrection plugin.
+"""Corrects every recording in a folder with the JitterCorrection plugin.
 
     pvbatch jitter_batch.py INPUT_DIR OUTPUT_DIR [options]
     mpirun -np N pvbatch --symmetric jitter_batch.py INPUT_DIR OUTPUT_DIR [options]
 
-Every .tsv, .csv, .txt and .trc file of INPUT_DIR is read, corrected and written to
-OUTPUT_DIR under the same name (.csv stays comma separated; the other formats become tab
-separated .tsv tables). One progress line per file, then a summary table. A file that
-cannot be read, corrected or written is reported and skipped; the others are still
-written. The exit status is 0 when every file was corrected, 1 otherwise, 2 on bad usage.
+Every .tsv, .csv, .txt, .trc and .c3d file of INPUT_DIR is read, corrected and written to
+OUTPUT_DIR under the same name (.csv stays comma separated; a .c3d stays a C3D, with only
+the corrected samples changed; the other formats become tab separated .tsv tables). One
+progress line per file, then a summary table. A file that cannot be read, corrected or
+written is reported and skipped; the others are still written. The exit status is 0 when every file was corrected, 1 otherwise, 2 on bad usage.
 
 With --symmetric, every MPI process runs this script and takes its share of the files
 (file i goes to process i mod N), each corrected whole by the process that holds it.
@@ -22,7 +22,7 @@ import re
 import sys
 import time
 
-TABLE_EXTENSIONS = (".tsv", ".csv", ".txt", ".trc")
+RECORDING_EXTENSIONS = (".tsv", ".csv", ".txt", ".trc", ".c3d")
 WINDOW_UNITS = {"poses": "Poses", "s": "Seconds", "ms": "Milliseconds"}
 METHODS = {"default": "Default", "linear": "Linear", "cubic": "Cubic", "pchip": "PCHIP",
            "akima": "Akima", "nearest": "Nearest", "nearest-up": "Nearest Up",
@@ -48,7 +48,7 @@ def positive(text):
 def parse_arguments(argv):
     parser = argparse.ArgumentParser(
         prog="pvbatch jitter_batch.py",
-        description="Correct twitches and jumps in every joint table of a folder.")
+        description="Correct twitches and jumps in every recording of a folder.")
     parser.add_argument("input_dir", metavar="INPUT_DIR")
     parser.add_argument("output_dir", metavar="OUTPUT_DIR")
     parser.add_argument("--threshold", type=positive, default=1.0,
@@ -79,7 +79,9 @@ def parse_arguments(argv):
 
 def output_name(name):
     stem, extension = os.path.splitext(name)
-    return stem + (".csv" if extension.lower() == ".csv" else ".tsv")
+    if extension.lower() in (".csv", ".c3d"):
+        return stem + extension
+    return stem + ".tsv"
 
 
 class ErrorCollector:
@@ -222,7 +224,7 @@ def main(argv):
         return 2
     os.makedirs(options.output_dir, exist_ok=True)
     names = sorted(n for n in os.listdir(options.input_dir)
-                   if n.lower().endswith(TABLE_EXTENSIONS)
+                   if n.lower().endswith(RECORDING_EXTENSIONS)
                    and os.path.isfile(os.path.join(options.input_dir, n)))
     targets = [output_name(n) for n in names]
     clashes = sorted({t for t in targets if targets.count(t) > 1})

@@ -8,12 +8,15 @@
         long_help="Reads joint positions over time from a tab or comma separated table.">
         Reads wide joint tables (a header row "Timestamp Joint_X Joint_Y Joint_Z ...", tab
         or comma separated, optionally preceded by "key TAB value" metadata lines; a
-        "LengthUnit" line gives m, cm or mm), Qualisys Track Manager TSV exports (mm) and
-        TRC files (empty cells are missing samples), told apart by their content. The output
+        "LengthUnit" line gives m, cm or mm), Qualisys Track Manager TSV exports (mm), TRC
+        files (empty cells are missing samples) and C3D files (any processor type, integer or
+        float storage; POINT:UNITS gives the unit; an invalid sample is missing), told apart
+        by their content. The output
         is one point and one vertex per joint at every time step (and a line per bone for a
         known skeleton), with the point array JointName and the field data LengthUnit,
         TimeUnit and the file's metadata: every key, in order, in RecordingMetadataKeys, and
-        each key's value in a string array named by the key.
+        each key's value in a string array named by the key. For a C3D, the field array
+        SourceFile names the file, which a C3D written from the recording carries over.
       </Documentation>
       <StringVectorProperty name="FileName"
                             animateable="0"
@@ -21,7 +24,7 @@
                             number_of_elements="1"
                             panel_visibility="never">
         <FileListDomain name="files"/>
-        <Documentation>The joint table to read.</Documentation>
+        <Documentation>The recording to read: a joint table, a Qualisys TSV, a TRC or a C3D file.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="ConnectSkeleton"
                          command="SetConnectSkeleton"
@@ -57,8 +60,8 @@
         <Documentation>The timestamps of the poses, in seconds.</Documentation>
       </DoubleVectorProperty>
       <Hints>
-        <ReaderFactory extensions="tsv csv txt trc"
-                       file_description="Joint Sequence Files"/>
+        <ReaderFactory extensions="tsv csv txt trc c3d"
+                       file_description="Joint Sequence Files (tables, Qualisys TSV, TRC, C3D)"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

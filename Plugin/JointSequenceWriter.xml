@@ -4,12 +4,14 @@
                  class="vtkJointSequenceWriter"
                  label="Joint Sequence Writer">
       <Documentation
-        short_help="Write every time step as one joint table."
-        long_help="Writes joint positions over time as a tab or comma separated table.">
+        short_help="Write every time step as one joint table, or as a C3D."
+        long_help="Writes joint positions over time as a tab or comma separated table, or a C3D file.">
         One row per time step, three columns per joint, in the format the Joint Sequence
         Reader reads (comma separated for .csv, tab separated otherwise). Values are written
-        exactly (the shortest text that reads back to the same number). The file is
-        replaced only once the whole table is written.
+        exactly (the shortest text that reads back to the same number). A .c3d is written over
+        the C3D the recording was read from (every byte kept but the samples that changed,
+        marked as processed), or new (float storage, one frame rate) for a recording read
+        from another format. The file is replaced only once it is completely written.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type">
@@ -21,11 +23,11 @@
                             command="SetFileName"
                             number_of_elements="1"
                             panel_visibility="never">
-        <Documentation>The table to write (.tsv or .csv).</Documentation>
+        <Documentation>The file to write (.tsv, .csv or .c3d).</Documentation>
       </StringVectorProperty>
       <Hints>
-        <WriterFactory extensions="tsv csv"
-                       file_description="Joint Sequence Files"/>
+        <WriterFactory extensions="tsv csv c3d"
+                       file_description="Joint Sequence Files (tables, C3D)"/>
       </Hints>
     </WriterProxy>
   </ProxyGroup>

@@ -148,7 +148,7 @@ int vtkJointSequenceReader::RequestInformation(
   // report). ErrorCode tells programs what happened.
   if (!this->FileName || !*this->FileName)
   {
-    vtkErrorMacro("No FileName set: give the joint table (.tsv, .csv or .txt) to read.");
+    vtkErrorMacro("No FileName set: give the recording (.tsv, .csv, .txt, .trc or .c3d) to read.");
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return 1;
   }

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkJointSequenceReader
- * @brief   Reads a joint table (one row per pose) as a temporal vtkPolyData.
+ * @brief   Reads a motion-capture recording (one pose per time step) as a temporal vtkPolyData.
  *
- * Three formats, told apart by their content: wide tables (a header row
+ * Four formats, told apart by their content: wide tables (a header row
  * `Timestamp <Joint>_X <Joint>_Y <Joint>_Z ...`, tab or comma separated, optionally after
  * `key<TAB>value` metadata lines; `<Joint> X` and `<Joint>.X` also accepted), Qualisys
- * Track Manager TSV exports (millimetres) and TRC files (OpenSim; empty cells are missing
- * samples, NaN). The output holds one point (double precision)
+ * Track Manager TSV exports (millimetres), TRC files (OpenSim; empty cells are missing
+ * samples, NaN) and C3D files (any processor type and storage; an invalid sample is
+ * missing; the string field array `SourceFile` names the file). The output holds one point (double precision)
  * and one vertex per joint, the string point array `JointName`, the string field array
  * `LengthUnit` ("m" unless the file says otherwise), the file's metadata (every key, in
  * the file's order, in the string field array `RecordingMetadataKeys`, and the value of each in a

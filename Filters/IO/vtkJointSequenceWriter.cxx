@@ -186,7 +186,7 @@ int vtkJointSequenceWriter::RequestData(
   std::string source;
   if (!this->FileName || !*this->FileName)
   {
-    problem = "No FileName set: give the table (.tsv or .csv) to write.";
+    problem = "No FileName set: give the file (.tsv, .csv or .c3d) to write.";
     code = vtkErrorCode::NoFileNameError;
   }
   else if (step == 0)

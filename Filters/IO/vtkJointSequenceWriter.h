@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkJointSequenceWriter
- * @brief   Writes every time step of a temporal vtkPolyData as one joint table.
+ * @brief   Writes every time step of a temporal vtkPolyData as one joint table or C3D.
  *
  * One row per time step, three columns per point, in the format vtkJointSequenceReader
  * reads: a format of the formats library chosen by FileName's extension (a wide table: tab
- * separated, or comma separated when FileName ends in `.csv`). Joint names come
+ * separated, or comma separated when FileName ends in `.csv`; a C3D for `.c3d`: the input's
+ * `SourceFile` with only the changed samples replaced, or a new file without one). Joint names come
  * from the point array `JointName` (Joint<i> without it), the unit from the field array
  * `LengthUnit`, the metadata lines before the header from `RecordingMetadataKeys` and the arrays
  * of their values (vtkJointArrays::Metadata), in their order. Every number is written as the
@@ -41,7 +42,7 @@ public:
 
   ///@{
   /**
-   * The file to write (.tsv or .txt: tab separated; .csv: comma separated).
+   * The file to write (.tsv or .txt: tab separated; .csv: comma separated; .c3d: C3D).
    */
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);

@@ -53,12 +53,14 @@ with open(os.path.join(DATA, "sample_recording.tsv")) as tabs, \
     commas.write(tabs.read().replace("\t", ","))
 shutil.copy(os.path.join(DATA, "sample_recording.trc"), os.path.join(inputs, "walk.trc"))
 shutil.copy(os.path.join(DATA, "sample_recording_qtm.tsv"), os.path.join(inputs, "walk_qtm.tsv"))
+shutil.copy(os.path.join(DATA, "sample_recording.c3d"), os.path.join(inputs, "walk.c3d"))
 with open(os.path.join(inputs, "broken.tsv"), "w") as handle:
     handle.write("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\t2\n")
 with open(os.path.join(inputs, "notes.md"), "w") as handle:
     handle.write("not a recording\n")
 before = digest(inputs)
-good = ["steady30.tsv", "variable15.tsv", "walk.tsv", "walk_comma.csv", "walk_qtm.tsv"]
+good = ["steady30.tsv", "variable15.tsv", "walk.c3d", "walk.tsv", "walk_comma.csv",
+        "walk_qtm.tsv"]
 options = ["--zeros-missing"]  # the Qualisys export marks untracked markers with zeros
 
 runs = {
@@ -82,8 +84,8 @@ for label, command in runs.items():
         check(sum(1 for line in text.splitlines() if "] %s -> " % name.replace(
             "walk.tsv", "walk.trc") in line) == 1, "%s: no single progress line for %s" % (
                 label, name))
-    check(re.search(r"^all files +5 of 6 +1700 ", text, re.M), "%s: summary does not count 5 of 6:\n%s"
-          % (label, text))
+    check(re.search(r"^all files +6 of 7 +2000 ", text, re.M),
+          "%s: summary does not count 6 of 7:\n%s" % (label, text))
     check("notes.md" not in text, "%s: a file that is not a table was taken" % label)
     written[label] = digest(out)
     check(digest(inputs) == before, "%s: the input folder was changed" % label)
@@ -102,7 +104,7 @@ check(len(rows) == len(want) and worst <= 1e-9, "steady30: differs from the refe
       % worst)
 # Other formats: the same as jitter-correct on the same file with the same options.
 for source, name in (("walk.trc", "walk.tsv"), ("walk_qtm.tsv", "walk_qtm.tsv"),
-                     ("walk_comma.csv", "walk_comma.csv")):
+                     ("walk_comma.csv", "walk_comma.csv"), ("walk.c3d", "walk.c3d")):
     expected = os.path.join(WORK, "tool-" + name)
     result = run([TOOL, os.path.join(inputs, source), expected, "--quiet"] + options)
     check(result.returncode == 0, "jitter-correct failed on %s: %s" % (source, result.stderr))
