@@ -55,6 +55,15 @@ BAD_FILES = {
                    "line 2: DATA_INCLUDED is '6D'; only 3D marker data can be read"),
     "trc_units.trc": (b"PathFileType\t4\nDataRate\tUnits\n100\tinch\n",
                       "line 3: unknown Units 'inch' (expected m, cm or mm)"),
+    "cut.c3d": (b"\x02\x50" + b"\x00" * 100, "the header block (bytes 0 to 512) is past the end of "
+                                            "the file (102 bytes): the file is truncated"),
+    "key.c3d": (b"\x02\x51".ljust(512, b"\x00") + b"\x00\x00\x01\x54".ljust(512, b"\x00"),
+                "the header's second byte is 0x51, not 0x50, the key of a C3D file of 3D points"),
+    "empty.c3d": (b"\x02\x50".ljust(512, b"\x00") + b"\x00\x00\x01\x54".ljust(512, b"\x00"),
+                  "the file has no 3D points (POINT:USED is 0)"),
+    "processor.c3d": (b"\x02\x50".ljust(512, b"\x00") + b"\x00\x00\x01\x60".ljust(512, b"\x00"),
+                      "the processor type byte (byte 4 of block 2) is 96, not 84 (Intel), 85 (DEC) "
+                      "or 86 (MIPS)"),
 }
 
 

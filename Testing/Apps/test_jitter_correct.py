@@ -129,9 +129,10 @@ class Failures(unittest.TestCase):
 
 
 class Formats(unittest.TestCase):
-    """The project's sample take in its three formats: a wide table in metres (dropout as
-    nan), a Qualisys export in mm (dropout as zeros) and a TRC file in mm (dropout as empty
-    cells) give the same corrections."""
+    """The project's sample take in its four formats: a wide table in metres (dropout as
+    nan), a Qualisys export in mm (dropout as zeros), a TRC file in mm (dropout as empty
+    cells) and a C3D in steps of 0.1 mm (dropout as invalid samples) give the same
+    corrections."""
 
     def setUp(self):
         self.folder = tempfile.mkdtemp(prefix="jitter-cli-")
@@ -148,8 +149,11 @@ class Formats(unittest.TestCase):
     def test_same_corrections_in_every_format(self):
         wide_summary, (wide_header, wide_rows), _ = self.correct("sample_recording.tsv")
         self.assertRegex(wide_summary, r"^jumps=\d+ twitches=\d+ corrected_points=\d+ poses=300 joints=6\n$")
-        for name, options in (("sample_recording_qtm.tsv", ["--zeros-missing"]),
-                              ("sample_recording.trc", [])):
+        # The exports round to 1 micrometre, the C3D to steps of 0.1 mm: the corrections
+        # agree to that.
+        for name, options, rounding in (("sample_recording_qtm.tsv", ["--zeros-missing"], 2e-3),
+                                        ("sample_recording.trc", [], 2e-3),
+                                        ("sample_recording.c3d", [], 0.06)):
             with self.subTest(name=name):
                 summary, (header, rows), output = self.correct(name, *options)
                 self.assertEqual(summary, wide_summary)
@@ -164,13 +168,100 @@ class Formats(unittest.TestCase):
                             self.assertTrue(mm != mm or mm == 0.0)
                             continue
                         worst = max(worst, abs(mm - 1000.0 * m))
-                # The exports round to 1 micrometre; the corrections agree to that.
-                self.assertLess(worst, 2e-3)
+                self.assertLess(worst, rounding)
 
     def test_qualisys_zeros_are_data_unless_asked(self):
         with_zeros, _, _ = self.correct("sample_recording_qtm.tsv")
         as_missing, _, _ = self.correct("sample_recording_qtm.tsv", "--zeros-missing")
         self.assertNotEqual(with_zeros, as_missing)
+
+
+class C3d(unittest.TestCase):
+    """A C3D in, a C3D out: the source with only the corrected samples changed."""
+
+    def setUp(self):
+        self.folder = tempfile.mkdtemp(prefix="jitter-c3d-")
+        self.sample = os.path.join(DATA, "sample_recording.c3d")
+        with open(self.sample, "rb") as handle:
+            self.original = handle.read()
+
+    def tearDown(self):
+        shutil.rmtree(self.folder)
+
+    def path(self, name):
+        return os.path.join(self.folder, name)
+
+    def as_table(self, c3d):
+        """The samples of a C3D as the tool reads them, through a correction that changes
+        nothing."""
+        table = self.path(os.path.basename(c3d) + ".tsv")
+        result = run(c3d, table, "--threshold", "1e9", "--quiet")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        return read_table(table)
+
+    def test_nothing_corrected_is_the_same_file(self):
+        result = run(self.sample, self.path("same.c3d"), "--threshold", "1000")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.stdout, "jumps=0 twitches=0 corrected_points=0 poses=300 joints=6\n")
+        with open(self.path("same.c3d"), "rb") as handle:
+            self.assertEqual(handle.read(), self.original)
+
+    def test_only_the_corrected_samples_change(self):
+        corrected = self.path("corrected.c3d")
+        result = run(self.sample, corrected)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.stdout, "jumps=6 twitches=4 corrected_points=29 poses=300 joints=6\n")
+        with open(corrected, "rb") as handle:
+            written = handle.read()
+        self.assertEqual(len(written), len(self.original))
+        self.assertEqual(written[:1024], self.original[:1024])  # header and parameters
+        frame = (4 * 6 + 2 * 4) * 2  # 6 points, 2 analog channels x 4 samples, 16-bit words
+        changed_points = set()
+        for f in range(300):
+            at = 1024 + f * frame
+            self.assertEqual(written[at + 48:at + frame], self.original[at + 48:at + frame])
+            for p in range(6):
+                point = slice(at + 8 * p, at + 8 * p + 8)
+                if written[point] != self.original[point]:
+                    changed_points.add((f, p))
+                    self.assertEqual(written[at + 8 * p + 6:at + 8 * p + 8], b"\0\0")  # processed
+        self.assertGreater(len(changed_points), 0)
+        self.assertLessEqual(len(changed_points), 29)
+        # Each changed sample is the corrected value to the nearest 0.1 mm step.
+        direct = self.path("direct.tsv")
+        self.assertEqual(run(self.sample, direct).returncode, 0)
+        _, want = read_table(direct)
+        _, got = self.as_table(corrected)
+        for f, p in changed_points:
+            for a in range(3):
+                self.assertAlmostEqual(got[f][1 + 3 * p + a], want[f][1 + 3 * p + a], delta=0.0501)
+
+    def test_a_table_becomes_a_new_c3d(self):
+        new = self.path("new.c3d")
+        result = run(os.path.join(DATA, "sample_recording.tsv"), new)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(new, "rb") as handle:
+            self.assertEqual(handle.read(2), b"\x02\x50")
+        table = self.path("corrected.tsv")
+        run(os.path.join(DATA, "sample_recording.tsv"), table)
+        header, want = read_table(table)
+        new_header, got = self.as_table(new)
+        self.assertEqual(new_header, header)
+        for row, expected in zip(got, want):
+            self.assertAlmostEqual(row[0], expected[0], places=12)
+            for value, wanted in zip(row[1:], expected[1:]):
+                if wanted != wanted:
+                    self.assertTrue(value != value)
+                else:
+                    self.assertAlmostEqual(value, wanted, delta=2e-7 * max(1.0, abs(wanted)))
+
+    def test_a_variable_frame_rate_cannot_be_a_c3d(self):
+        target = self.path("variable.c3d")
+        result = run(os.path.join(GOLDEN, "variable15.tsv"), target)
+        self.assertEqual(result.returncode, 1)
+        self.assertIn(target + ": the timestamps are not at one frame rate, as C3D keeps them "
+                      "(POINT:RATE)", result.stderr)
+        self.assertFalse(os.path.exists(target))
 
 
 class TimeUnits(unittest.TestCase):
