@@ -92,14 +92,14 @@ class GuiWindow(unittest.TestCase):
         self.assertEqual((width, height), (900, 600))
         self.assertGreater(len(colours), 3, "the screenshot is blank")
 
-    def test_widgets_of_the_paraview_client(self):
-        if not shutil.which("Xvfb"):
-            self.skipTest("no display server can be started: Xvfb is not installed")
-        folder = tempfile.mkdtemp(prefix="jitter-qt-")
-        state = os.path.join(folder, "session.pvsm")
+    def play(self, template, replacements, done, folder):
+        """Plays an events file in the client, in an X server of our own; returns the
+        client's output once `done` exists (or the client has ended)."""
         events = os.path.join(folder, "events.xml")
-        with open(os.path.join(HERE, "gui_panel_events.xml.in")) as handle:
-            text = handle.read().replace("@SAMPLE@", SAMPLE).replace("@STATE@", state)
+        with open(os.path.join(HERE, template)) as handle:
+            text = handle.read()
+        for key, value in replacements.items():
+            text = text.replace(key, value)
         with open(events, "w") as handle:
             handle.write(text)
         server, display = start_x_server(folder)
@@ -110,9 +110,9 @@ class GuiWindow(unittest.TestCase):
                                   stderr=subprocess.STDOUT, text=True, start_new_session=True)
         try:
             deadline = time.time() + 240
-            while not os.path.exists(state) and client.poll() is None and time.time() < deadline:
+            while not os.path.exists(done) and client.poll() is None and time.time() < deadline:
                 time.sleep(0.2)
-            if os.path.exists(state):
+            if os.path.exists(done) and replacements.get("@STATE@") == done:
                 time.sleep(1.5)  # the client pauses 4 s after saving its state
                 xwd_to_png(os.path.join(folder, "Xvfb_screen0"), WINDOW_SCREENSHOT)
             output, _ = client.communicate(timeout=max(10, deadline - time.time()))
@@ -123,14 +123,50 @@ class GuiWindow(unittest.TestCase):
         finally:
             server.kill()
             server.wait()
-        shutil.rmtree(folder)
         problems = [line for line in output.splitlines()
                     if "critical" in line or "Couldn't find" in line or "ERR|" in line]
         self.assertEqual(client.returncode, 0, "\n".join(problems) or output[-3000:])
         self.assertIn("Success =  true", output)
+        return output
+
+    def test_widgets_of_the_paraview_client(self):
+        if not shutil.which("Xvfb"):
+            self.skipTest("no display server can be started: Xvfb is not installed")
+        folder = tempfile.mkdtemp(prefix="jitter-qt-")
+        state = os.path.join(folder, "session.pvsm")
+        self.play("gui_panel_events.xml.in", {"@SAMPLE@": SAMPLE, "@STATE@": state}, state, folder)
+        shutil.rmtree(folder)
         width, height, colours = png_pixels(WINDOW_SCREENSHOT)
         self.assertTrue(400 < width <= 1400 and 300 < height <= 900, (width, height))
         self.assertGreater(len(colours), 20, "the window screenshot is blank")
+
+    def test_a_c3d_opened_corrected_and_saved_in_the_client(self):
+        if not shutil.which("Xvfb"):
+            self.skipTest("no display server can be started: Xvfb is not installed")
+        folder = tempfile.mkdtemp(prefix="jitter-qt-c3d-")
+        c3d = os.path.join(os.path.dirname(os.path.abspath(SAMPLE)), "sample_recording.c3d")
+        output = os.path.join(folder, "corrected.c3d")
+        self.play("gui_c3d_events.xml.in", {"@C3D@": c3d, "@OUTPUT@": output}, output, folder)
+        with open(c3d, "rb") as handle:
+            source = handle.read()
+        with open(output, "rb") as handle:
+            written = handle.read()
+        shutil.rmtree(folder)
+        # The source with the corrected samples replaced: same size, same header and
+        # parameters, 8-byte points that differ marked processed (a zero residual word).
+        self.assertEqual(len(written), len(source))
+        self.assertEqual(written[:1024], source[:1024])
+        frame = (4 * 6 + 2 * 4) * 2
+        changed = 0
+        for f in range(300):
+            for p in range(6):
+                at = 1024 + f * frame + 8 * p
+                if written[at:at + 8] != source[at:at + 8]:
+                    changed += 1
+                    self.assertEqual(written[at + 6:at + 8], b"\0\0")
+            at = 1024 + f * frame + 48
+            self.assertEqual(written[at:at + 16], source[at:at + 16])  # the analog samples
+        self.assertTrue(0 < changed <= 29, changed)
 
 
 if __name__ == "__main__":
