@@ -87,7 +87,11 @@ def main():
     for name, label in (("ParseHour", "parse the hour's text in memory"),
                         ("ReadHourFile", "read the hour from a file"),
                         ("FormatHour", "format the hour as text in memory"),
-                        ("WriteHourFile", "write the hour to a file (atomic)")):
+                        ("WriteHourFile", "write the hour to a file (atomic)"),
+                        ("ReadHourC3d", "read the hour as a C3D file (float storage)"),
+                        ("WriteHourNewC3d", "write the hour as a new C3D file"),
+                        ("WriteHourOverSourceC3d", "write the hour over its source C3D "
+                                                   "(every sample compared)")):
         b = runs[name + "/iterations:3/real_time"]
         rows.append("| %s (%.0f MB) | %.0f MB/s, %.1f M samples/s |"
                     % (label, b["bytes_per_second"] * b["real_time"] / 1e3 / 1e6,

@@ -475,6 +475,20 @@ std::vector<std::string> UniqueNames(const std::vector<std::string>& labels)
   return names;
 }
 
+// A label as a joint name: without the blanks around it, a control character (which no
+// table could hold) as '_'.
+std::string Printable(std::string label)
+{
+  const std::size_t start = label.find_first_not_of(' ');
+  label.erase(0, start == std::string::npos ? label.size() : start);
+  for (char& c : label)
+  {
+    const auto byte = static_cast<unsigned char>(c);
+    c = byte < 0x20 || byte == 0x7F ? '_' : c;
+  }
+  return label;
+}
+
 void ReadLabels(Layout& layout)
 {
   std::vector<std::string> labels;
@@ -490,7 +504,7 @@ void ReadLabels(Layout& layout)
     any = true;
     for (std::string& label : layout.Strings(*p))
     {
-      labels.push_back(std::move(label));
+      labels.push_back(Printable(label));
     }
   }
   if (!any)
@@ -594,10 +608,21 @@ Layout ReadLayout(const ByteSource& source)
         const Parameter* p = layout.Find(group, name);
         return p && p->Type != -1 && p->Elements() > 0 ? layout.Number(*p) : fallback;
       };
-      layout.Points = static_cast<std::size_t>(number("POINT", "USED", header[1]));
+      // Counts and block numbers: whole numbers of 16 bits, whatever type they are stored in.
+      auto count = [&layout, &number](const char* name, double fallback)
+      {
+        const double value = number("POINT", name, fallback);
+        if (!(value >= 0 && value <= 65535) || value != std::floor(value))
+        {
+          layout.Fail("POINT:" + std::string(name) + " is " + std::to_string(value) +
+                      ", not a whole number from 0 to 65535");
+        }
+        return static_cast<std::size_t>(value);
+      };
+      layout.Points = count("USED", header[1]);
       const double scale = number("POINT", "SCALE", N::Real(&layout.Header[12]));
       layout.Rate = number("POINT", "RATE", N::Real(&layout.Header[20]));
-      const double dataStart = number("POINT", "DATA_START", header[8]);
+      const auto dataStart = static_cast<double>(count("DATA_START", header[8]));
       layout.AnalogPerFrame = header[2];
       ReadFrameRange(layout, header);
 
@@ -685,6 +710,11 @@ void DecodePoint(const Layout& layout, const unsigned char* at, double* xyz)
   }
 }
 
+std::string Where(const std::string& joint, std::size_t frame)
+{
+  return "the sample of '" + joint + "' at frame " + std::to_string(frame + 1);
+}
+
 constexpr std::size_t ChunkBytes = std::size_t(4) << 20;
 
 std::size_t FramesPerChunk(const Layout& layout)
@@ -706,7 +736,8 @@ JointTable ReadC3d(const ByteSource& source)
   for (std::size_t f = 0; f < frames; ++f)
   {
     // Frame n of the capture is at (n - 1) / rate: the first frame number offsets them.
-    table.Times[f] = static_cast<double>(layout.FirstFrame - 1 + f) / layout.Rate;
+    table.Times[f] =
+      (static_cast<double>(layout.FirstFrame) - 1.0 + static_cast<double>(f)) / layout.Rate;
   }
   if (table.Times.size() > 1 && !(table.Times[1] > table.Times[0]))
   {
@@ -733,6 +764,10 @@ JointTable ReadC3d(const ByteSource& source)
           for (std::size_t p = 0; p < layout.Points; ++p, out += 3)
           {
             DecodePoint<N>(layout, frame + p * pointBytes, out);
+            if (std::isinf(out[0]) || std::isinf(out[1]) || std::isinf(out[2]))
+            {
+              layout.Fail(Where(layout.Labels[p], first + f) + " is infinite");
+            }
           }
         }
       }
@@ -776,11 +811,6 @@ JointTable ReadC3dInput(FormatInput& input)
   }
   const ByteSource file(input.Path());
   return ReadC3d(file);
-}
-
-std::string Where(const std::string& joint, std::size_t frame)
-{
-  return "the sample of '" + joint + "' at frame " + std::to_string(frame + 1);
 }
 
 // The C3D a recording was read from, with the point samples that differ from it replaced:
@@ -1231,12 +1261,12 @@ private:
   {
     const double frames = this->Times[0] * rate;
     const double whole = std::round(frames);
-    if (!(whole >= 0 && whole < 4.0e9) || std::fabs(frames - whole) > 0.01)
+    if (!(whole >= -1 && whole < 4.0e9) || std::fabs(frames - whole) > 0.01)
     {
       throw Error(this->Target + ": the first pose is at " + std::to_string(this->Times[0]) +
                   " s, not a whole number of frames from 0, as C3D numbers them");
     }
-    return static_cast<std::uint64_t>(whole) + 1;
+    return static_cast<std::uint64_t>(whole + 1); // frame 0 may be at -1 / rate
   }
 
   std::string Target;

@@ -317,6 +317,48 @@ std::string UnwritableMetadata(
   return {};
 }
 
+// Each joint's columns are read back by the reader itself, with a row of zeros: a name it
+// would not give back (a separator or a line break in it, blanks around it, as names from
+// C3D labels may have) is refused, naming it, before anything is written.
+void CheckJointNamesReadBack(
+  const std::vector<std::string>& names, char delimiter, const std::string& name)
+{
+  static const std::string source = "the header";
+  for (const std::string& joint : names)
+  {
+    std::string probe = "Timestamp";
+    for (const char* axis : { "_X", "_Y", "_Z" })
+    {
+      probe += delimiter;
+      probe += joint;
+      probe += axis;
+    }
+    probe += "\n0";
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      probe += delimiter;
+      probe += '0';
+    }
+    std::string back;
+    try
+    {
+      detail::TableText text(probe, source);
+      const JointTable table = detail::WideTable(text).Run();
+      back = table.JointNames.size() == 1 ? table.JointNames[0] : std::string();
+    }
+    catch (const Error&)
+    {
+    }
+    if (back != joint)
+    {
+      throw Error(
+        name + ": cannot write the joint name " + detail::Quote(joint) + " in a table header" +
+        (back.empty() ? std::string(" separated by ") + detail::Quote(std::string(1, delimiter))
+                      : ": it would read back as " + detail::Quote(back)));
+    }
+  }
+}
+
 // Metadata lines, in their order, then the header. Each line is `key<sep>value` with the
 // table's own separator, as the reference toolbox writes and reads them; the length-unit
 // key says the table's unit, and is added after the others when the unit is not metres.
@@ -354,6 +396,7 @@ void AppendHeader(
     out += table.LengthUnit;
     out += '\n';
   }
+  CheckJointNamesReadBack(table.JointNames, delimiter, name);
   out += "Timestamp";
   for (const std::string& joint : table.JointNames)
   {

@@ -214,12 +214,13 @@ TEST(C3d, MoreThan255LabelsContinueInLabels2AndGroupsMayComeLast)
   ExpectRecipe(jitter::ParseJointTable(MakeC3d(recipe), "memory"), recipe);
 }
 
-TEST(C3d, EmptyAndRepeatedLabelsGetUniqueNames)
+TEST(C3d, LabelsBecomeUniquePrintableNames)
 {
   C3dRecipe recipe = Basic(1, true);
-  recipe.Labels = { "LASI", "", "LASI", "Point2", "RASI  " };
+  recipe.Labels = { "LASI", "", "LASI", "Point2", "RASI  ", "  L\tHEE" };
   const jitter::JointTable table = jitter::ParseJointTable(MakeC3d(recipe), "memory");
-  const std::vector<std::string> expected = { "LASI", "Point2_2", "LASI_2", "Point2", "RASI" };
+  const std::vector<std::string> expected = { "LASI", "Point2_2", "LASI_2", "Point2", "RASI",
+    "L_HEE" };
   EXPECT_EQ(table.JointNames, expected);
 }
 
@@ -355,6 +356,21 @@ TEST(C3d, BadFilesGetOneClearErrorNamingTheFile)
     const std::size_t at = bytes.find("RATE", 512);
     bytes[at + 6] = 3; // the element size of POINT:RATE
     cases.push_back({ "element size", bytes, "parameter RATE has the element size 3" });
+  }
+  {
+    C3dRecipe recipe = Basic(1, true);
+    recipe.Sample = [](std::size_t f, std::size_t p)
+    {
+      C3dSample s = Trajectory(f, p);
+      s.Y = (f == 2 && p == 1) ? HUGE_VAL : s.Y;
+      return s;
+    };
+    cases.push_back({ "infinite", MakeC3d(recipe), "the sample of 'RASI' at frame 3 is infinite" });
+  }
+  {
+    std::string bytes = good;
+    SetWord(bytes, ValuesOf(bytes, "USED"), 0);
+    cases.push_back({ "no points", bytes, "the file has no 3D points (POINT:USED is 0)" });
   }
   jitter_testing::TemporaryFolder folder;
   for (const Case& c : cases)

@@ -184,4 +184,38 @@ TEST(Metadata, AnEmptyKeyAndValueAreRefusedOnlyWhereTheyWouldVanish)
   }
 }
 
+// Joint names a header cannot give back, as C3D labels may be, are refused by name.
+TEST(WideTableWriter, AJointNameTheHeaderCannotGiveBackIsRefused)
+{
+  const std::pair<std::string, std::string> cases[] = {
+    { "L,ASI", "cannot write the joint name 'L,ASI' in a table header separated by ','" },
+    { "L\nASI", "cannot write the joint name 'L\\x0aASI' in a table header separated by ','" },
+    { " RASI", "cannot write the joint name ' RASI' in a table header: it would read back as "
+               "'RASI'" },
+  };
+  for (const auto& [joint, message] : cases)
+  {
+    jitter::JointTable table;
+    table.JointNames = { "Head", joint };
+    table.Times = { 0.0 };
+    table.Positions = { 1, 2, 3, 4, 5, 6 };
+    try
+    {
+      jitter::FormatJointTable(table, ',');
+      ADD_FAILURE() << "wrote " << joint;
+    }
+    catch (const jitter::Error& error)
+    {
+      EXPECT_EQ(std::string(error.what()).rfind("the table: " + message, 0), 0u) << error.what();
+    }
+  }
+  // In a tab-separated table a comma is only a character.
+  jitter::JointTable table;
+  table.JointNames = { "L,ASI" };
+  table.Times = { 0.0 };
+  table.Positions = { 1, 2, 3 };
+  EXPECT_EQ(jitter::ParseJointTable(jitter::FormatJointTable(table, '\t'), "tsv").JointNames,
+    table.JointNames);
+}
+
 } // namespace

@@ -43,9 +43,13 @@ void Check(bool condition, const char* what)
   }
 }
 
-bool IsMetadataRefusal(const jitter::Error& error)
+// What the writer may refuse, naming it, of a table a format read: a metadata line or a
+// joint name (a C3D label, say) that would not read back as they are.
+bool IsNamedRefusal(const jitter::Error& error)
 {
-  return std::strncmp(error.what(), "the table: cannot write the metadata key ", 40) == 0;
+  const std::string what = error.what();
+  return what.rfind("the table: cannot write the metadata key ", 0) == 0 ||
+         what.rfind("the table: cannot write the joint name", 0) == 0;
 }
 
 void CheckRoundTrip(const jitter::JointTable& table, char delimiter)
@@ -57,7 +61,7 @@ void CheckRoundTrip(const jitter::JointTable& table, char delimiter)
   }
   catch (const jitter::Error& error)
   {
-    Check(IsMetadataRefusal(error), "only a metadata line is refused");
+    Check(IsNamedRefusal(error), "only a metadata line or a joint name is refused");
     return;
   }
   jitter::JointTable back;
@@ -126,7 +130,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   // Written with a tab and with the table's own separator: either it reads back the same,
-  // metadata included, or the writer refuses a metadata line it names, before writing.
+  // metadata included, or the writer refuses a metadata line or a joint name it names,
+  // before writing.
   for (const char delimiter : { '\t', table.Delimiter })
   {
     CheckRoundTrip(table, delimiter);

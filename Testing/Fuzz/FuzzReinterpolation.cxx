@@ -4,8 +4,8 @@
 // values up to the double range, and which samples are knots, to estimate or missing.
 // The line, PCHIP, Akima and the two-knot kinds must give the whole-array doubles exactly;
 // the cubic spline and the quadratic B-spline, whose back-substitutions are cut, must leave
-// everything but the samples to estimate alone and write only finite estimates. Samples to estimate with no knot on one side keep their
-// value.
+// everything but the samples to estimate alone and write only finite estimates. Samples to estimate
+// with no knot on one side keep their value.
 #include "Interpolants.h"
 #include "Reinterpolation.h"
 

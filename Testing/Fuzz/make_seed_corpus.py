@@ -7,6 +7,8 @@ this project, a few malformed ones, and encoded recordings for the correction ta
 """
 import os
 import struct
+import sys
+import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, "..", "Data")
@@ -66,6 +68,24 @@ def knots_and_queries(kind, joints, poses, uneven):
     return data
 
 
+def small_c3d(rows):
+    """A C3D as the project's sample is written (Intel, 16-bit integers, analog channels),
+    of two joints and a few frames, the second missing in the last one."""
+    sys.path.insert(0, DATA)
+    import make_sample_recording as sample
+    table = [[p / 30.0, 0.1 * p, 0.2, 1.5, -0.3, 0.01 * p, 2.0] for p in range(rows)]
+    table[-1][4:7] = [None, None, None]
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "seed.c3d")
+        sample.write_c3d(path, ["LASI", "RASI"], table)
+        with open(path, "rb") as handle:
+            return handle.read()
+
+
+C3D = {
+    "three_frames.c3d": small_c3d(3),
+    "header_only.c3d": small_c3d(3)[:1024],
+}
 REINTERPOLATION = {
     f"{name}{'_uneven' if uneven else ''}": knots_and_queries(kind, 2, 40, uneven)
     for kind, name in enumerate(("linear", "cubic", "pchip", "akima"))
@@ -77,7 +97,7 @@ OPTIONS = {
 }
 
 for target, seeds in (("fuzz_wide_table", WIDE), ("fuzz_qualisys_tsv", QTM), ("fuzz_trc", TRC),
-                      ("fuzz_any_table", {**WIDE, **QTM, **TRC}),
+                      ("fuzz_c3d", C3D), ("fuzz_any_table", {**WIDE, **QTM, **TRC, **C3D}),
                       ("fuzz_correction", CORRECTION), ("fuzz_reinterpolation", REINTERPOLATION),
                       ("fuzz_options", OPTIONS)):
     folder = os.path.join(HERE, "corpus", target)
