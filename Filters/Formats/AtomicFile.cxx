@@ -141,6 +141,27 @@ void AtomicFile::WriteText(const std::string& text)
   this->Internal->WriteAll(text.data(), text.size());
 }
 
+void AtomicFile::WriteAt(std::size_t offset, const std::string& bytes)
+{
+  Internals& in = *this->Internal;
+  in.Flush();
+  std::size_t done = 0;
+  while (done < bytes.size())
+  {
+    const ssize_t written = ::pwrite(in.Descriptor, bytes.data() + done, bytes.size() - done,
+      static_cast<off_t>(offset + done));
+    if (written < 0)
+    {
+      if (errno == EINTR)
+      {
+        continue;
+      }
+      in.Fail("write failed");
+    }
+    done += static_cast<std::size_t>(written);
+  }
+}
+
 void AtomicFile::Commit()
 {
   Internals& in = *this->Internal;

@@ -27,6 +27,9 @@ public:
   void Wrote();
   // Appends text that is already formatted.
   void WriteText(const std::string& text);
+  // Replaces bytes already written, from `offset` on: for a format whose first bytes say
+  // what follows (a C3D's header), written once the rest is.
+  void WriteAt(std::size_t offset, const std::string& bytes);
   void Commit();
   const std::string& Path() const;
 

@@ -19,6 +19,7 @@
 #include <fcntl.h>
 #include <limits>
 #include <set>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -722,6 +723,22 @@ std::size_t FramesPerChunk(const Layout& layout)
   return static_cast<std::size_t>(std::max<std::uint64_t>(1, ChunkBytes / layout.FrameBytes));
 }
 
+// Room for `count` values, not written yet: filled once, in order, rather than zeroed
+// first. Large, it is asked to be backed by huge pages (where the system does so on
+// request), which makes filling it several times faster than page by page.
+void ReserveUntouched(std::vector<double>& values, std::size_t count)
+{
+  values.reserve(count);
+  const std::size_t huge = std::size_t(2) << 20;
+  const auto start = reinterpret_cast<std::uintptr_t>(values.data());
+  const std::uintptr_t first = (start + huge - 1) / huge * huge;
+  const std::uintptr_t end = (start + count * sizeof(double)) / huge * huge;
+  if (end > first)
+  {
+    ::madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
+  }
+}
+
 JointTable ReadC3d(const ByteSource& source)
 {
   Layout layout = ReadLayout(source);
@@ -743,14 +760,14 @@ JointTable ReadC3d(const ByteSource& source)
   {
     layout.Fail("POINT:RATE " + std::to_string(layout.Rate) + " gives no increasing timestamps");
   }
-  table.Positions.resize(frames * layout.Points * 3);
+  ReserveUntouched(table.Positions, frames * layout.Points * 3);
   std::vector<unsigned char> chunk;
   const std::size_t perChunk = FramesPerChunk(layout);
   WithNumbers(layout.Processor,
     [&](auto numbers)
     {
       using N = decltype(numbers);
-      double* out = table.Positions.data();
+      std::vector<double>& out = table.Positions;
       for (std::size_t first = 0; first < frames; first += perChunk)
       {
         const std::size_t count = std::min(perChunk, frames - first);
@@ -761,13 +778,15 @@ JointTable ReadC3d(const ByteSource& source)
         {
           const unsigned char* frame = chunk.data() + f * layout.FrameBytes;
           const std::size_t pointBytes = layout.FloatStorage ? 16 : 8;
-          for (std::size_t p = 0; p < layout.Points; ++p, out += 3)
+          for (std::size_t p = 0; p < layout.Points; ++p)
           {
-            DecodePoint<N>(layout, frame + p * pointBytes, out);
-            if (std::isinf(out[0]) || std::isinf(out[1]) || std::isinf(out[2]))
+            double xyz[3];
+            DecodePoint<N>(layout, frame + p * pointBytes, xyz);
+            if (std::isinf(xyz[0]) || std::isinf(xyz[1]) || std::isinf(xyz[2]))
             {
               layout.Fail(Where(layout.Labels[p], first + f) + " is infinite");
             }
+            out.insert(out.end(), xyz, xyz + 3);
           }
         }
       }
@@ -857,13 +876,21 @@ public:
       throw Error(this->Target + ": a pose of " + std::to_string(count / 3) +
                   " joints for a C3D of " + std::to_string(this->Shape.Points) + " points");
     }
-    this->Frame.resize(static_cast<std::size_t>(this->Shape.FrameBytes));
-    this->Source.Read(this->Shape.DataOffset + frame * this->Shape.FrameBytes, this->Frame.size(),
-      this->Frame.data(), "the data section");
+    // The source's frames are read a chunk at a time, and patched where they lie.
+    const std::size_t frameBytes = static_cast<std::size_t>(this->Shape.FrameBytes);
+    if (frame >= this->ChunkFirst + this->ChunkFrames)
+    {
+      this->ChunkFirst = frame;
+      this->ChunkFrames = static_cast<std::size_t>(
+        std::min<std::uint64_t>(FramesPerChunk(this->Shape), this->Shape.Frames - frame));
+      this->Chunk.resize(this->ChunkFrames * frameBytes);
+      this->Source.Read(this->Shape.DataOffset + frame * this->Shape.FrameBytes, this->Chunk.size(),
+        this->Chunk.data(), "the data section");
+    }
+    unsigned char* at = this->Chunk.data() + (frame - this->ChunkFirst) * frameBytes;
     WithNumbers(this->Shape.Processor,
-      [&](auto numbers) { this->Patch<decltype(numbers)>(frame, coordinates); });
-    this->File.Pending().append(
-      reinterpret_cast<const char*>(this->Frame.data()), this->Frame.size());
+      [&](auto numbers) { this->Patch<decltype(numbers)>(at, frame, coordinates); });
+    this->File.Pending().append(reinterpret_cast<const char*>(at), frameBytes);
     this->File.Wrote();
   }
 
@@ -881,9 +908,9 @@ public:
     {
       const auto size =
         static_cast<std::size_t>(std::min<std::uint64_t>(ChunkBytes, this->Source.Size() - at));
-      this->Frame.resize(size);
-      this->Source.Read(at, size, this->Frame.data(), "the end of the file");
-      this->File.Pending().append(reinterpret_cast<const char*>(this->Frame.data()), size);
+      this->Chunk.resize(size);
+      this->Source.Read(at, size, this->Chunk.data(), "the end of the file");
+      this->File.Pending().append(reinterpret_cast<const char*>(this->Chunk.data()), size);
       this->File.Wrote();
       at += size;
     }
@@ -892,13 +919,13 @@ public:
 
 private:
   template<typename N>
-  void Patch(std::size_t frame, const double* coordinates)
+  void Patch(unsigned char* frameBytes, std::size_t frame, const double* coordinates)
   {
     const Layout& shape = this->Shape;
     const std::size_t pointBytes = shape.FloatStorage ? 16 : 8;
     for (std::size_t p = 0; p < shape.Points; ++p)
     {
-      unsigned char* at = this->Frame.data() + p * pointBytes;
+      unsigned char* at = frameBytes + p * pointBytes;
       double before[3];
       DecodePoint<N>(shape, at, before);
       const double* after = coordinates + 3 * p;
@@ -969,7 +996,9 @@ private:
   AtomicFile File;
   std::string Target;
   std::vector<std::string> Names;
-  std::vector<unsigned char> Frame;
+  std::vector<unsigned char> Chunk; // frames of the source, from ChunkFirst on
+  std::size_t ChunkFirst = 0;
+  std::size_t ChunkFrames = 0;
   std::uint64_t Rows = 0;
 };
 
@@ -1036,12 +1065,13 @@ public:
     this->EndRecord();
   }
 
-  // The section padded to whole blocks, its header set: the block count and the processor.
-  std::string Finish()
+  // The section padded to whole blocks (at least `least`), its header set: the block count
+  // and the processor.
+  std::string Finish(std::size_t least = 1)
   {
     // The last record says it is the last with a zero offset.
     Numbers<Intel>::PutWord(reinterpret_cast<unsigned char*>(&this->Bytes[this->LastOffset]), 0);
-    const std::size_t blocks = (this->Bytes.size() + BlockSize - 1) / BlockSize;
+    const std::size_t blocks = std::max(least, (this->Bytes.size() + BlockSize - 1) / BlockSize);
     if (blocks > 255)
     {
       throw Error("the C3D parameters need " + std::to_string(blocks) +
@@ -1086,7 +1116,8 @@ private:
 
 // A new C3D from a recording read from another format: Intel numbers, float storage, the
 // joint names as POINT:LABELS, the length unit as POINT:UNITS and the one frame rate of
-// the timestamps as POINT:RATE. The poses are kept until Commit(), when the rate is known.
+// the timestamps as POINT:RATE. The frames are written as they come, after room for the
+// header and the parameters, which are written last, once the rate and the count are known.
 class NewC3dWriter : public RecordingWriter
 {
 public:
@@ -1094,6 +1125,7 @@ public:
     : Target(path)
     , Names(description.JointNames)
     , Unit(description.LengthUnit)
+    , File(path)
   {
     if (this->Names.empty() || this->Names.size() > 65535)
     {
@@ -1108,6 +1140,11 @@ public:
                     "...' is longer than the 255 characters of a C3D label");
       }
     }
+    // POINT:FRAMES is a 16-bit count up to 65535 frames, a real past it: room for the larger.
+    this->Blocks = std::max(this->Parameters(1.0, 1.0, 1, 1, 0).size(),
+                     this->Parameters(1.0, 1.0, 1, 70000, 0).size()) /
+                   BlockSize;
+    this->File.WriteText(std::string((1 + this->Blocks) * BlockSize, '\0'));
   }
 
   void WriteRow(double time, const double* coordinates, std::size_t count) override
@@ -1119,12 +1156,13 @@ public:
     }
     const std::size_t frame = this->Times.size();
     this->Times.push_back(time);
-    const std::size_t at = this->Samples.size();
-    this->Samples.resize(at + 16 * this->Names.size());
-    for (std::size_t p = 0; p < this->Names.size(); ++p)
+    std::string& pending = this->File.Pending();
+    const std::size_t at = pending.size();
+    pending.resize(at + 16 * this->Names.size());
+    auto* out = reinterpret_cast<unsigned char*>(&pending[at]);
+    for (std::size_t p = 0; p < this->Names.size(); ++p, out += 16)
     {
       const double* xyz = coordinates + 3 * p;
-      unsigned char* out = &this->Samples[at + 16 * p];
       const bool missing = std::isnan(xyz[0]) || std::isnan(xyz[1]) || std::isnan(xyz[2]);
       for (int a = 0; a < 3; ++a)
       {
@@ -1140,6 +1178,7 @@ public:
       }
       Numbers<Intel>::PutReal(out + 12, missing ? -1.0 : 0.0);
     }
+    this->File.Wrote();
   }
 
   void Commit() override
@@ -1149,54 +1188,8 @@ public:
     const std::uint64_t last = first + this->Times.size() - 1;
     const std::size_t points = this->Names.size();
     const double scale = -(this->Largest > 0 ? this->Largest / 32000.0 : 1.0);
-
-    ParameterSection parameters;
-    parameters.Group(1, "POINT");
-    parameters.Group(2, "ANALOG");
-    parameters.Group(3, "TRIAL");
-    std::string section;
-    std::uint16_t dataStart = 0;
-    // DATA_START is a parameter itself: the section's size does not depend on its value.
-    for (int pass = 0; pass < 2; ++pass)
-    {
-      ParameterSection p = parameters;
-      p.Words(1, "USED", { static_cast<std::uint16_t>(points) }, true);
-      p.Real(1, "SCALE", scale);
-      p.Real(1, "RATE", rate);
-      p.Words(1, "DATA_START", { dataStart }, true);
-      if (this->Times.size() <= 65535)
-      {
-        p.Words(1, "FRAMES", { static_cast<std::uint16_t>(this->Times.size()) }, true);
-      }
-      else
-      {
-        p.Real(1, "FRAMES", static_cast<double>(this->Times.size()));
-      }
-      for (std::size_t from = 0, n = 1; from < points; from += 255, ++n)
-      {
-        const std::vector<std::string> labels(this->Names.begin() + static_cast<long>(from),
-          this->Names.begin() + static_cast<long>(std::min(points, from + 255)));
-        p.Strings(1, n == 1 ? "LABELS" : "LABELS" + std::to_string(n), labels, false);
-      }
-      p.Strings(1, "UNITS", { this->Unit }, true);
-      p.Words(2, "USED", { 0 }, true);
-      p.Real(2, "RATE", rate);
-      p.Words(3, "ACTUAL_START_FIELD",
-        { static_cast<std::uint16_t>(first & 0xFFFF), static_cast<std::uint16_t>(first >> 16) },
-        false);
-      p.Words(3, "ACTUAL_END_FIELD",
-        { static_cast<std::uint16_t>(last & 0xFFFF), static_cast<std::uint16_t>(last >> 16) },
-        false);
-      try
-      {
-        section = p.Finish();
-      }
-      catch (const Error& error)
-      {
-        throw Error(this->Target + ": " + error.what());
-      }
-      dataStart = static_cast<std::uint16_t>(2 + section.size() / BlockSize);
-    }
+    const auto dataStart = static_cast<std::uint16_t>(2 + this->Blocks);
+    const std::string section = this->Parameters(scale, rate, first, this->Times.size(), dataStart);
 
     std::string header(BlockSize, '\0');
     auto* h = reinterpret_cast<unsigned char*>(&header[0]);
@@ -1212,21 +1205,57 @@ public:
     Numbers<Intel>::PutReal(h + 12, scale);
     Numbers<Intel>::PutWord(h + 16, dataStart);
     Numbers<Intel>::PutReal(h + 20, rate);
-
-    AtomicFile file(this->Target);
-    file.WriteText(header);
-    file.WriteText(section);
-    const std::size_t step = ChunkBytes;
-    for (std::size_t at = 0; at < this->Samples.size(); at += step)
-    {
-      file.Pending().append(reinterpret_cast<const char*>(this->Samples.data()) + at,
-        std::min(step, this->Samples.size() - at));
-      file.Wrote();
-    }
-    file.Commit();
+    this->File.WriteAt(0, header + section);
+    this->File.Commit();
   }
 
 private:
+  // The parameter section, padded to this->Blocks once that is known.
+  std::string Parameters(double scale, double rate, std::uint64_t first, std::size_t frames,
+    std::uint16_t dataStart) const
+  {
+    const std::uint64_t last = first + frames - 1;
+    const std::size_t points = this->Names.size();
+    ParameterSection p;
+    p.Group(1, "POINT");
+    p.Group(2, "ANALOG");
+    p.Group(3, "TRIAL");
+    p.Words(1, "USED", { static_cast<std::uint16_t>(points) }, true);
+    p.Real(1, "SCALE", scale);
+    p.Real(1, "RATE", rate);
+    p.Words(1, "DATA_START", { dataStart }, true);
+    if (frames <= 65535)
+    {
+      p.Words(1, "FRAMES", { static_cast<std::uint16_t>(frames) }, true);
+    }
+    else
+    {
+      p.Real(1, "FRAMES", static_cast<double>(frames));
+    }
+    for (std::size_t from = 0, n = 1; from < points; from += 255, ++n)
+    {
+      const std::vector<std::string> labels(this->Names.begin() + static_cast<long>(from),
+        this->Names.begin() + static_cast<long>(std::min(points, from + 255)));
+      p.Strings(1, n == 1 ? "LABELS" : "LABELS" + std::to_string(n), labels, false);
+    }
+    p.Strings(1, "UNITS", { this->Unit }, true);
+    p.Words(2, "USED", { 0 }, true);
+    p.Real(2, "RATE", rate);
+    p.Words(3, "ACTUAL_START_FIELD",
+      { static_cast<std::uint16_t>(first & 0xFFFF), static_cast<std::uint16_t>(first >> 16) },
+      false);
+    p.Words(3, "ACTUAL_END_FIELD",
+      { static_cast<std::uint16_t>(last & 0xFFFF), static_cast<std::uint16_t>(last >> 16) }, false);
+    try
+    {
+      return p.Finish(this->Blocks);
+    }
+    catch (const Error& error)
+    {
+      throw Error(this->Target + ": " + error.what());
+    }
+  }
+
   // C3D has one frame rate: the timestamps must be at it (to 1% of a frame).
   double FrameRate() const
   {
@@ -1272,8 +1301,9 @@ private:
   std::string Target;
   std::vector<std::string> Names;
   std::string Unit;
+  AtomicFile File;
+  std::size_t Blocks = 1; // of the parameter section
   std::vector<double> Times;
-  std::vector<unsigned char> Samples; // the data section: 16 bytes per point
   double Largest = 0.0;
 };
 

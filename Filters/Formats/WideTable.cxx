@@ -379,7 +379,12 @@ void AppendHeader(
     line = key;
     line += delimiter;
     line += value;
-    const std::string problem = UnwritableMetadata(key, value, line, delimiter);
+    std::string problem = UnwritableMetadata(key, value, line, delimiter);
+    // Readers drop a UTF-8 byte-order mark that opens a file.
+    if (problem.empty() && out.empty() && line.rfind("\xEF\xBB\xBF", 0) == 0)
+    {
+      problem = "starts with a byte-order mark, which the reader drops at the start of a file";
+    }
     if (!problem.empty())
     {
       throw Error(

@@ -184,6 +184,30 @@ TEST(Metadata, AnEmptyKeyAndValueAreRefusedOnlyWhereTheyWouldVanish)
   }
 }
 
+// A byte-order mark opening a file is dropped by the reader: a first key starting with one
+// cannot be written first (a later one can).
+TEST(Metadata, AFirstKeyStartingWithAByteOrderMarkIsRefused)
+{
+  jitter::JointTable table;
+  table.JointNames = { "A" };
+  table.Times = { 0.0 };
+  table.Positions = { 1, 2, 3 };
+  table.Metadata = { { "\xEF\xBB\xBFNote", "x" } };
+  try
+  {
+    jitter::FormatJointTable(table, '\t');
+    ADD_FAILURE() << "written";
+  }
+  catch (const jitter::Error& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("starts with a byte-order mark"), std::string::npos)
+      << error.what();
+  }
+  table.Metadata.insert(table.Metadata.begin(), { "Subject", "anna" });
+  EXPECT_EQ(
+    jitter::ParseJointTable(jitter::FormatJointTable(table, '\t'), "tsv").Metadata, table.Metadata);
+}
+
 // Joint names a header cannot give back, as C3D labels may be, are refused by name.
 TEST(WideTableWriter, AJointNameTheHeaderCannotGiveBackIsRefused)
 {
