@@ -2,6 +2,7 @@
 // vtkJointSequenceReader and vtkJointSequenceWriter: what the reader outputs, how it
 // reports a bad file, and that a write then read gives back the same recording bit for bit
 // without ever leaving a half-written file.
+#include "FileContents.h"
 #include "GoldenCases.h"
 #include "PipelineTestUtilities.h"
 #include "TemporaryFolder.h"
@@ -36,17 +37,6 @@ std::string GoldenInput()
 }
 
 using jitter_testing::TemporaryFolder;
-
-void WriteText(const std::string& path, const std::string& text)
-{
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string ReadText(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 bool Exists(const std::string& path)
 {
@@ -91,9 +81,10 @@ TEST(JointSequenceReader, CanReadFileRecognisesJointTables)
   TemporaryFolder folder;
   vtkNew<vtkJointSequenceReader> reader;
   EXPECT_EQ(reader->CanReadFile(GoldenInput().c_str()), 1);
-  WriteText(folder.File("meta.tsv"), "Subject\tS1\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n");
+  jitter_testing::WriteFileBytes(
+    folder.File("meta.tsv"), "Subject\tS1\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n");
   EXPECT_EQ(reader->CanReadFile(folder.File("meta.tsv").c_str()), 1);
-  WriteText(folder.File("other.csv"), "a,b,c\n1,2,3\n");
+  jitter_testing::WriteFileBytes(folder.File("other.csv"), "a,b,c\n1,2,3\n");
   EXPECT_EQ(reader->CanReadFile(folder.File("other.csv").c_str()), 0);
   EXPECT_EQ(reader->CanReadFile(folder.File("missing.tsv").c_str()), 0);
 }
@@ -102,7 +93,7 @@ TEST(JointSequenceReader, MalformedFileIsAnErrorNamingFileAndLine)
 {
   TemporaryFolder folder;
   const std::string path = folder.File("ragged.tsv");
-  WriteText(path, "Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\t2\n");
+  jitter_testing::WriteFileBytes(path, "Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\t2\n");
   vtkNew<vtkJointSequenceReader> reader;
   vtkNew<jitter_testing::MessageObserver> messages;
   reader->AddObserver(vtkCommand::ErrorEvent, messages);
@@ -116,7 +107,8 @@ TEST(JointSequenceReader, MalformedFileIsAnErrorNamingFileAndLine)
   EXPECT_EQ(reader->GetNumberOfPoses(), 0);
   EXPECT_EQ(reader->GetErrorCode(), vtkErrorCode::FileFormatError);
   EXPECT_EQ(messages->Errors.size(), 1u) << messages->AllErrors(); // one clear message
-  EXPECT_EQ(ReadText(path), "Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\t2\n"); // untouched
+  EXPECT_EQ(jitter_testing::ReadFileBytes(path),
+    "Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\t2\n"); // untouched
 }
 
 TEST(JointSequenceReader, MissingFileNameAndDirectoryAreErrors)
@@ -172,7 +164,7 @@ TEST(JointSequenceReader, OtherNamesGetVerticesOnly)
 {
   TemporaryFolder folder;
   const std::string path = folder.File("markers.tsv");
-  WriteText(
+  jitter_testing::WriteFileBytes(
     path, "Timestamp\tLASI_X\tLASI_Y\tLASI_Z\tRASI_X\tRASI_Y\tRASI_Z\n0\t1\t2\t3\t4\t5\t6\n");
   vtkNew<vtkJointSequenceReader> reader;
   reader->SetFileName(path.c_str());
@@ -202,7 +194,8 @@ TEST(JointSequenceReader, HeaderCountsThatDisagreeAreAWarning)
 {
   TemporaryFolder folder;
   const std::string path = folder.File("short.tsv");
-  WriteText(path, "NO_OF_FRAMES\t5\nFREQUENCY\t100\nMARKER_NAMES\tA\n1\t2\t3\n4\t5\t6\n");
+  jitter_testing::WriteFileBytes(
+    path, "NO_OF_FRAMES\t5\nFREQUENCY\t100\nMARKER_NAMES\tA\n1\t2\t3\n4\t5\t6\n");
   vtkNew<vtkJointSequenceReader> reader;
   vtkNew<jitter_testing::MessageObserver> messages;
   reader->AddObserver(vtkCommand::WarningEvent, messages);
@@ -282,14 +275,15 @@ TEST(JointSequenceWriter, RoundTripIsBitForBit)
     ASSERT_EQ(writer->Write(), 1);
     ExpectIdentical(ReadAll(folder.File(name)), original);
   }
-  EXPECT_NE(ReadText(folder.File("copy.csv")).find("Timestamp,Head_X,"), std::string::npos);
+  EXPECT_NE(jitter_testing::ReadFileBytes(folder.File("copy.csv")).find("Timestamp,Head_X,"),
+    std::string::npos);
 }
 
 TEST(JointSequenceWriter, WritesTheCorrectedRecordingAndKeepsTheUnit)
 {
   TemporaryFolder folder;
   const std::string input = folder.File("cm.tsv");
-  WriteText(input,
+  jitter_testing::WriteFileBytes(input,
     "LengthUnit\tcm\nTimestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t500\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n");
   vtkNew<vtkJointSequenceReader> reader;
   reader->SetFileName(input.c_str());
@@ -302,7 +296,7 @@ TEST(JointSequenceWriter, WritesTheCorrectedRecordingAndKeepsTheUnit)
   ASSERT_EQ(writer->Write(), 1);
   // 5 m in 1 s is a twitch: pose 1 is interpolated back to 0. The unit line is kept, and
   // the correction is recorded after it.
-  EXPECT_EQ(ReadText(folder.File("out.tsv")),
+  EXPECT_EQ(jitter_testing::ReadFileBytes(folder.File("out.tsv")),
     "LengthUnit\tcm\n"
     "processing_steps\t[{'processing_type': 'correct_jitter', 'velocity_threshold': 1.0, "
     "'window': 5, 'window_unit': 'poses', 'method': 'default', 'correct_twitches': True, "
@@ -316,7 +310,7 @@ TEST(JointSequenceIO, TimestampsInTheFilesUnitAreSecondsInsideAndWrittenBackAsTh
   const std::string input = folder.File("ms.tsv");
   const std::string text = "Timestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n33\t0\t0\t0\n67\t0\t0\t0\n"
                            "100\t0\t0\t0\n1001\t0\t0\t0\n";
-  WriteText(input, text);
+  jitter_testing::WriteFileBytes(input, text);
   for (const int unit : { vtkJointSequenceReader::AUTO, vtkJointSequenceReader::SECONDS,
          vtkJointSequenceReader::HUNDRED_NANOSECONDS })
   {
@@ -344,7 +338,7 @@ TEST(JointSequenceIO, TimestampsInTheFilesUnitAreSecondsInsideAndWrittenBackAsTh
     writer->SetInputConnection(reader->GetOutputPort());
     writer->SetFileName(folder.File("out.tsv").c_str());
     ASSERT_EQ(writer->Write(), 1);
-    EXPECT_EQ(ReadText(folder.File("out.tsv")), text) << unit;
+    EXPECT_EQ(jitter_testing::ReadFileBytes(folder.File("out.tsv")), text) << unit;
   }
 }
 
@@ -358,7 +352,7 @@ TEST(JointSequenceWriter, FailureLeavesNoFileAndKeepsAnExistingOne)
   source->DropPointAtStep = 2; // the writer cannot make a table of this
 
   const std::string existing = folder.File("precious.tsv");
-  WriteText(existing, "the only copy\n");
+  jitter_testing::WriteFileBytes(existing, "the only copy\n");
   vtkNew<vtkJointSequenceWriter> writer;
   vtkNew<jitter_testing::MessageObserver> messages;
   writer->AddObserver(vtkCommand::ErrorEvent, messages);
@@ -369,7 +363,7 @@ TEST(JointSequenceWriter, FailureLeavesNoFileAndKeepsAnExistingOne)
   EXPECT_NE(messages->Errors[0].find("the number of points changes from 2 to 1 at time step 2"),
     std::string::npos)
     << messages->Errors[0];
-  EXPECT_EQ(ReadText(existing), "the only copy\n");
+  EXPECT_EQ(jitter_testing::ReadFileBytes(existing), "the only copy\n");
 
   messages->Errors.clear();
   source->DropPointAtStep = static_cast<std::size_t>(-1);
@@ -384,7 +378,7 @@ TEST(JointSequenceWriter, FailureLeavesNoFileAndKeepsAnExistingOne)
   // And it works once the input is good and the folder exists: nothing else is left there.
   writer->SetFileName(existing.c_str());
   EXPECT_EQ(writer->Write(), 1);
-  EXPECT_EQ(ReadText(existing).rfind("Timestamp\tJoint0_X", 0), 0u);
+  EXPECT_EQ(jitter_testing::ReadFileBytes(existing).rfind("Timestamp\tJoint0_X", 0), 0u);
 }
 
 } // namespace
@@ -504,13 +498,16 @@ TEST(JointSequenceIO, PropertyChangesOnAWholeRecordingStartFromTheInput)
     freshWriter->SetInputConnection(fresh->GetOutputPort());
     freshWriter->SetFileName(folder.File(name + "-fresh.tsv").c_str());
     ASSERT_EQ(freshWriter->Write(), 1) << name;
-    EXPECT_EQ(ReadText(folder.File(name + ".tsv")), ReadText(folder.File(name + "-fresh.tsv")))
+    EXPECT_EQ(jitter_testing::ReadFileBytes(folder.File(name + ".tsv")),
+      jitter_testing::ReadFileBytes(folder.File(name + "-fresh.tsv")))
       << name << ": method " << settings.Method << ", threshold " << settings.Threshold
       << ", window " << settings.Window;
   }
   EXPECT_EQ(readerRuns->Count, 1);
-  EXPECT_NE(ReadText(folder.File("run0.tsv")), ReadText(folder.File("run1.tsv")));
-  EXPECT_NE(ReadText(folder.File("run0.tsv")), ReadText(folder.File("run4.tsv")));
+  EXPECT_NE(jitter_testing::ReadFileBytes(folder.File("run0.tsv")),
+    jitter_testing::ReadFileBytes(folder.File("run1.tsv")));
+  EXPECT_NE(jitter_testing::ReadFileBytes(folder.File("run0.tsv")),
+    jitter_testing::ReadFileBytes(folder.File("run4.tsv")));
 
   // The reader's own output is still the file's recording at every pose.
   const Recording input = ReadAll(GoldenInput());

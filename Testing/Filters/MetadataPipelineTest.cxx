@@ -3,6 +3,7 @@
 // field data, the filter records each correction in processing_steps as the reference
 // toolbox does, the writer writes them all back in order, and the arrays survive the
 // legacy serialization ParaView moves data between processes with.
+#include "FileContents.h"
 #include "PipelineTestUtilities.h"
 #include "TemporaryFolder.h"
 #include "vtkJitterCorrectionFilter.h"
@@ -41,19 +42,6 @@ const std::string DefaultStep =
 std::string Recording(const std::string& preamble)
 {
   return preamble + "Timestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t5\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n";
-}
-
-void WriteText(const std::string& path, const std::string& text)
-{
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string ReadText(const std::string& path)
-{
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
 }
 
 std::string FieldText(vtkDataObject* data, const std::string& name)
@@ -102,9 +90,10 @@ TEST(MetadataPipeline, TheReaderShowsEveryKeyBesideItsValue)
 {
   TemporaryFolder folder;
   const std::string input = folder.File("in.tsv");
-  WriteText(input, Recording("Subject\tanna\nUnits\tcm\nDate recording\t2024-03-01\n"
-                             "processing_steps\t" +
-                             Trim + "\n"));
+  jitter_testing::WriteFileBytes(
+    input, Recording("Subject\tanna\nUnits\tcm\nDate recording\t2024-03-01\n"
+                     "processing_steps\t" +
+                     Trim + "\n"));
   vtkNew<vtkJointSequenceReader> reader;
   reader->SetFileName(input.c_str());
   reader->Update();
@@ -126,7 +115,8 @@ TEST(MetadataPipeline, TheFilterAppendsItsEntryAndLeavesTheInputAlone)
 {
   TemporaryFolder folder;
   const std::string input = folder.File("in.tsv");
-  WriteText(input, Recording("Subject\tanna\nprocessing_steps\t" + Trim + "\n"));
+  jitter_testing::WriteFileBytes(
+    input, Recording("Subject\tanna\nprocessing_steps\t" + Trim + "\n"));
   ReadAndCorrect pipeline(input);
   vtkJointSequenceReader* reader = pipeline.Reader;
   vtkJitterCorrectionFilter* filter = pipeline.Filter;
@@ -151,9 +141,10 @@ TEST(MetadataPipeline, ReadCorrectWriteReadTwice)
 {
   TemporaryFolder folder;
   const std::string input = folder.File("in.tsv");
-  WriteText(input, Recording("Subject\tanna\nLengthUnit\tm\nsystem\tkinect\n"));
+  jitter_testing::WriteFileBytes(
+    input, Recording("Subject\tanna\nLengthUnit\tm\nsystem\tkinect\n"));
   Correct(input, folder.File("once.tsv"), vtkJitterCorrectionFilter::DEFAULT);
-  EXPECT_EQ(ReadText(folder.File("once.tsv")),
+  EXPECT_EQ(jitter_testing::ReadFileBytes(folder.File("once.tsv")),
     "Subject\tanna\nLengthUnit\tm\nsystem\tkinect\nprocessing_steps\t[" + DefaultStep + "]\n" +
       "Timestamp\tA_X\tA_Y\tA_Z\n0\t0\t0\t0\n1\t0\t0\t0\n2\t0\t0\t0\n3\t0\t0\t0\n");
 
@@ -188,8 +179,9 @@ TEST(MetadataPipeline, KeysThatWouldClashAreKeptUnderAnotherArrayName)
 {
   TemporaryFolder folder;
   const std::string input = folder.File("in.tsv");
-  WriteText(input, Recording("TimeUnit\thours\nmetadata_version\t2\nKey:x\ty\nNumberOfJumps\t0\n"
-                             "RecordingMetadataKeys\tz\n"));
+  jitter_testing::WriteFileBytes(
+    input, Recording("TimeUnit\thours\nmetadata_version\t2\nKey:x\ty\nNumberOfJumps\t0\n"
+                     "RecordingMetadataKeys\tz\n"));
   vtkNew<vtkJointSequenceReader> reader;
   reader->SetFileName(input.c_str());
   reader->Update();
@@ -212,7 +204,7 @@ TEST(MetadataPipeline, EveryKeySurvivesTheSerializationParaViewMovesDataWith)
   // format, which reads a field array named "metadata..." as its own keyword.
   TemporaryFolder folder;
   const std::string input = folder.File("in.tsv");
-  WriteText(input,
+  jitter_testing::WriteFileBytes(input,
     Recording(
       "Subject\tanna\nmetadata_version\t2\nMetaData\tx y\nprocessing_steps\t" + Trim + "\n"));
   ReadAndCorrect pipeline(input);

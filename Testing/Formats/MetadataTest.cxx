@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A recording's description in a wide table: every metadata key and value, in file order,
 // read and written back as the reference toolbox reads and writes them.
+#include "FileContents.h"
 #include "FormatRegistry.h"
 #include "JitterError.h"
 #include "TemporaryFolder.h"
@@ -24,14 +25,6 @@ const char* const Preamble = "Subject\tanna\n"
                              "system\tkinect\n"
                              "processing_steps\t[{'processing_type': 'trim', 'start': 0.5}]\n";
 const char* const Rows = "Timestamp\tHead_X\tHead_Y\tHead_Z\n0\t1\t2\t3\n0.1\t1\t2\t3\n";
-
-std::string ReadWhole(const std::string& path)
-{
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 TEST(Metadata, EveryKeyInFileOrder)
 {
@@ -156,7 +149,7 @@ TEST(Metadata, WhatCannotBeReadBackIsRefusedAndNothingIsWritten)
     {
       EXPECT_EQ(std::string(error.what()), path + ": " + message);
     }
-    EXPECT_EQ(ReadWhole(path), "kept\n");
+    EXPECT_EQ(jitter_testing::ReadFileBytes(path), "kept\n");
     EXPECT_EQ(folder.Entries(), 1u);
   }
 }
