@@ -21,6 +21,7 @@
 #include <set>
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <thread>
 #include <unistd.h>
 
 namespace jitter
@@ -725,19 +726,46 @@ std::size_t FramesPerChunk(const Layout& layout)
 
 // Room for `count` values, not written yet: filled once, in order, rather than zeroed
 // first. Large, it is asked to be backed by huge pages (where the system does so on
-// request), which makes filling it several times faster than page by page.
-void ReserveUntouched(std::vector<double>& values, std::size_t count)
+// request), and its second half is made present by another thread (the kernel's work of
+// giving the pages, most of the time of a first read) while the first half is filled.
+class UntouchedRoom
 {
-  values.reserve(count);
-  const std::size_t huge = std::size_t(2) << 20;
-  const auto start = reinterpret_cast<std::uintptr_t>(values.data());
-  const std::uintptr_t first = (start + huge - 1) / huge * huge;
-  const std::uintptr_t end = (start + count * sizeof(double)) / huge * huge;
-  if (end > first)
+public:
+  UntouchedRoom(std::vector<double>& values, std::size_t count)
   {
+    values.reserve(count);
+    const std::size_t huge = std::size_t(2) << 20;
+    const auto start = reinterpret_cast<std::uintptr_t>(values.data());
+    const std::uintptr_t first = (start + huge - 1) / huge * huge;
+    const std::uintptr_t end = (start + count * sizeof(double)) / huge * huge;
+    if (end <= first)
+    {
+      return;
+    }
     ::madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
+#ifdef MADV_POPULATE_WRITE
+    const std::uintptr_t middle = first + (end - first) / 2 / huge * huge;
+    if (end - middle >= 16 * huge)
+    {
+      // Fails harmlessly on a kernel without it: the pages then come as they are written.
+      this->Helper = std::thread([middle, end]
+        { ::madvise(reinterpret_cast<void*>(middle), end - middle, MADV_POPULATE_WRITE); });
+    }
+#endif
   }
-}
+  ~UntouchedRoom()
+  {
+    if (this->Helper.joinable())
+    {
+      this->Helper.join();
+    }
+  }
+  UntouchedRoom(const UntouchedRoom&) = delete;
+  UntouchedRoom& operator=(const UntouchedRoom&) = delete;
+
+private:
+  std::thread Helper;
+};
 
 JointTable ReadC3d(const ByteSource& source)
 {
@@ -760,7 +788,7 @@ JointTable ReadC3d(const ByteSource& source)
   {
     layout.Fail("POINT:RATE " + std::to_string(layout.Rate) + " gives no increasing timestamps");
   }
-  ReserveUntouched(table.Positions, frames * layout.Points * 3);
+  const UntouchedRoom room(table.Positions, frames * layout.Points * 3);
   std::vector<unsigned char> chunk;
   const std::size_t perChunk = FramesPerChunk(layout);
   WithNumbers(layout.Processor,

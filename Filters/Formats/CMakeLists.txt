@@ -16,4 +16,7 @@ add_library(JitterCorrection::Formats ALIAS JitterCorrectionFormats)
 target_include_directories(JitterCorrectionFormats PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 set_target_properties(JitterCorrectionFormats PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(JitterCorrectionFormats PUBLIC JitterCorrectionCore PRIVATE jitter_warnings)
+# A thread makes the pages of a large recording present while it is read (C3d.cxx).
+find_package(Threads REQUIRED)
+target_link_libraries(JitterCorrectionFormats
+  PUBLIC JitterCorrectionCore Threads::Threads PRIVATE jitter_warnings)
