@@ -31,14 +31,25 @@ constexpr std::uint8_t DetectedLabel = static_cast<std::uint8_t>(Label::Detected
 class JointRangeCorrector
 {
 public:
+  // Per joint, when given (else every joint has the parameters' own): its threshold, its
+  // window per pose, and whether it is corrected at all.
+  struct PerJoint
+  {
+    const double* Thresholds = nullptr;
+    const std::size_t* const* Windows = nullptr;
+    const std::uint8_t* Corrected = nullptr;
+  };
+
   JointRangeCorrector(const double* times, std::size_t poses, std::size_t joints,
-    const Parameters& parameters, const std::vector<std::size_t>& windows, double* positions,
-    std::uint8_t* labels, std::uint8_t* missing, UndoLog* undo, std::vector<Event>* events)
+    const Parameters& parameters, const std::vector<std::size_t>& windows, PerJoint perJoint,
+    double* positions, std::uint8_t* labels, std::uint8_t* missing, UndoLog* undo,
+    std::vector<Event>* events)
     : Times(times)
     , Poses(poses)
     , Joints(joints)
     , Params(parameters)
     , Windows(windows)
+    , Joint(perJoint)
     , Positions(positions)
     , Labels(labels)
     , Missing(missing)
@@ -48,6 +59,16 @@ public:
   }
 
   Counts Correct(std::size_t begin, std::size_t end)
+  {
+    // The loop is made twice: the recording's parameters for every joint (the reference's
+    // own case, kept as tight as it was), or each joint's.
+    return this->Joint.Thresholds ? this->CorrectRange<true>(begin, end)
+                                  : this->CorrectRange<false>(begin, end);
+  }
+
+private:
+  template<bool PerJointSettings>
+  Counts CorrectRange(std::size_t begin, std::size_t end)
   {
     Counts totals;
     this->FindMissing(begin, end);
@@ -64,7 +85,7 @@ public:
     this->HasCorrections.assign(end - begin, 0);
     this->Begin = begin;
     const double scale = this->Params.MetresPerUnit;
-    const double threshold = this->Params.VelocityThreshold;
+    const double globalThreshold = this->Params.VelocityThreshold;
     const std::size_t poses = this->Poses;
     const std::size_t joints = this->Joints;
 
@@ -73,10 +94,21 @@ public:
     for (std::size_t p = 1; p < poses; ++p)
     {
       const double dt = this->Times[p] - this->Times[p - 1];
-      const std::size_t w = this->Windows[p];
+      const std::size_t window = this->Windows[p];
       const bool last = p == poses - 1;
       for (std::size_t j = begin; j < end; ++j)
       {
+        double threshold = globalThreshold;
+        std::size_t w = window;
+        if constexpr (PerJointSettings)
+        {
+          if (!this->Joint.Corrected[j])
+          {
+            continue; // left out: unchanged, never labelled
+          }
+          threshold = this->Joint.Thresholds[j];
+          w = this->Joint.Windows[j][p];
+        }
         const std::size_t i = p * joints + j;
         if (IsInterpolated(this->Labels[i]))
         {
@@ -134,7 +166,6 @@ public:
     return totals;
   }
 
-private:
   double* At(std::size_t p, std::size_t j) const
   {
     return this->Positions + (p * this->Joints + j) * 3;
@@ -263,6 +294,7 @@ private:
   std::size_t Joints;
   const Parameters& Params;
   const std::vector<std::size_t>& Windows;
+  PerJoint Joint;
   double* Positions;
   std::uint8_t* Labels;
   std::uint8_t* Missing;
@@ -275,8 +307,8 @@ private:
 
 } // namespace
 
-InPlaceCorrection::InPlaceCorrection(
-  const double* times, std::size_t poses, std::size_t joints, const Parameters& parameters)
+InPlaceCorrection::InPlaceCorrection(const double* times, std::size_t poses, std::size_t joints,
+  const Parameters& parameters, const std::vector<JointSetting>& settings)
   : Times(times)
   , PoseCount(poses)
   , JointCount(joints)
@@ -292,14 +324,63 @@ InPlaceCorrection::InPlaceCorrection(
     throw Error(why);
   }
   this->Windows = EffectiveWindows(times, poses, parameters.Window, parameters.Unit);
+  if (settings.empty())
+  {
+    return;
+  }
+  if (settings.size() != joints)
+  {
+    throw Error("joint settings for " + std::to_string(settings.size()) +
+                " joints, the recording has " + std::to_string(joints));
+  }
+  // Each distinct window's per-pose windows are computed once.
+  std::vector<double> windows;
+  std::vector<std::size_t> windowIndex(joints);
+  this->Thresholds.resize(joints);
+  this->Corrected.resize(joints);
+  for (std::size_t j = 0; j < joints; ++j)
+  {
+    const JointSetting& setting = settings[j];
+    Parameters own = parameters;
+    own.VelocityThreshold = std::isnan(setting.VelocityThreshold) ? parameters.VelocityThreshold
+                                                                  : setting.VelocityThreshold;
+    own.Window = std::isnan(setting.Window) ? parameters.Window : setting.Window;
+    why = ValidateParameters(own);
+    if (!why.empty())
+    {
+      throw Error("joint " + std::to_string(j) + ": " + why);
+    }
+    this->Thresholds[j] = own.VelocityThreshold;
+    this->Corrected[j] = setting.Corrected ? 1 : 0;
+    const auto known = std::find(windows.begin(), windows.end(), own.Window);
+    windowIndex[j] = static_cast<std::size_t>(known - windows.begin());
+    if (known == windows.end())
+    {
+      windows.push_back(own.Window);
+      this->WindowSets.push_back(own.Window == parameters.Window
+                                   ? this->Windows
+                                   : EffectiveWindows(times, poses, own.Window, parameters.Unit));
+    }
+  }
+  this->WindowOf = std::move(windowIndex);
 }
 
 Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint8_t* missing,
   std::size_t begin, std::size_t end, UndoLog* undo, std::vector<Event>* events) const
 {
   end = std::min(end, this->JointCount);
+  JointRangeCorrector::PerJoint perJoint;
+  std::vector<const std::size_t*> windows;
+  if (!this->Thresholds.empty())
+  {
+    for (const std::size_t w : this->WindowOf)
+    {
+      windows.push_back(this->WindowSets[w].data());
+    }
+    perJoint = { this->Thresholds.data(), windows.data(), this->Corrected.data() };
+  }
   return JointRangeCorrector(this->Times, this->PoseCount, this->JointCount, this->Params,
-    this->Windows, positions, labels, missing, undo, events)
+    this->Windows, perJoint, positions, labels, missing, undo, events)
     .Correct(begin, end);
 }
 

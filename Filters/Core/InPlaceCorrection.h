@@ -19,9 +19,11 @@ namespace jitter
 class InPlaceCorrection
 {
 public:
-  // Validates (throws jitter::Error) and computes the window of every pose once.
-  InPlaceCorrection(
-    const double* times, std::size_t poses, std::size_t joints, const Parameters& parameters);
+  // Validates (throws jitter::Error) and computes the window of every pose once. With
+  // `settings` (one per joint, or none), each joint is corrected with its own threshold
+  // and window, or left out; without, every joint with `parameters`, as the reference does.
+  InPlaceCorrection(const double* times, std::size_t poses, std::size_t joints,
+    const Parameters& parameters, const std::vector<JointSetting>& settings = {});
 
   // Corrects joints [begin, end) of `positions` (pose-major, 3 per joint); fills their
   // `labels` and `missing` flags (one per sample, pose-major); adds the original of every
@@ -39,6 +41,12 @@ private:
   std::size_t JointCount;
   Parameters Params;
   std::vector<std::size_t> Windows;
+  // With per-joint settings: each joint's threshold, whether it is corrected, and which of
+  // the distinct windows it has (WindowSets[WindowOf[j]], one per pose). Empty without.
+  std::vector<double> Thresholds;
+  std::vector<std::uint8_t> Corrected;
+  std::vector<std::vector<std::size_t>> WindowSets;
+  std::vector<std::size_t> WindowOf;
 };
 
 } // namespace jitter

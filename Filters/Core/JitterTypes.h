@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace jitter
@@ -62,6 +63,16 @@ struct Parameters
   // (0, 0, 0) is a missing sample too (how some systems write an untracked marker). A
   // sample with any non-finite coordinate is always missing.
   bool TreatZerosAsMissing = false;
+};
+
+// What one joint is corrected with where it differs from the recording's Parameters: a
+// joint left out passes through unchanged (label None, no events); a NaN threshold or
+// window is the recording's own. The window is in the recording's WindowUnit.
+struct JointSetting
+{
+  bool Corrected = true;
+  double VelocityThreshold = std::numeric_limits<double>::quiet_NaN(); // m/s
+  double Window = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Read-only view of a recording. Positions are pose-major, the layout of one VTK points

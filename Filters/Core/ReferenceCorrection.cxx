@@ -7,10 +7,11 @@
 namespace jitter
 {
 
-Result Correct(const RecordingView& recording, const Parameters& parameters)
+Result Correct(const RecordingView& recording, const Parameters& parameters,
+  const std::vector<JointSetting>& settings)
 {
   const InPlaceCorrection correction(
-    recording.Times, recording.Poses, recording.Joints, parameters);
+    recording.Times, recording.Poses, recording.Joints, parameters, settings);
   Result result;
   const std::size_t samples = recording.Poses * recording.Joints;
   result.Positions.assign(recording.Positions, recording.Positions + samples * 3);

@@ -13,7 +13,8 @@ namespace jitter
 // Runs detection and correction over the whole recording, as Documentation/Algorithm.md
 // defines them, into a new Result. Throws jitter::Error when the parameters or the
 // timestamps are invalid.
-Result Correct(const RecordingView& recording, const Parameters& parameters);
+Result Correct(const RecordingView& recording, const Parameters& parameters,
+  const std::vector<JointSetting>& settings = {});
 
 } // namespace jitter
 

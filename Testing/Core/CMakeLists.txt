@@ -3,6 +3,7 @@ add_executable(JitterCoreTests
   EffectiveWindowTest.cxx
   GoldenCasesTest.cxx
   InterpolantsTest.cxx
+  JointSettingsTest.cxx
   Interp1dKindsTest.cxx
   MissingDataTest.cxx
   ProcessingStepsTest.cxx
