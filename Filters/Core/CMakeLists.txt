@@ -6,6 +6,7 @@ add_library(JitterCorrectionCore STATIC
   Events.cxx
   InPlaceCorrection.cxx
   Interpolants.cxx
+  JointChoices.cxx
   Methods.cxx
   ParameterChecks.cxx
   ProcessingSteps.cxx

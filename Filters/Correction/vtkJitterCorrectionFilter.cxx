@@ -3,6 +3,7 @@
 
 #include "InPlaceCorrection.h"
 #include "JitterError.h"
+#include "JointChoices.h"
 #include "Labels.h"
 #include "Methods.h"
 #include "ParameterChecks.h"
@@ -146,6 +147,8 @@ struct vtkJitterCorrectionFilter::Internals
   vtkMTimeType SettledMTime = 0;
   std::vector<jitter::Event> Events;    // in pose order, then joint order
   std::vector<std::string> Names;       // of every joint of the recording
+  jitter::JointChoices Choices;         // which joints, with which parameters
+  jitter::Parameters Used;              // the parameters of the last correction
   vtkSmartPointer<vtkTable> EventTable; // what output port 1 shows
   vtkIdType JointOffset = 0;            // of this process's first joint in the recording
   jitter::Counts Totals;
@@ -391,8 +394,13 @@ void vtkJitterCorrectionFilter::Correct()
   vtkSMPThreadLocal<jitter::UndoLog> undo;
   try
   {
+    // Joints are matched by name; names this process does not hold are checked once
+    // every process's names are known (Share).
+    const std::vector<jitter::JointSetting> settings =
+      internal.Choices.SettingsFor(internal.LocalNames(0), parameters);
+    internal.Used = parameters;
     const jitter::InPlaceCorrection correction(
-      internal.Times.data(), poses, static_cast<std::size_t>(joints), parameters);
+      internal.Times.data(), poses, static_cast<std::size_t>(joints), parameters, settings);
     internal.Labels.assign(samples, 0);
     internal.Missing.assign(samples, 0);
     internal.MetresPerUnit = parameters.MetresPerUnit;
@@ -462,6 +470,69 @@ void vtkJitterCorrectionFilter::Correct()
 }
 
 //------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::CheckJointNames()
+{
+  Internals& internal = *this->Internal;
+  const std::vector<std::string> unknown = internal.Choices.UnknownNames(internal.Names);
+  if (!unknown.empty())
+  {
+    internal.ResultError = "Joint selection or parameters: " +
+                           jitter::JointChoices::UnknownNamesMessage(unknown, internal.Names);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::SetJointStatus(const char* name, int status)
+{
+  if (!name || this->Internal->Choices.IsCorrected(name) == (status != 0))
+  {
+    return;
+  }
+  this->Internal->Choices.SetCorrected(name, status != 0);
+  this->Modified();
+}
+
+int vtkJitterCorrectionFilter::GetJointStatus(const char* name)
+{
+  return name && this->Internal->Choices.IsCorrected(name) ? 1 : 0;
+}
+
+void vtkJitterCorrectionFilter::EnableAllJoints()
+{
+  this->Internal->Choices.CorrectEveryJoint();
+  this->Modified();
+}
+
+int vtkJitterCorrectionFilter::GetNumberOfJoints()
+{
+  return static_cast<int>(this->Internal->Names.size());
+}
+
+const char* vtkJitterCorrectionFilter::GetJointName(int index)
+{
+  const std::vector<std::string>& names = this->Internal->Names;
+  return index >= 0 && static_cast<std::size_t>(index) < names.size() ? names[index].c_str()
+                                                                      : nullptr;
+}
+
+void vtkJitterCorrectionFilter::AddJointParameters(
+  const char* name, const char* threshold, const char* window)
+{
+  this->Internal->Choices.AddParameters(
+    { name ? name : "", threshold ? threshold : "", window ? window : "" });
+  this->Modified();
+}
+
+void vtkJitterCorrectionFilter::ClearJointParameters()
+{
+  if (!this->Internal->Choices.Parameters().empty())
+  {
+    this->Internal->Choices.ClearParameters();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
 {
   Internals& internal = *this->Internal;
@@ -472,6 +543,7 @@ void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
     {
       internal.Names = internal.LocalNames(0);
       internal.JointOffset = 0;
+      this->CheckJointNames();
     }
     return;
   }
@@ -495,6 +567,7 @@ void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
   const vtkIdType offset = jitter::parallel::Offset(group, joints);
   internal.JointOffset = offset;
   internal.Names = jitter::parallel::AllGather(group, internal.LocalNames(offset));
+  this->CheckJointNames(); // the same names, the same outcome, on every process
 
   vtkIdType totals[3] = { static_cast<vtkIdType>(internal.Totals.Twitches),
     static_cast<vtkIdType>(internal.Totals.Jumps),
@@ -587,6 +660,20 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   fd->AddArray(CountArray(vtkJointArrays::NumberOfTwitches, totals.Twitches));
   fd->AddArray(CountArray(vtkJointArrays::NumberOfJumps, totals.Jumps));
   fd->AddArray(CountArray(vtkJointArrays::NumberOfCorrectedPoints, totals.CorrectedPoints));
+  if (!internal.Choices.Empty())
+  {
+    // With a selection or parameters of their own: which joints were corrected.
+    auto corrected = vtkSmartPointer<vtkStringArray>::New();
+    corrected->SetName("CorrectedJoints");
+    for (const std::string& name : internal.Names)
+    {
+      if (internal.Choices.IsCorrected(name))
+      {
+        corrected->InsertNextValue(name);
+      }
+    }
+    fd->AddArray(corrected);
+  }
   for (vtkStringArray* array : internal.History)
   {
     fd->AddArray(array); // in place of the input's array of that name, if any
@@ -624,6 +711,9 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
   auto startTime = column(vtkSmartPointer<vtkDoubleArray>::New(), "StartTime");
   auto endTime = column(vtkSmartPointer<vtkDoubleArray>::New(), "EndTime");
   auto peakSpeed = column(vtkSmartPointer<vtkDoubleArray>::New(), "PeakSpeed");
+  // What the row's joint was corrected with: the filter's own values, or the joint's.
+  auto threshold = column(vtkSmartPointer<vtkDoubleArray>::New(), "VelocityThreshold");
+  auto window = column(vtkSmartPointer<vtkDoubleArray>::New(), "Window");
   for (vtkIdType r = 0; r < rows; ++r)
   {
     const jitter::Event& e = internal.Events[static_cast<std::size_t>(r)];
@@ -635,6 +725,14 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
     startTime->SetValue(r, internal.Times[e.FirstPose]);
     endTime->SetValue(r, internal.Times[e.LastPose]);
     peakSpeed->SetValue(r, e.PeakSpeed);
+    double t = internal.Used.VelocityThreshold;
+    double w = internal.Used.Window;
+    if (e.Joint < internal.Names.size())
+    {
+      internal.Choices.ValuesFor(internal.Names[e.Joint], internal.Used, t, w);
+    }
+    threshold->SetValue(r, t);
+    window->SetValue(r, w);
   }
 }
 
@@ -651,5 +749,10 @@ void vtkJitterCorrectionFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LengthUnit: " << this->LengthUnit << "\n";
   os << indent << "TreatZerosAsMissing: " << this->TreatZerosAsMissing << "\n";
   os << indent << "NumberOfCorrections: " << this->NumberOfCorrections << "\n";
+  for (const jitter::JointChoices::Entry& e : this->Internal->Choices.Parameters())
+  {
+    os << indent << "JointParameters: " << e.Joint << " threshold '" << e.VelocityThreshold
+       << "' window '" << e.Window << "'\n";
+  }
   os << indent << "Controller: " << this->Controller.GetPointer() << "\n";
 }

@@ -167,6 +167,32 @@ public:
   vtkGetMacro(LengthUnit, int);
   ///@}
 
+  ///@{
+  /**
+   * Which joints are corrected, by name: every joint unless switched off. A joint switched
+   * off passes through unchanged, with label 0 and no events, and is left out of the
+   * totals. GetNumberOfJoints() and GetJointName() give the input's joints once the filter
+   * has seen it (ParaView's selection list). A name that is none of the input's joints
+   * (matched exactly, else in any letter case) is an error naming it.
+   */
+  void SetJointStatus(const char* name, int status);
+  int GetJointStatus(const char* name);
+  void EnableAllJoints();
+  int GetNumberOfJoints();
+  const char* GetJointName(int index);
+  ///@}
+
+  ///@{
+  /**
+   * A joint's own velocity threshold (m/s) and window (in WindowUnit), as text: an empty
+   * one is the filter's own. Add one joint at a time; a joint added again takes its later
+   * values. A value that is not a number, or that the filter's own property would refuse,
+   * is an error naming the joint; nothing is then corrected.
+   */
+  void AddJointParameters(const char* name, const char* threshold, const char* window);
+  void ClearJointParameters();
+  ///@}
+
   /**
    * How many times the whole recording has been corrected since this filter was made.
    * Lets callers and tests see that a time request was served from the kept result.
@@ -206,6 +232,9 @@ protected:
 private:
   void Correct();
   void Share(vtkMultiProcessController* group);
+  // Every joint named in the selection or the parameters is one of the input's, once the
+  // names of the whole recording are known; else the result is an error naming them.
+  void CheckJointNames();
   void FillOutput(std::size_t step, vtkPolyData* output);
   void FillEvents(vtkTable* table);
 

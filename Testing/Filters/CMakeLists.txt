@@ -3,6 +3,7 @@ add_executable(JitterFilterTests
   FilterPipelineTest.cxx
   FilterGoldenTest.cxx
   JointArraysTest.cxx
+  JointChoicesPipelineTest.cxx
   JointSequenceIOTest.cxx
   MetadataPipelineTest.cxx
   PiecesTest.cxx
