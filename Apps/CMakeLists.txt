@@ -1,5 +1,5 @@
 # jitter-correct: the command-line tool, a plain VTK pipeline of the modules' classes.
-add_executable(jitter-correct JitterCorrectMain.cxx JitterCorrectOptions.cxx)
+add_executable(jitter-correct JitterCorrectMain.cxx JitterCorrectOptions.cxx JointParametersFile.cxx)
 target_link_libraries(jitter-correct PRIVATE
   JitterCorrection::Filters
   JitterCorrection::IO

@@ -2,6 +2,8 @@
 // jitter-correct INPUT OUTPUT [options]: reader -> filter -> writer, the same classes the
 // ParaView plugin uses, in a plain VTK pipeline.
 #include "JitterCorrectOptions.h"
+#include "JitterError.h"
+#include "JointParametersFile.h"
 
 #include "vtkCommand.h"
 #include "vtkFieldData.h"
@@ -14,6 +16,8 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
+#include <cctype>
 #include <climits>
 #include <cstdlib>
 #include <iostream>
@@ -77,6 +81,58 @@ int Fail(const std::vector<std::string>& errors)
 
 } // namespace
 
+// Same name, or the same in any letter case, as the filter matches joints.
+bool SameJoint(const std::string& a, const std::string& b)
+{
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
+                                   [](char x, char y)
+                                   {
+                                     return std::tolower(static_cast<unsigned char>(x)) ==
+                                            std::tolower(static_cast<unsigned char>(y));
+                                   });
+}
+
+// --joints, --joint-threshold, --joint-window and --joint-parameters given to the filter;
+// what is wrong with the parameters file, if anything.
+std::string ChooseJoints(const JitterCorrectOptions& options, vtkJointSequenceReader* reader,
+  vtkJitterCorrectionFilter* filter)
+{
+  std::vector<std::vector<std::string>> values;
+  if (!options.JointParametersFile.empty())
+  {
+    try
+    {
+      values = ReadJointParametersFile(options.JointParametersFile);
+    }
+    catch (const jitter::Error& error)
+    {
+      return error.what();
+    }
+  }
+  // The options after the file: a later value wins.
+  values.insert(values.end(), options.JointValues.begin(), options.JointValues.end());
+  for (const std::vector<std::string>& v : values)
+  {
+    filter->AddJointParameters(v[0].c_str(), v[1].c_str(), v[2].c_str());
+  }
+  if (options.Joints.empty())
+  {
+    return std::string();
+  }
+  for (vtkIdType j = 0; j < reader->GetNumberOfJoints(); ++j)
+  {
+    const std::string name = reader->GetJointName(j);
+    const bool chosen = std::any_of(options.Joints.begin(), options.Joints.end(),
+      [&name](const std::string& given) { return SameJoint(given, name); });
+    filter->SetJointStatus(name.c_str(), chosen ? 1 : 0);
+  }
+  for (const std::string& given : options.Joints)
+  {
+    filter->SetJointStatus(given.c_str(), 1); // a name of no joint is the filter's error
+  }
+  return std::string();
+}
+
 int main(int argc, char* argv[])
 {
   JitterCorrectOptions options;
@@ -137,6 +193,11 @@ int main(int argc, char* argv[])
   filter->SetCorrectJumps(options.CorrectJumps);
   filter->SetLengthUnit(options.LengthUnit);
   filter->SetTreatZerosAsMissing(options.ZerosMissing);
+  const std::string problem = ChooseJoints(options, reader, filter);
+  if (!problem.empty())
+  {
+    return Fail({ problem });
+  }
   // Correct once up front: a bad parameter stops here, before any file is touched.
   filter->Update();
   if (!messages->Errors.empty())

@@ -137,6 +137,13 @@ std::string JitterCorrectUsage()
          "                         for Qualisys and TRC; for tables, from the first step:\n"
          "                         1000 or more is 100 ns ticks, 1 or more ms, less s)\n"
          "  --zeros-missing        a joint at (0, 0, 0) is missing, like a NaN coordinate\n"
+         "  --joints A,B,C         correct only these joints; the others pass through\n"
+         "                         unchanged (default: every joint)\n"
+         "  --joint-threshold NAME=V  the velocity threshold of joint NAME, in m/s\n"
+         "  --joint-window NAME=W  the window of joint NAME, in the window unit\n"
+         "                         (both repeatable; a joint given again takes the later value)\n"
+         "  --joint-parameters FILE  a table of columns Joint, VelocityThreshold, Window (tab\n"
+         "                         or comma separated; an empty cell is the global value)\n"
          "  --quiet                print nothing on success\n"
          "  --help                 print this help\n"
          "  --version              print the version\n"
@@ -236,6 +243,56 @@ std::string ParseJitterCorrectOptions(
       (argument == "--window-unit"  ? options.WindowUnit
         : argument == "--time-unit" ? options.TimeUnit
                                     : options.LengthUnit) = index;
+    }
+    else if (argument == "--joints")
+    {
+      if (!(why = value(text)).empty())
+      {
+        return why;
+      }
+      std::size_t start = 0;
+      while (true)
+      {
+        const std::size_t comma = text.find(',', start);
+        const std::string name =
+          text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (name.empty())
+        {
+          return argument + " expects joint names separated by commas, got '" + text + "'";
+        }
+        options.Joints.push_back(name);
+        if (comma == std::string::npos)
+        {
+          break;
+        }
+        start = comma + 1;
+      }
+    }
+    else if (argument == "--joint-threshold" || argument == "--joint-window")
+    {
+      if (!(why = value(text)).empty())
+      {
+        return why;
+      }
+      const std::size_t equals = text.rfind('=');
+      double number = 0.0;
+      if (equals == std::string::npos || equals == 0 ||
+          !ParseDouble(text.substr(equals + 1), number) || !std::isfinite(number))
+      {
+        return argument + " expects NAME=VALUE with VALUE a number, got '" + text + "'";
+      }
+      const std::string name = text.substr(0, equals);
+      const std::string given = text.substr(equals + 1);
+      options.JointValues.push_back(argument == "--joint-threshold"
+                                      ? std::vector<std::string>{ name, given, "" }
+                                      : std::vector<std::string>{ name, "", given });
+    }
+    else if (argument == "--joint-parameters")
+    {
+      if (!(why = value(options.JointParametersFile)).empty())
+      {
+        return why;
+      }
     }
     else if (argument.size() > 1 && argument[0] == '-')
     {

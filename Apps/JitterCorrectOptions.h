@@ -19,6 +19,11 @@ struct JitterCorrectOptions
   bool CorrectTwitches = true;
   bool CorrectJumps = true;
   bool ZerosMissing = false;
+  // Per joint, by name: only these corrected (--joints; none: every joint), and their own
+  // threshold or window (--joint-threshold, --joint-window: NAME, then the value as given).
+  std::vector<std::string> Joints;
+  std::vector<std::vector<std::string>> JointValues; // {name, threshold, window}
+  std::string JointParametersFile;                   // --joint-parameters
   bool Quiet = false;
   bool Help = false;
   bool Version = false;

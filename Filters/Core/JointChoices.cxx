@@ -66,9 +66,15 @@ double ValueOf(const std::string& text, const std::string& joint, const char* wh
 
 } // namespace
 
-void JointChoices::SetCorrected(const std::string& joint, bool corrected)
+bool JointChoices::SetCorrected(const std::string& joint, bool corrected)
 {
+  const auto found = this->Selection.find(joint);
+  if (found != this->Selection.end() && found->second == corrected)
+  {
+    return false;
+  }
   this->Selection[joint] = corrected;
+  return true;
 }
 
 bool JointChoices::IsCorrected(const std::string& joint) const

@@ -27,7 +27,9 @@ public:
   };
 
   // A joint left out passes through unchanged; every joint is corrected unless left out.
-  void SetCorrected(const std::string& joint, bool corrected);
+  // Whether anything changed: a name given for the first time is kept, so that a name of
+  // no joint of the input is reported (UnknownNames) even when it says "corrected".
+  bool SetCorrected(const std::string& joint, bool corrected);
   bool IsCorrected(const std::string& joint) const;
   void CorrectEveryJoint();
 

@@ -484,12 +484,10 @@ void vtkJitterCorrectionFilter::CheckJointNames()
 //------------------------------------------------------------------------------
 void vtkJitterCorrectionFilter::SetJointStatus(const char* name, int status)
 {
-  if (!name || this->Internal->Choices.IsCorrected(name) == (status != 0))
+  if (name && this->Internal->Choices.SetCorrected(name, status != 0))
   {
-    return;
+    this->Modified();
   }
-  this->Internal->Choices.SetCorrected(name, status != 0);
-  this->Modified();
 }
 
 int vtkJitterCorrectionFilter::GetJointStatus(const char* name)

@@ -126,6 +126,15 @@ vtkIdType vtkJointSequenceReader::GetNumberOfJoints() const
 }
 
 //------------------------------------------------------------------------------
+const char* vtkJointSequenceReader::GetJointName(vtkIdType index) const
+{
+  const std::vector<std::string>& names = this->Internal->Table.JointNames;
+  return this->Internal->Loaded && index >= 0 && static_cast<std::size_t>(index) < names.size()
+           ? names[static_cast<std::size_t>(index)].c_str()
+           : nullptr;
+}
+
+//------------------------------------------------------------------------------
 int vtkJointSequenceReader::CanReadFile(const char* fileName)
 {
   return fileName && jitter::CanReadJointTableFile(fileName) ? 1 : 0;

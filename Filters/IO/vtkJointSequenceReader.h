@@ -8,8 +8,8 @@
  * `key<TAB>value` metadata lines; `<Joint> X` and `<Joint>.X` also accepted), Qualisys
  * Track Manager TSV exports (millimetres), TRC files (OpenSim; empty cells are missing
  * samples, NaN) and C3D files (any processor type and storage; an invalid sample is
- * missing; the string field array `SourceFile` names the file). The output holds one point (double precision)
- * and one vertex per joint, the string point array `JointName`, the string field array
+ * missing; the string field array `SourceFile` names the file). The output holds one point (double
+ * precision) and one vertex per joint, the string point array `JointName`, the string field array
  * `LengthUnit` ("m" unless the file says otherwise), the file's metadata (every key, in
  * the file's order, in the string field array `RecordingMetadataKeys`, and the value of each in a
  * string field array named by the key: see vtkJointArrays::MetadataArrayName), and
@@ -86,6 +86,8 @@ public:
    */
   vtkIdType GetNumberOfPoses() const;
   vtkIdType GetNumberOfJoints() const;
+  /// The name of joint `index` (0 to GetNumberOfJoints() - 1), or null.
+  const char* GetJointName(vtkIdType index) const;
   ///@}
 
 protected:

@@ -66,6 +66,104 @@ class GoldenThroughTheTool(unittest.TestCase):
             shutil.rmtree(folder)
 
 
+class PerJoint(unittest.TestCase):
+    """--joints, --joint-threshold, --joint-window and --joint-parameters: each joint is the
+    reference's output for its own parameters, composed from the golden cases."""
+
+    def setUp(self):
+        self.folder = tempfile.mkdtemp(prefix="jitter-joints-")
+        with open(os.path.join(GOLDEN, "cases.json")) as handle:
+            self.cases = [c for c in json.load(handle) if c["input"] == "steady30.tsv"
+                          and c["method"] == "default" and c["window_unit"] == "poses"]
+        self.input = os.path.join(GOLDEN, "steady30.tsv")
+        self.header, self.rows = read_table(self.input)
+        self.joints = [name[:-2] for name in self.header[1::3]]
+
+    def tearDown(self):
+        shutil.rmtree(self.folder)
+
+    def output(self, *options):
+        target = os.path.join(self.folder, "out.tsv")
+        result = run(self.input, target, "--threshold", "9", "--window", "7", *options)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        return read_table(target)[1]
+
+    def assertComposed(self, rows):
+        """Joint j as golden case j % 3 corrects it."""
+        expected = [read_table(os.path.join(GOLDEN, c["expected"]))[1] for c in self.cases]
+        for j in range(len(self.joints)):
+            want = expected[j % len(self.cases)]
+            worst = max(abs(row[1 + 3 * j + a] - w[1 + 3 * j + a])
+                        for row, w in zip(rows, want) for a in range(3))
+            self.assertLessEqual(worst, 1e-9, self.joints[j])
+
+    def test_options_give_each_joint_its_case(self):
+        self.assertGreaterEqual(len(self.cases), 3)
+        options = []
+        for j, joint in enumerate(self.joints):
+            case = self.cases[j % len(self.cases)]
+            options += ["--joint-threshold", "%s=%r" % (joint, case["velocity_threshold"]),
+                        "--joint-window", "%s=%d" % (joint.lower(), case["window"])]
+        self.assertComposed(self.output(*options))
+
+    def test_a_parameters_file_gives_each_joint_its_case(self):
+        path = os.path.join(self.folder, "joints.csv")
+        with open(path, "w") as handle:
+            handle.write("Window,Joint,VelocityThreshold\n")
+            for j, joint in enumerate(self.joints):
+                case = self.cases[j % len(self.cases)]
+                handle.write("%d,%s,%r\n" % (case["window"], joint, case["velocity_threshold"]))
+        self.assertComposed(self.output("--joint-parameters", path))
+        # An option after the file wins over it.
+        case = self.cases[0]
+        rows = self.output("--joint-parameters", path, "--joint-threshold",
+                           "%s=%r" % (self.joints[1], case["velocity_threshold"]),
+                           "--joint-window", "%s=%d" % (self.joints[1], case["window"]))
+        _, want = read_table(os.path.join(GOLDEN, case["expected"]))
+        self.assertLessEqual(max(abs(r[4 + a] - w[4 + a]) for r, w in zip(rows, want)
+                                 for a in range(3)), 1e-9)
+
+    def test_only_the_joints_chosen_are_corrected(self):
+        case = self.cases[0]
+        plain = os.path.join(self.folder, "plain.tsv")
+        run(self.input, plain, "--threshold", repr(case["velocity_threshold"]),
+            "--window", str(case["window"]))
+        _, everything = read_table(plain)
+        target = os.path.join(self.folder, "some.tsv")
+        result = run(self.input, target, "--threshold", repr(case["velocity_threshold"]),
+                     "--window", str(case["window"]), "--joints", "Head,handleft")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        _, rows = read_table(target)
+        for j, joint in enumerate(self.joints):
+            source = everything if joint in ("Head", "HandLeft") else self.rows
+            for row, want in zip(rows, source):
+                self.assertEqual(row[1 + 3 * j:4 + 3 * j], want[1 + 3 * j:4 + 3 * j], joint)
+
+    def test_bad_joints_and_values_are_errors_and_nothing_is_written(self):
+        target = os.path.join(self.folder, "out.tsv")
+        bad_file = os.path.join(self.folder, "bad.tsv")
+        with open(bad_file, "w") as handle:
+            handle.write("Joint\tVelocityThreshold\nHead\t2\nNeck\tfast\n")
+        for options, code, error in (
+                (["--joints", "Head,Tail"], 1, "Joint selection or parameters: no joint named "
+                 "'Tail' in the input (its joints: Head, Neck, HandLeft, HandRight, FootLeft)"),
+                (["--joint-threshold", "Wing=2"], 1, "no joint named 'Wing' in the input"),
+                (["--joint-threshold", "Head=-1"], 1, "joint 'Head': VelocityThreshold must be "
+                 "a finite number of m/s greater than 0, got -1"),
+                (["--joint-window", "Head=2.5"], 1, "joint 'Head': Window"),
+                (["--joint-parameters", bad_file], 1,
+                 bad_file + ": line 3: VelocityThreshold of 'Neck': 'fast' is not a number"),
+                (["--joint-threshold", "Head"], 2, "--joint-threshold expects NAME=VALUE with "
+                 "VALUE a number, got 'Head'"),
+                (["--joints", "Head,,Neck"], 2, "--joints expects joint names separated by "
+                 "commas, got 'Head,,Neck'")):
+            with self.subTest(options=options):
+                result = run(self.input, target, *options)
+                self.assertEqual(result.returncode, code, result.stderr)
+                self.assertIn(error, result.stderr)
+                self.assertFalse(os.path.exists(target))
+
+
 class Failures(unittest.TestCase):
     def setUp(self):
         self.folder = tempfile.mkdtemp(prefix="jitter-cli-")
