@@ -3,6 +3,7 @@
 // ParaView plugin uses, in a plain VTK pipeline.
 #include "JitterCorrectOptions.h"
 #include "JitterError.h"
+#include "JointChoices.h"
 #include "JointParametersFile.h"
 
 #include "vtkCommand.h"
@@ -119,16 +120,30 @@ std::string ChooseJoints(const JitterCorrectOptions& options, vtkJointSequenceRe
   {
     return std::string();
   }
+  std::vector<std::string> names;
   for (vtkIdType j = 0; j < reader->GetNumberOfJoints(); ++j)
   {
-    const std::string name = reader->GetJointName(j);
+    names.emplace_back(reader->GetJointName(j));
+  }
+  std::vector<std::string> unknown;
+  for (const std::string& given : options.Joints)
+  {
+    if (std::none_of(names.begin(), names.end(),
+          [&given](const std::string& name) { return SameJoint(given, name); }))
+    {
+      unknown.push_back(given);
+    }
+  }
+  if (!unknown.empty())
+  {
+    return "Joint selection or parameters: " +
+           jitter::JointChoices::UnknownNamesMessage(unknown, names);
+  }
+  for (const std::string& name : names)
+  {
     const bool chosen = std::any_of(options.Joints.begin(), options.Joints.end(),
       [&name](const std::string& given) { return SameJoint(given, name); });
     filter->SetJointStatus(name.c_str(), chosen ? 1 : 0);
-  }
-  for (const std::string& given : options.Joints)
-  {
-    filter->SetJointStatus(given.c_str(), 1); // a name of no joint is the filter's error
   }
   return std::string();
 }

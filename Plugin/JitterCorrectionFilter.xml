@@ -137,6 +137,39 @@
         </Documentation>
       </IntVectorProperty>
 
+      <StringVectorProperty name="JointInfo"
+                            information_only="1">
+        <ArraySelectionInformationHelper attribute_name="Joint"/>
+      </StringVectorProperty>
+      <StringVectorProperty name="JointSelection"
+                            label="Joints"
+                            command="SetJointArrayStatus"
+                            number_of_elements="0"
+                            repeat_command="1"
+                            number_of_elements_per_command="2"
+                            element_types="2 0"
+                            information_property="JointInfo">
+        <ArraySelectionDomain name="array_list">
+          <RequiredProperties>
+            <Property name="JointInfo" function="ArrayList"/>
+          </RequiredProperties>
+        </ArraySelectionDomain>
+        <Documentation>
+          The joints to correct, all by default. A joint left out passes through unchanged, with ArtifactType 0 and no events, and the totals are those of the joints corrected (the field array CorrectedJoints lists them).
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="JointParameters"
+                            label="Joint Parameters"
+                            command="AddJointParameters"
+                            clean_command="ClearJointParameters"
+                            number_of_elements="0"
+                            repeat_command="1"
+                            number_of_elements_per_command="3"
+                            element_types="2 2 2">
+        <Documentation>
+          A joint's own velocity threshold (m/s) and window (in the window unit), three values per joint: its name, the threshold and the window; an empty value is the filter's own. For example ["HandLeft", "2.5", "", "HandRight", "2.5", ""]. A name that is none of the input's joints, or a value that is not a number or that the filter's own property would refuse, is an error naming the joint.
+        </Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="TimestepValues"
                             information_only="1"
                             repeatable="1">
@@ -157,6 +190,10 @@
       <PropertyGroup label="Data">
         <Property name="LengthUnit"/>
         <Property name="TreatZerosAsMissing"/>
+      </PropertyGroup>
+      <PropertyGroup label="Joints">
+        <Property name="JointSelection"/>
+        <Property name="JointParameters"/>
       </PropertyGroup>
 
       <Hints>

@@ -183,9 +183,14 @@ std::vector<std::string> JointChoices::UnknownNames(const std::vector<std::strin
       unknown.push_back(joint);
     }
   };
+  // A joint said to be corrected is what every joint is: only one switched off matters
+  // (a selection kept from another recording must not stop this one).
   for (const auto& entry : this->Selection)
   {
-    check(entry.first);
+    if (!entry.second)
+    {
+      check(entry.first);
+    }
   }
   for (const Entry& entry : this->Entries)
   {

@@ -27,8 +27,7 @@ public:
   };
 
   // A joint left out passes through unchanged; every joint is corrected unless left out.
-  // Whether anything changed: a name given for the first time is kept, so that a name of
-  // no joint of the input is reported (UnknownNames) even when it says "corrected".
+  // Whether anything changed.
   bool SetCorrected(const std::string& joint, bool corrected);
   bool IsCorrected(const std::string& joint) const;
   void CorrectEveryJoint();
@@ -54,7 +53,7 @@ public:
   void ValuesFor(const std::string& name, const jitter::Parameters& recording, double& threshold,
     double& window) const;
 
-  // The names given, in a selection or with parameters, that match none of `names`; and
+  // The names given, switched off or with parameters, that match none of `names`; and
   // the message that says so, listing the joints there are.
   std::vector<std::string> UnknownNames(const std::vector<std::string>& names) const;
   static std::string UnknownNamesMessage(

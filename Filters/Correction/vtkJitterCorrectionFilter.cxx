@@ -23,6 +23,7 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
+#include "vtkInformationStringVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
@@ -148,6 +149,7 @@ struct vtkJitterCorrectionFilter::Internals
   std::vector<jitter::Event> Events;    // in pose order, then joint order
   std::vector<std::string> Names;       // of every joint of the recording
   jitter::JointChoices Choices;         // which joints, with which parameters
+  std::vector<std::string> InputNames;  // as upstream announces them, if it does
   jitter::Parameters Used;              // the parameters of the last correction
   vtkSmartPointer<vtkTable> EventTable; // what output port 1 shows
   vtkIdType JointOffset = 0;            // of this process's first joint in the recording
@@ -235,6 +237,14 @@ int vtkJitterCorrectionFilter::RequestInformation(
   }
   internal.Times = std::move(times);
   internal.Temporal = internal.Times.size() >= 2;
+  // The joints, for the selection list, before any data flows, when upstream names them.
+  internal.InputNames.clear();
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformationStringVectorKey* names = vtkJointRecordingKeys::JOINT_NAMES();
+  for (int n = 0; inInfo && inInfo->Has(names) && n < inInfo->Length(names); ++n)
+  {
+    internal.InputNames.emplace_back(inInfo->Get(names, n));
+  }
   internal.TimesError = internal.Temporal
                           ? jitter::ValidateTimes(internal.Times.data(), internal.Times.size())
                           : std::string();
@@ -503,12 +513,16 @@ void vtkJitterCorrectionFilter::EnableAllJoints()
 
 int vtkJitterCorrectionFilter::GetNumberOfJoints()
 {
-  return static_cast<int>(this->Internal->Names.size());
+  const Internals& internal = *this->Internal;
+  return static_cast<int>(
+    internal.InputNames.empty() ? internal.Names.size() : internal.InputNames.size());
 }
 
 const char* vtkJitterCorrectionFilter::GetJointName(int index)
 {
-  const std::vector<std::string>& names = this->Internal->Names;
+  const Internals& internal = *this->Internal;
+  const std::vector<std::string>& names =
+    internal.InputNames.empty() ? internal.Names : internal.InputNames;
   return index >= 0 && static_cast<std::size_t>(index) < names.size() ? names[index].c_str()
                                                                       : nullptr;
 }

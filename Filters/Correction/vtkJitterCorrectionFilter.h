@@ -193,6 +193,18 @@ public:
   void ClearJointParameters();
   ///@}
 
+  ///@{
+  /**
+   * The joint selection as ParaView's array-selection widgets call it (the joints listed as
+   * a reader lists its arrays): the same as GetNumberOfJoints(), GetJointName(),
+   * GetJointStatus() and SetJointStatus().
+   */
+  int GetNumberOfJointArrays() { return this->GetNumberOfJoints(); }
+  const char* GetJointArrayName(int index) { return this->GetJointName(index); }
+  int GetJointArrayStatus(const char* name) { return this->GetJointStatus(name); }
+  void SetJointArrayStatus(const char* name, int status) { this->SetJointStatus(name, status); }
+  ///@}
+
   /**
    * How many times the whole recording has been corrected since this filter was made.
    * Lets callers and tests see that a time request was served from the kept result.

@@ -2,12 +2,44 @@
 #include "vtkJointRecordingKeys.h"
 
 #include "vtkDataObject.h"
+#include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationIntegerVectorKey.h"
 #include "vtkInformationObjectBaseKey.h"
+#include "vtkInformationStringVectorKey.h"
 
 vtkInformationKeyMacro(vtkJointRecordingKeys, POSITIONS, ObjectBase);
+
+namespace
+{
+// Copied downstream with the rest of the pipeline information, through every filter in
+// between (ParaView puts one of its own after each source): as VTK's meta-data keys are.
+class JointNamesKey : public vtkInformationStringVectorKey
+{
+public:
+  JointNamesKey()
+    : vtkInformationStringVectorKey("JOINT_NAMES", "vtkJointRecordingKeys")
+  {
+  }
+  void CopyDefaultInformation(
+    vtkInformation* request, vtkInformation* fromInfo, vtkInformation* toInfo) override
+  {
+    if (request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
+    {
+      this->ShallowCopy(fromInfo, toInfo);
+    }
+  }
+};
+} // namespace
+
+vtkInformationStringVectorKey* vtkJointRecordingKeys::JOINT_NAMES()
+{
+  // Never deleted: VTK's key manager deletes its keys after a plugin holding this class
+  // may have been unloaded.
+  static JointNamesKey* const key = new JointNamesKey;
+  return key;
+}
 vtkInformationKeyRestrictedMacro(vtkJointRecordingKeys, JOINTS, IntegerVector, 3);
 
 void vtkJointRecordingKeys::Attach(

@@ -15,6 +15,10 @@
  *   (the output's points are those joints, in order), and J.
  *
  * The array is the producer's: read it during the request, do not keep or change it.
+ *
+ * - JOINT_NAMES(), in the producer's output pipeline information (set in
+ *   RequestInformation): the name of every joint of the recording, so that a consumer can
+ *   list them before any data flows (the filter's joint selection in ParaView's panel).
  */
 #ifndef vtkJointRecordingKeys_h
 #define vtkJointRecordingKeys_h
@@ -26,12 +30,14 @@ class vtkDataArray;
 class vtkDoubleArray;
 class vtkInformationIntegerVectorKey;
 class vtkInformationObjectBaseKey;
+class vtkInformationStringVectorKey;
 
 class JITTERCORRECTIONFILTERS_EXPORT vtkJointRecordingKeys
 {
 public:
   static vtkInformationObjectBaseKey* POSITIONS();
   static vtkInformationIntegerVectorKey* JOINTS();
+  static vtkInformationStringVectorKey* JOINT_NAMES();
 
   // Attaches the whole recording to `data`: joints [first, end) of `total`.
   static void Attach(vtkDataObject* data, vtkDoubleArray* positions, int first, int end, int total);

@@ -15,6 +15,7 @@
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkInformationStringVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -151,6 +152,7 @@ int vtkJointSequenceReader::RequestInformation(
   internal.Positions = nullptr;
   internal.TextFields.clear();
   internal.Piece = -1;
+  outputVector->GetInformationObject(0)->Remove(vtkJointRecordingKeys::JOINT_NAMES());
   this->SetErrorCode(vtkErrorCode::NoError);
   // A bad file is reported once, clearly, and gives an empty output; the pipeline itself
   // carries on (returning failure would add the executive's own, much less readable,
@@ -226,6 +228,11 @@ int vtkJointSequenceReader::RequestInformation(
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   // Joints are independent: a piece is a block of them, at every time step.
   outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  outInfo->Remove(vtkJointRecordingKeys::JOINT_NAMES());
+  for (const std::string& name : table.JointNames)
+  {
+    outInfo->Append(vtkJointRecordingKeys::JOINT_NAMES(), name.c_str());
+  }
   return 1;
 }
 

@@ -228,3 +228,27 @@ TEST(JointChoicesPipeline, UnknownNamesAndBadValuesAreErrorsNamingThem)
 }
 
 } // namespace
+
+namespace
+{
+
+// The reader names its joints in its pipeline information: the filter lists them (for
+// ParaView's selection list) before any data flows.
+TEST(JointChoicesPipeline, TheFilterListsTheJointsBeforeAnyData)
+{
+  const GoldenCase c = SteadyCases().front();
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(c.Input.c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  filter->UpdateInformation();
+  ASSERT_EQ(filter->GetNumberOfJointArrays(), 5);
+  EXPECT_STREQ(filter->GetJointArrayName(0), "Head");
+  EXPECT_STREQ(filter->GetJointArrayName(4), "FootLeft");
+  EXPECT_EQ(filter->GetJointArrayName(5), nullptr);
+  EXPECT_EQ(filter->GetJointArrayStatus("Neck"), 1);
+  filter->SetJointArrayStatus("Neck", 0);
+  EXPECT_EQ(filter->GetJointArrayStatus("Neck"), 0);
+}
+
+} // namespace
