@@ -68,13 +68,88 @@ def parse_arguments(argv):
                              "for tables, from the step between the first two poses)")
     parser.add_argument("--zeros-missing", action="store_true",
                         help="a joint at (0, 0, 0) is missing, like a NaN coordinate")
+    parser.add_argument("--joints", type=joint_list, default=[],
+                        help="correct only these joints, comma separated (default: every joint)")
+    parser.add_argument("--joint-threshold", action="append", default=[], type=joint_value,
+                        metavar="NAME=V", help="the velocity threshold of joint NAME, in m/s")
+    parser.add_argument("--joint-window", action="append", default=[], type=joint_value,
+                        metavar="NAME=W", help="the window of joint NAME, in the window unit")
+    parser.add_argument("--joint-parameters", metavar="FILE",
+                        help="a table of columns Joint, VelocityThreshold, Window (tab or comma "
+                             "separated; an empty cell is the global value)")
     parser.add_argument("--plugin", help="the JitterCorrection plugin to load")
     options = parser.parse_args(argv)
     if not os.path.isdir(options.input_dir):
         parser.error("INPUT_DIR %s is not a folder" % options.input_dir)
     if os.path.realpath(options.input_dir) == os.path.realpath(options.output_dir):
         parser.error("OUTPUT_DIR must not be INPUT_DIR: the recordings would be replaced")
+    # Per joint: the file's rows, then the options, so that an option wins over the file.
+    options.joint_values = []
+    if options.joint_parameters:
+        try:
+            options.joint_values = read_joint_parameters(options.joint_parameters)
+        except (OSError, ValueError) as error:
+            parser.error(str(error))
+    options.joint_values += [[name, value, ""] for name, value in options.joint_threshold]
+    options.joint_values += [[name, "", value] for name, value in options.joint_window]
     return options
+
+
+def joint_list(text):
+    names = text.split(",")
+    if not all(names):
+        raise argparse.ArgumentTypeError("expects joint names separated by commas, got %r" % text)
+    return names
+
+
+def joint_value(text):
+    name, _, value = text.rpartition("=")
+    try:
+        float(value)
+    except ValueError:
+        name = ""
+    if not name:
+        raise argparse.ArgumentTypeError("expects NAME=VALUE with VALUE a number, got %r" % text)
+    return name, value
+
+
+def read_joint_parameters(path):
+    """[joint, threshold, window] per row of a joint parameters table, the values as written;
+    ValueError naming the file and the line for anything malformed."""
+    with open(path, newline="") as handle:
+        lines = handle.read().splitlines()
+    rows, columns = [], None
+    for number, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        cells = [cell.strip() for cell in line.split("\t" if "\t" in line else ",")]
+        if columns is None:
+            keys = [cell.lower() for cell in cells]
+            columns = [keys.index(k) if k in keys else None
+                       for k in ("joint", "velocitythreshold", "window")]
+            if columns[0] is None or (columns[1] is None and columns[2] is None):
+                raise ValueError("%s: line %d: expected a header with the columns Joint, "
+                                 "VelocityThreshold and Window" % (path, number))
+            width = len(cells)
+            continue
+        if len(cells) != width:
+            raise ValueError("%s: line %d: expected %d cells, as in the header, found %d"
+                             % (path, number, width, len(cells)))
+        row = ["" if c is None else cells[c] for c in columns]
+        if not row[0]:
+            raise ValueError("%s: line %d: the joint name is empty" % (path, number))
+        for value, what in ((row[1], "VelocityThreshold"), (row[2], "Window")):
+            try:
+                if value:
+                    float(value)
+            except ValueError:
+                raise ValueError("%s: line %d: %s of '%s': '%s' is not a number"
+                                 % (path, number, what, row[0], value))
+        rows.append(row)
+    if columns is None:
+        raise ValueError("%s: the file is empty: expected a header with the columns Joint, "
+                         "VelocityThreshold and Window" % path)
+    return rows
 
 
 def output_name(name):
@@ -127,6 +202,7 @@ def correct_file(simple, options, source, target):
             TreatZerosAsMissing=1 if options.zeros_missing else 0)
         proxies.append(corrector)
         errors.watch(corrector)
+        choose_joints(corrector, options)
         times = list(reader.TimestepValues) or [0.0]
         corrector.UpdatePipeline(times[0])
         if errors.messages:
@@ -149,6 +225,26 @@ def correct_file(simple, options, source, target):
     finally:
         for proxy in reversed(proxies[1:]):
             simple.Delete(proxy)
+
+
+def choose_joints(corrector, options):
+    """--joints and the per-joint values on the filter; a name of no joint of the file is
+    an error, as jitter-correct says it."""
+    corrector.JointParameters = [value for row in options.joint_values for value in row]
+    if not options.joints:
+        return
+    corrector.UpdatePipelineInformation()
+    available = list(corrector.Joints.Available)
+    chosen = [name for name in available
+              if any(given.lower() == name.lower() for given in options.joints)]
+    unknown = [given for given in options.joints
+               if not any(given.lower() == name.lower() for name in available)]
+    if unknown:
+        raise RuntimeError("Joint selection or parameters: no joint%s named %s in the input "
+                           "(its joints: %s)" % ("" if len(unknown) == 1 else "s",
+                                                 ", ".join("'%s'" % n for n in unknown),
+                                                 ", ".join(available)))
+    corrector.Joints = chosen
 
 
 def share_results(controller, results):

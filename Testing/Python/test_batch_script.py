@@ -163,6 +163,32 @@ check(open(os.path.join(WORK, "ms-auto", "ms.tsv")).read() !=
       open(os.path.join(WORK, "ms-s", "ms.tsv")).read(),
       "--time-unit s gives the same correction as milliseconds")
 
+# Per joint: the same as jitter-correct with the same options, and a name of no joint of
+# a file fails that file with the tool's message.
+joint_inputs = os.path.join(WORK, "joint-inputs")
+os.makedirs(joint_inputs)
+shutil.copy(os.path.join(GOLDEN, "steady30.tsv"), os.path.join(joint_inputs, "steady30.tsv"))
+joint_file = os.path.join(WORK, "joints.csv")
+with open(joint_file, "w") as handle:
+    handle.write("Joint,Window\nHead,3\n")
+joint_options = ["--joints", "Head,handleft", "--joint-threshold", "HandLeft=2",
+                 "--joint-parameters", joint_file]
+folder = os.path.join(WORK, "per-joint")
+result = run([PVBATCH, SCRIPT, joint_inputs, folder] + joint_options)
+check(result.returncode == 0, "per joint: exit %d, %s%s" % (result.returncode, result.stdout,
+                                                            result.stderr))
+expected = os.path.join(WORK, "tool-per-joint.tsv")
+result = run([TOOL, os.path.join(joint_inputs, "steady30.tsv"), expected, "--quiet"] +
+             joint_options)
+check(result.returncode == 0, "per joint: jitter-correct failed: %s" % result.stderr)
+check(os.path.exists(os.path.join(folder, "steady30.tsv")) and
+      open(expected, "rb").read() == open(os.path.join(folder, "steady30.tsv"), "rb").read(),
+      "per joint: batch output differs from jitter-correct's")
+result = run([PVBATCH, SCRIPT, joint_inputs, os.path.join(WORK, "no-tail"), "--joints", "Tail"])
+check(result.returncode == 1 and "no joint named 'Tail' in the input (its joints: Head, Neck, "
+      "HandLeft, HandRight, FootLeft)" in result.stdout,
+      "unknown joint: exit %d, %s" % (result.returncode, result.stdout))
+
 # Usage errors.
 result = run([PVBATCH, SCRIPT, inputs, inputs])
 check(result.returncode == 2 and "must not be INPUT_DIR" in result.stderr,
