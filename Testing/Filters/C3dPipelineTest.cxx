@@ -34,28 +34,6 @@ std::string SampleFile(const char* name)
   return std::string(JITTER_DATA_DIR) + "/" + name;
 }
 
-void Configure(vtkJitterCorrectionFilter* filter, const GoldenCase& c)
-{
-  filter->SetVelocityThreshold(c.VelocityThreshold);
-  filter->SetWindow(c.Window);
-  filter->SetWindowUnit(c.WindowUnit == "poses" ? vtkJitterCorrectionFilter::POSES
-                        : c.WindowUnit == "s"   ? vtkJitterCorrectionFilter::SECONDS
-                                                : vtkJitterCorrectionFilter::MILLISECONDS);
-  const char* const methods[] = { "default", "linear", "cubic", "pchip", "akima",
-    "interp1d_nearest", "interp1d_nearest-up", "interp1d_previous", "interp1d_next",
-    "interp1d_zero", "interp1d_slinear", "interp1d_quadratic" };
-  const std::string method = c.Method == "interp1d_linear"  ? "linear"
-                             : c.Method == "interp1d_cubic" ? "cubic"
-                                                            : c.Method;
-  for (int m = 0; m < 12; ++m)
-  {
-    if (method == methods[m])
-    {
-      filter->SetInterpolationMethod(m);
-    }
-  }
-}
-
 // Every step's corrected coordinates, pose-major, and the totals.
 struct Corrected
 {
@@ -71,7 +49,7 @@ Corrected Correct(const std::string& path, const GoldenCase& c, std::size_t pose
   reader->SetFileName(path.c_str());
   vtkNew<vtkJitterCorrectionFilter> filter;
   filter->SetInputConnection(reader->GetOutputPort());
-  Configure(filter, c);
+  EXPECT_TRUE(jitter_testing::ConfigureForCase(filter, c));
   Corrected result;
   reader->UpdateInformation();
   const std::vector<double> times = vtkJointArrays::TimeSteps(reader->GetOutputInformation(0));

@@ -37,29 +37,7 @@ TEST_P(FilterGoldenTest, EveryTimeStepMatchesTheReference)
   reader->SetFileName(c.Input.c_str());
   vtkNew<vtkJitterCorrectionFilter> filter;
   filter->SetInputConnection(reader->GetOutputPort());
-  filter->SetVelocityThreshold(c.VelocityThreshold);
-  filter->SetWindow(c.Window);
-  filter->SetWindowUnit(c.WindowUnit == "poses" ? vtkJitterCorrectionFilter::POSES
-                        : c.WindowUnit == "s"   ? vtkJitterCorrectionFilter::SECONDS
-                                                : vtkJitterCorrectionFilter::MILLISECONDS);
-  // As the reference toolbox spells them, by value; interp1d_linear and interp1d_cubic
-  // are the linear and cubic methods.
-  const char* const methods[] = { "default", "linear", "cubic", "pchip", "akima",
-    "interp1d_nearest", "interp1d_nearest-up", "interp1d_previous", "interp1d_next",
-    "interp1d_zero", "interp1d_slinear", "interp1d_quadratic" };
-  const std::string method = c.Method == "interp1d_linear"  ? "linear"
-                             : c.Method == "interp1d_cubic" ? "cubic"
-                                                            : c.Method;
-  int chosen = -1;
-  for (int m = 0; m < 12; ++m)
-  {
-    if (method == methods[m])
-    {
-      chosen = m;
-    }
-  }
-  ASSERT_GE(chosen, 0) << "unknown method " << c.Method;
-  filter->SetInterpolationMethod(chosen);
+  ASSERT_TRUE(jitter_testing::ConfigureForCase(filter, c)) << "unknown method " << c.Method;
   vtkNew<jitter_testing::MessageObserver> messages;
   filter->AddObserver(vtkCommand::ErrorEvent, messages);
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PipelineTestUtilities.h"
+#include "vtkJitterCorrectionFilter.h"
 
 #include "TimeSteps.h"
 
@@ -88,6 +89,35 @@ int CountingJointSource::RequestData(
     output->GetFieldData()->AddArray(unit);
   }
   return 1;
+}
+
+bool ConfigureForCase(vtkAlgorithm* algorithm, const GoldenCase& c)
+{
+  auto* filter = vtkJitterCorrectionFilter::SafeDownCast(algorithm);
+  if (!filter)
+  {
+    return false;
+  }
+  filter->SetVelocityThreshold(c.VelocityThreshold);
+  filter->SetWindow(c.Window);
+  filter->SetWindowUnit(c.WindowUnit == "poses" ? vtkJitterCorrectionFilter::POSES
+                        : c.WindowUnit == "s"   ? vtkJitterCorrectionFilter::SECONDS
+                                                : vtkJitterCorrectionFilter::MILLISECONDS);
+  const char* const methods[] = { "default", "linear", "cubic", "pchip", "akima",
+    "interp1d_nearest", "interp1d_nearest-up", "interp1d_previous", "interp1d_next",
+    "interp1d_zero", "interp1d_slinear", "interp1d_quadratic" };
+  const std::string method = c.Method == "interp1d_linear"  ? "linear"
+                             : c.Method == "interp1d_cubic" ? "cubic"
+                                                            : c.Method;
+  for (int m = 0; m < 12; ++m)
+  {
+    if (method == methods[m])
+    {
+      filter->SetInterpolationMethod(m);
+      return true;
+    }
+  }
+  return false;
 }
 
 void MessageObserver::Execute(vtkObject*, unsigned long event, void* data)

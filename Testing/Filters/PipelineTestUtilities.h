@@ -5,6 +5,7 @@
 #ifndef PipelineTestUtilities_h
 #define PipelineTestUtilities_h
 
+#include "GoldenCases.h"
 #include "vtkCommand.h"
 #include "vtkPolyDataAlgorithm.h"
 
@@ -36,6 +37,11 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 };
+
+// The filter's properties set to a golden case's parameters; false for a method it does
+// not know. The methods as the reference toolbox spells them, by value: interp1d_linear
+// and interp1d_cubic are the linear and cubic methods.
+bool ConfigureForCase(vtkAlgorithm* jitterCorrectionFilter, const GoldenCase& c);
 
 class MessageObserver : public vtkCommand
 {
