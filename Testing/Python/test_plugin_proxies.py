@@ -102,7 +102,14 @@ class Proxies(unittest.TestCase):
         self.assertEqual(table.GetClassName(), "vtkTable")
         columns = [table.GetColumnName(c) for c in range(table.GetNumberOfColumns())]
         self.assertEqual(columns, ["Joint", "JointName", "Type", "FirstPose", "LastPose",
-                                   "StartTime", "EndTime", "PeakSpeed"])
+                                   "StartTime", "EndTime", "PeakSpeed", "VelocityThreshold",
+                                   "Window"])
+        # Every joint corrected with the filter's own values.
+        for name, value in (("VelocityThreshold", self.corrector.VelocityThreshold),
+                            ("Window", self.corrector.Window)):
+            column = table.GetColumnByName(name)
+            self.assertEqual({column.GetValue(r) for r in range(table.GetNumberOfRows())},
+                             {value})
         types = table.GetColumnByName("Type")
         kinds = [types.GetValue(r) for r in range(table.GetNumberOfRows())]
         self.assertEqual(kinds.count("jump"), 46)
