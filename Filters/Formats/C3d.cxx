@@ -833,7 +833,8 @@ bool ClaimsC3d(std::string_view head)
     return false;
   }
   const auto block = static_cast<unsigned char>(head[0]);
-  if (block < 1 || block > 31)
+  // Not a tab, a line feed or a carriage return either: a table may start with those.
+  if (block < 1 || block > 31 || block == '\t' || block == '\n' || block == '\r')
   {
     return false;
   }

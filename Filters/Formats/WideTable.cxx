@@ -380,10 +380,25 @@ void AppendHeader(
     line += delimiter;
     line += value;
     std::string problem = UnwritableMetadata(key, value, line, delimiter);
-    // Readers drop a UTF-8 byte-order mark that opens a file.
-    if (problem.empty() && out.empty() && line.rfind("\xEF\xBB\xBF", 0) == 0)
+    // The first line is where the formats are told apart: the reader drops a UTF-8
+    // byte-order mark that opens a file, a control character is a C3D's first byte, and
+    // another export's signature would be read as that export.
+    if (problem.empty() && out.empty())
     {
-      problem = "starts with a byte-order mark, which the reader drops at the start of a file";
+      const auto first = static_cast<unsigned char>(line[0]);
+      const Format* claimed = FormatOfContent(line + '\n');
+      if (line.rfind("\xEF\xBB\xBF", 0) == 0)
+      {
+        problem = "starts with a byte-order mark, which the reader drops at the start of a file";
+      }
+      else if (first < 0x20 && first != '\t')
+      {
+        problem = "starts with a control character, which would read as a C3D file's first byte";
+      }
+      else if (claimed && claimed != &WideTableFormat())
+      {
+        problem = std::string("would make the file read as a ") + claimed->Description;
+      }
     }
     if (!problem.empty())
     {

@@ -201,6 +201,38 @@ TEST(Metadata, AFirstKeyStartingWithAByteOrderMarkIsRefused)
     jitter::ParseJointTable(jitter::FormatJointTable(table, '\t'), "tsv").Metadata, table.Metadata);
 }
 
+// The first line tells the formats apart: a first key that another format would claim
+// cannot be written first.
+TEST(Metadata, AFirstKeyAnotherFormatWouldClaimIsRefused)
+{
+  const std::pair<std::string, std::string> cases[] = {
+    { "PathFileType", "would make the file read as a TRC (OpenSim, Motion Analysis)" },
+    { "NO_OF_FRAMES", "would make the file read as a " },
+    { std::string("\x02P", 2), "starts with a control character" },
+  };
+  for (const auto& [key, message] : cases)
+  {
+    jitter::JointTable table;
+    table.JointNames = { "A" };
+    table.Times = { 0.0 };
+    table.Positions = { 1, 2, 3 };
+    table.Metadata = { { key, "4" } };
+    try
+    {
+      jitter::FormatJointTable(table, '\t');
+      ADD_FAILURE() << "written: " << key;
+    }
+    catch (const jitter::Error& error)
+    {
+      EXPECT_NE(std::string(error.what()).find(message), std::string::npos) << error.what();
+    }
+    // Later in the file it is only a key.
+    table.Metadata.insert(table.Metadata.begin(), { "Subject", "anna" });
+    EXPECT_EQ(jitter::ParseJointTable(jitter::FormatJointTable(table, '\t'), "tsv").Metadata,
+      table.Metadata);
+  }
+}
+
 // Joint names a header cannot give back, as C3D labels may be, are refused by name.
 TEST(WideTableWriter, AJointNameTheHeaderCannotGiveBackIsRefused)
 {
