@@ -26,6 +26,17 @@ const char* const Preamble = "Subject\tanna\n"
                              "processing_steps\t[{'processing_type': 'trim', 'start': 0.5}]\n";
 const char* const Rows = "Timestamp\tHead_X\tHead_Y\tHead_Z\n0\t1\t2\t3\n0.1\t1\t2\t3\n";
 
+// One joint at one pose, with `metadata`: what the tests of metadata lines write.
+jitter::JointTable OnePose(const Metadata& metadata)
+{
+  jitter::JointTable table;
+  table.JointNames = { "A" };
+  table.Times = { 0.0 };
+  table.Positions = { 1, 2, 3 };
+  table.Metadata = metadata;
+  return table;
+}
+
 TEST(Metadata, EveryKeyInFileOrder)
 {
   const jitter::JointTable table = jitter::ParseJointTable(std::string(Preamble) + Rows, "a.tsv");
@@ -104,11 +115,7 @@ TEST(Metadata, AKeyMetAgainKeepsItsLaterValueAtItsFirstPlace)
 
 TEST(Metadata, ATableInMetresWithoutAUnitKeyGetsNone)
 {
-  jitter::JointTable table;
-  table.JointNames = { "A" };
-  table.Times = { 0.0 };
-  table.Positions = { 1, 2, 3 };
-  table.Metadata = { { "Subject", "anna" } };
+  jitter::JointTable table = OnePose({ { "Subject", "anna" } });
   EXPECT_EQ(
     jitter::FormatJointTable(table, '\t'), "Subject\tanna\nTimestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n");
   table.LengthUnit = "cm";
@@ -135,11 +142,7 @@ TEST(Metadata, WhatCannotBeReadBackIsRefusedAndNothingIsWritten)
   };
   for (const auto& [metadata, message] : cases)
   {
-    jitter::JointTable table;
-    table.JointNames = { "A" };
-    table.Times = { 0.0 };
-    table.Positions = { 1, 2, 3 };
-    table.Metadata = metadata;
+    jitter::JointTable table = OnePose(metadata);
     try
     {
       jitter::WriteJointTableFile(path, table);
@@ -158,11 +161,7 @@ TEST(Metadata, WhatCannotBeReadBackIsRefusedAndNothingIsWritten)
 // blank line, which the reader skips, in a tab-separated one.
 TEST(Metadata, AnEmptyKeyAndValueAreRefusedOnlyWhereTheyWouldVanish)
 {
-  jitter::JointTable table;
-  table.JointNames = { "A" };
-  table.Times = { 0.0 };
-  table.Positions = { 1, 2, 3 };
-  table.Metadata = { { "", "" } };
+  jitter::JointTable table = OnePose({ { "", "" } });
   EXPECT_EQ(
     jitter::ParseJointTable(jitter::FormatJointTable(table, ','), "csv").Metadata, table.Metadata);
   try
@@ -181,11 +180,7 @@ TEST(Metadata, AnEmptyKeyAndValueAreRefusedOnlyWhereTheyWouldVanish)
 // cannot be written first (a later one can).
 TEST(Metadata, AFirstKeyStartingWithAByteOrderMarkIsRefused)
 {
-  jitter::JointTable table;
-  table.JointNames = { "A" };
-  table.Times = { 0.0 };
-  table.Positions = { 1, 2, 3 };
-  table.Metadata = { { "\xEF\xBB\xBFNote", "x" } };
+  jitter::JointTable table = OnePose({ { "\xEF\xBB\xBFNote", "x" } });
   try
   {
     jitter::FormatJointTable(table, '\t');
@@ -212,11 +207,7 @@ TEST(Metadata, AFirstKeyAnotherFormatWouldClaimIsRefused)
   };
   for (const auto& [key, message] : cases)
   {
-    jitter::JointTable table;
-    table.JointNames = { "A" };
-    table.Times = { 0.0 };
-    table.Positions = { 1, 2, 3 };
-    table.Metadata = { { key, "4" } };
+    jitter::JointTable table = OnePose({ { key, "4" } });
     try
     {
       jitter::FormatJointTable(table, '\t');
