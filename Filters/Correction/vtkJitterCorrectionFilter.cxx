@@ -726,6 +726,13 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
   // What the row's joint was corrected with: the filter's own values, or the joint's.
   auto threshold = column(vtkSmartPointer<vtkDoubleArray>::New(), "VelocityThreshold");
   auto window = column(vtkSmartPointer<vtkDoubleArray>::New(), "Window");
+  // Each joint's values, resolved once (a dirty recording has many rows per joint).
+  std::vector<double> thresholds(internal.Names.size());
+  std::vector<double> windows(internal.Names.size());
+  for (std::size_t j = 0; j < internal.Names.size(); ++j)
+  {
+    internal.Choices.ValuesFor(internal.Names[j], internal.Used, thresholds[j], windows[j]);
+  }
   for (vtkIdType r = 0; r < rows; ++r)
   {
     const jitter::Event& e = internal.Events[static_cast<std::size_t>(r)];
@@ -737,14 +744,9 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
     startTime->SetValue(r, internal.Times[e.FirstPose]);
     endTime->SetValue(r, internal.Times[e.LastPose]);
     peakSpeed->SetValue(r, e.PeakSpeed);
-    double t = internal.Used.VelocityThreshold;
-    double w = internal.Used.Window;
-    if (e.Joint < internal.Names.size())
-    {
-      internal.Choices.ValuesFor(internal.Names[e.Joint], internal.Used, t, w);
-    }
-    threshold->SetValue(r, t);
-    window->SetValue(r, w);
+    const bool known = e.Joint < internal.Names.size();
+    threshold->SetValue(r, known ? thresholds[e.Joint] : internal.Used.VelocityThreshold);
+    window->SetValue(r, known ? windows[e.Joint] : internal.Used.Window);
   }
 }
 
