@@ -15,11 +15,15 @@
         arrays: ArtifactType (0 none, 1 twitch, 2 jump, 3 held, 4 detected but left),
         Speed (m/s) and Missing (1 where the input pose is missing); field data: NumberOfTwitches, NumberOfJumps, NumberOfCorrectedPoints,
         and the recording's metadata with this correction appended to processing_steps, as
-        the reference toolbox records it.
+        the reference toolbox records it. The Artifacts output lists every event found; the
+        Speed Percentiles output gives, per joint, the 50th, 90th, 99th and 99.9th percentile
+        and the maximum of the input's speed (m/s), with the number of steps above the
+        joint's threshold: real movement sits in the lower percentiles, artifacts at the top.
       </Documentation>
 
       <OutputPort name="Corrected" index="0"/>
       <OutputPort name="Artifacts" index="1"/>
+      <OutputPort name="Speed Percentiles" index="2"/>
 
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -197,6 +201,9 @@
       </PropertyGroup>
 
       <Hints>
+        <!-- The speed percentiles are read when choosing thresholds, not at every run:
+             shown on demand (the output's eye), in a spreadsheet or a bar chart. -->
+        <View type="None" port="2"/>
         <ShowInMenu category="Temporal" icon=":/JitterCorrection/Icons/JitterCorrection.png"/>
         <PipelineIcon name=":/JitterCorrection/Icons/JitterCorrection.png"/>
       </Hints>

@@ -12,6 +12,7 @@ add_library(JitterCorrectionCore STATIC
   ProcessingSteps.cxx
   ReferenceCorrection.cxx
   Reinterpolation.cxx
+  SpeedSummary.cxx
   Speeds.cxx
   UndoLog.cxx
   Units.cxx)

@@ -9,6 +9,7 @@
 #include "ParameterChecks.h"
 #include "ProcessGroup.h"
 #include "ProcessingSteps.h"
+#include "SpeedSummary.h"
 #include "Speeds.h"
 #include "TimeSteps.h"
 #include "Units.h"
@@ -39,6 +40,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -146,13 +148,15 @@ struct vtkJitterCorrectionFilter::Internals
   // figures of every process's joints, with their indices in the whole recording.
   bool Settled = false; // result or error known for the kept input and the properties
   vtkMTimeType SettledMTime = 0;
-  std::vector<jitter::Event> Events;    // in pose order, then joint order
-  std::vector<std::string> Names;       // of every joint of the recording
-  jitter::JointChoices Choices;         // which joints, with which parameters
-  std::vector<std::string> InputNames;  // as upstream announces them, if it does
-  jitter::Parameters Used;              // the parameters of the last correction
-  vtkSmartPointer<vtkTable> EventTable; // what output port 1 shows
-  vtkIdType JointOffset = 0;            // of this process's first joint in the recording
+  std::vector<jitter::Event> Events;        // in pose order, then joint order
+  std::vector<jitter::SpeedSummary> Speeds; // of the input, one per joint
+  std::vector<std::string> Names;           // of every joint of the recording
+  jitter::JointChoices Choices;             // which joints, with which parameters
+  std::vector<std::string> InputNames;      // as upstream announces them, if it does
+  jitter::Parameters Used;                  // the parameters of the last correction
+  vtkSmartPointer<vtkTable> EventTable;     // what output port 1 shows
+  vtkSmartPointer<vtkTable> SpeedTable;     // what output port 2 shows
+  vtkIdType JointOffset = 0;                // of this process's first joint in the recording
   jitter::Counts Totals;
   // The input's metadata with this correction recorded (MetadataKeys and processing_steps),
   // put over the input's own arrays of those names in every output step.
@@ -162,6 +166,7 @@ struct vtkJitterCorrectionFilter::Internals
   {
     this->Recording.Forget();
     this->Events.clear();
+    this->Speeds.clear();
     this->Labels.clear();
     this->Missing.clear();
     this->Settled = false;
@@ -183,7 +188,7 @@ vtkJitterCorrectionFilter::vtkJitterCorrectionFilter()
   : Controller(vtkMultiProcessController::GetGlobalController())
   , Internal(new Internals)
 {
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
 }
 
 //------------------------------------------------------------------------------
@@ -205,7 +210,7 @@ vtkMultiProcessController* vtkJitterCorrectionFilter::GetController()
 //------------------------------------------------------------------------------
 int vtkJitterCorrectionFilter::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 1)
+  if (port == 1 || port == 2)
   {
     info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
     return 1;
@@ -287,9 +292,12 @@ int vtkJitterCorrectionFilter::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
-  if (vtkTable* events = vtkTable::GetData(outputVector, 1))
+  for (int port : { 1, 2 })
   {
-    events->Initialize(); // filled again below unless the input is refused
+    if (vtkTable* table = vtkTable::GetData(outputVector, port))
+    {
+      table->Initialize(); // filled again below unless the input is refused
+    }
   }
 
   if (!internal.Temporal)
@@ -334,11 +342,13 @@ int vtkJitterCorrectionFilter::RequestData(
     this->Share(group);
     internal.Settled = true;
     internal.SettledMTime = this->GetMTime();
-    // The table does not change with time: made once, then handed out by reference.
+    // The tables do not change with time: made once, then handed out by reference.
     internal.EventTable = vtkSmartPointer<vtkTable>::New();
+    internal.SpeedTable = vtkSmartPointer<vtkTable>::New();
     if (recording.Error().empty() && internal.ResultError.empty())
     {
       this->FillEvents(internal.EventTable);
+      this->FillSpeeds(internal.SpeedTable);
     }
   }
   if (!recording.Error().empty())
@@ -364,6 +374,10 @@ int vtkJitterCorrectionFilter::RequestData(
   if (vtkTable* events = vtkTable::GetData(outputVector, 1))
   {
     events->ShallowCopy(internal.EventTable);
+  }
+  if (vtkTable* speeds = vtkTable::GetData(outputVector, 2))
+  {
+    speeds->ShallowCopy(internal.SpeedTable);
   }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requested);
   return 1;
@@ -414,15 +428,30 @@ void vtkJitterCorrectionFilter::Correct()
     internal.Labels.assign(samples, 0);
     internal.Missing.assign(samples, 0);
     internal.MetresPerUnit = parameters.MetresPerUnit;
+    internal.Speeds.assign(static_cast<std::size_t>(joints), jitter::SpeedSummary{});
     // Joints are independent: blocks of them are corrected on as many threads as the SMP
     // backend offers; the result is the same whatever the number of threads.
     vtkSMPThreadLocal<jitter::Counts> counts;
     vtkSMPThreadLocal<std::vector<EventRun>> events;
+    vtkSMPThreadLocal<std::vector<double>> speedScratch;
     const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
     const vtkIdType grain = std::max<vtkIdType>(1, joints / (2 * threads));
     vtkSMPTools::For(0, joints, grain,
       [&](vtkIdType begin, vtkIdType end)
       {
+        // The speeds of the input, while the block is as it came.
+        std::vector<double>& scratch = speedScratch.Local();
+        for (vtkIdType j = begin; j < end; ++j)
+        {
+          const auto joint = static_cast<std::size_t>(j);
+          const double threshold =
+            joint < settings.size() && !std::isnan(settings[joint].VelocityThreshold)
+              ? settings[joint].VelocityThreshold
+              : parameters.VelocityThreshold;
+          internal.Speeds[joint] = jitter::SummarizeSpeeds(internal.Times.data(), poses,
+            static_cast<std::size_t>(joints), positions, joint, parameters.MetresPerUnit,
+            parameters.TreatZerosAsMissing, threshold, scratch);
+        }
         EventRun& run = events.Local().emplace_back();
         run.FirstJoint = begin;
         counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
@@ -621,6 +650,32 @@ void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
     }
   }
   internal.Events = jitter::MergeEventRuns(runs);
+
+  // The speed summaries, in joint order: rank order is joint order.
+  std::vector<vtkIdType> steps;
+  std::vector<double> speeds;
+  for (const jitter::SpeedSummary& s : internal.Speeds)
+  {
+    steps.insert(steps.end(),
+      { static_cast<vtkIdType>(s.MeasuredSteps), static_cast<vtkIdType>(s.StepsAboveThreshold) });
+    speeds.insert(speeds.end(),
+      { s.Percentile50, s.Percentile90, s.Percentile99, s.Percentile99_9, s.Maximum });
+  }
+  steps = jitter::parallel::AllGather(group, steps);
+  speeds = jitter::parallel::AllGather(group, speeds);
+  internal.Speeds.assign(steps.size() / 2, jitter::SpeedSummary{});
+  for (std::size_t j = 0; j < internal.Speeds.size(); ++j)
+  {
+    jitter::SpeedSummary& s = internal.Speeds[j];
+    s.MeasuredSteps = static_cast<std::size_t>(steps[2 * j]);
+    s.StepsAboveThreshold = static_cast<std::size_t>(steps[2 * j + 1]);
+    const double* v = speeds.data() + 5 * j;
+    s.Percentile50 = v[0];
+    s.Percentile90 = v[1];
+    s.Percentile99 = v[2];
+    s.Percentile99_9 = v[3];
+    s.Maximum = v[4];
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -747,6 +802,52 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
     const bool known = e.Joint < internal.Names.size();
     threshold->SetValue(r, known ? thresholds[e.Joint] : internal.Used.VelocityThreshold);
     window->SetValue(r, known ? windows[e.Joint] : internal.Used.Window);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkJitterCorrectionFilter::FillSpeeds(vtkTable* table)
+{
+  const Internals& internal = *this->Internal;
+  table->Initialize();
+  const auto rows = static_cast<vtkIdType>(internal.Speeds.size());
+  auto column = [&](auto array, const char* name)
+  {
+    array->SetName(name);
+    array->SetNumberOfTuples(rows);
+    table->AddColumn(array);
+    return array;
+  };
+  auto joint = column(vtkSmartPointer<vtkIdTypeArray>::New(), "Joint");
+  auto jointName = column(vtkSmartPointer<vtkStringArray>::New(), vtkJointArrays::JointName);
+  auto corrected = column(vtkSmartPointer<vtkUnsignedCharArray>::New(), "Corrected");
+  auto measured = column(vtkSmartPointer<vtkIdTypeArray>::New(), "MeasuredSteps");
+  auto p50 = column(vtkSmartPointer<vtkDoubleArray>::New(), "Percentile50");
+  auto p90 = column(vtkSmartPointer<vtkDoubleArray>::New(), "Percentile90");
+  auto p99 = column(vtkSmartPointer<vtkDoubleArray>::New(), "Percentile99");
+  auto p999 = column(vtkSmartPointer<vtkDoubleArray>::New(), "Percentile99_9");
+  auto maximum = column(vtkSmartPointer<vtkDoubleArray>::New(), "Maximum");
+  auto threshold = column(vtkSmartPointer<vtkDoubleArray>::New(), "VelocityThreshold");
+  auto above = column(vtkSmartPointer<vtkIdTypeArray>::New(), "StepsAboveThreshold");
+  for (vtkIdType r = 0; r < rows; ++r)
+  {
+    const auto j = static_cast<std::size_t>(r);
+    const jitter::SpeedSummary& s = internal.Speeds[j];
+    const std::string name = j < internal.Names.size() ? internal.Names[j] : std::string();
+    double own = internal.Used.VelocityThreshold;
+    double unusedWindow = internal.Used.Window;
+    internal.Choices.ValuesFor(name, internal.Used, own, unusedWindow);
+    joint->SetValue(r, r);
+    jointName->SetValue(r, name);
+    corrected->SetValue(r, internal.Choices.IsCorrected(name) ? 1 : 0);
+    measured->SetValue(r, static_cast<vtkIdType>(s.MeasuredSteps));
+    p50->SetValue(r, s.Percentile50);
+    p90->SetValue(r, s.Percentile90);
+    p99->SetValue(r, s.Percentile99);
+    p999->SetValue(r, s.Percentile99_9);
+    maximum->SetValue(r, s.Maximum);
+    threshold->SetValue(r, own);
+    above->SetValue(r, static_cast<vtkIdType>(s.StepsAboveThreshold));
   }
 }
 

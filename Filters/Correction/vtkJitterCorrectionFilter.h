@@ -29,7 +29,15 @@
  * Output port 1 is a vtkTable of the detected events, one row each, in pose order:
  * `Joint` (index), `JointName`, `Type` (twitch, jump, held, detected), `FirstPose`,
  * `LastPose`, `StartTime`, `EndTime` (s) and `PeakSpeed` (m/s, the fastest step of the
- * input across the event). It is the same at every time.
+ * input across the event), `VelocityThreshold` and `Window` (what the row's joint was
+ * corrected with). It is the same at every time.
+ *
+ * Output port 2 is a vtkTable of how fast each joint moves in the input, to help choosing
+ * thresholds: one row per joint, `Joint`, `JointName`, `Corrected` (1 unless switched
+ * off), `MeasuredSteps` (steps between consecutive poses with neither sample missing), the
+ * speeds `Percentile50`, `Percentile90`, `Percentile99`, `Percentile99_9` and `Maximum`
+ * (m/s, percentiles as NumPy's default computes them), `VelocityThreshold` (the joint's)
+ * and `StepsAboveThreshold` (measured steps faster than it).
  *
  * Distributed (piece r of N on process r of the Controller's N, as ParaView's pvbatch and
  * pvserver ask): each process corrects the joints of its piece, a contiguous block of the
@@ -249,6 +257,7 @@ private:
   void CheckJointNames();
   void FillOutput(std::size_t step, vtkPolyData* output);
   void FillEvents(vtkTable* table);
+  void FillSpeeds(vtkTable* table);
 
   vtkJitterCorrectionFilter(const vtkJitterCorrectionFilter&) = delete;
   void operator=(const vtkJitterCorrectionFilter&) = delete;

@@ -8,6 +8,7 @@ add_executable(JitterCoreTests
   MissingDataTest.cxx
   ProcessingStepsTest.cxx
   ReinterpolationTest.cxx
+  SpeedSummaryTest.cxx
   TablesTest.cxx
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
 target_link_libraries(JitterCoreTests PRIVATE

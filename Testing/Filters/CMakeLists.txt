@@ -7,6 +7,7 @@ add_executable(JitterFilterTests
   JointSequenceIOTest.cxx
   MetadataPipelineTest.cxx
   PiecesTest.cxx
+  SpeedPercentilesPipelineTest.cxx
   PipelineTestUtilities.cxx
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
 target_link_libraries(JitterFilterTests PRIVATE

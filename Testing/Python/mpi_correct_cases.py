@@ -77,6 +77,7 @@ for name in wanted:
         # An integer asks for that one process's output rather than the gathered whole.
         piece = servermanager.Fetch(corrector, rank)
         events = servermanager.Fetch(corrector, rank, None, 1)
+        speeds = servermanager.Fetch(corrector, rank, None, 2)
         names = piece.GetPointData().GetAbstractArray("JointName")
         report["pieces"].append({
             "joints": [names.GetValue(j) for j in range(piece.GetNumberOfPoints())],
@@ -84,6 +85,7 @@ for name in wanted:
             "processing_steps": piece.GetFieldData().GetAbstractArray(
                 "processing_steps").GetValue(0),
             "events": table_rows(events),
+            "speeds": table_rows(speeds),
         })
     with open(os.path.join(target, "report.json"), "w") as handle:
         json.dump(report, handle, indent=1)

@@ -149,10 +149,14 @@ for name, case in sorted(CASES.items()):
                 failures.append("%s, %s, process %d: artifact table has %d twitches and %d "
                                 "jumps" % (name, label, rank, types.count("twitch"),
                                            types.count("jump")))
+            speed_header, speeds = piece["speeds"]
+            if [row[speed_header.index("JointName")] for row in speeds] != want_names:
+                failures.append("%s, %s, process %d: the speed percentiles are not one row "
+                                "per joint of the whole recording" % (name, label, rank))
             if reference_report is None:
-                reference_report = piece["events"]
-            elif piece["events"] != reference_report:
-                failures.append("%s, %s, process %d: artifact table differs from the "
+                reference_report = (piece["events"], piece["speeds"])
+            elif (piece["events"], piece["speeds"]) != reference_report:
+                failures.append("%s, %s, process %d: artifact or speed table differs from the "
                                 "1-process one" % (name, label, rank))
 
 if failures:
