@@ -1,6 +1,10 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="writers">
-    <WriterProxy name="JointSequenceWriter"
+    <!-- File > Save Data and SaveData() take the first writer, in the order of the proxies'
+         names, that writes the data with the file's extension: ParaView's own CSVWriter
+         also claims .csv and .tsv (one time step, the points only), so this name sorts
+         before it. Scripts and menus use the label. -->
+    <WriterProxy name="AJointSequenceWriter"
                  class="vtkJointSequenceWriter"
                  label="Joint Sequence Writer">
       <Documentation

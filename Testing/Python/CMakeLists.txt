@@ -82,7 +82,8 @@ if (jitter_programs_found AND NOT JITTER_SANITIZE)
 add_test(NAME gui.paraview_window
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_gui_window.py"
     "${JITTER_PARAVIEW}" "${plugin}" "${PROJECT_SOURCE_DIR}/Testing/Data/sample_recording.tsv"
-    "${CMAKE_CURRENT_BINARY_DIR}/paraview-view.png" "${CMAKE_CURRENT_BINARY_DIR}/paraview-window.png")
+    "${CMAKE_CURRENT_BINARY_DIR}/paraview-view.png" "${CMAKE_CURRENT_BINARY_DIR}/paraview-window.png"
+    "$<TARGET_FILE:jitter-correct>")
 set_tests_properties(gui.paraview_window PROPERTIES TIMEOUT 600)
 
 # The documented pictures script: the line chart and the 3D view, as PNGs.

@@ -12,7 +12,11 @@
   Information panel, the artifact table in a SpreadSheet view, the colouring and the
   joints' size; then a screenshot of the whole window, panel included.
 
-    python3 test_gui_window.py PARAVIEW PLUGIN SAMPLE SCREENSHOT WINDOW_SCREENSHOT
+- the Joints group: a joint switched off in the checkbox list and a row of the
+  per-joint parameters table (gui_joints_events.xml.in), the saved result compared with
+  jitter-correct given the same choices.
+
+    python3 test_gui_window.py PARAVIEW PLUGIN SAMPLE SCREENSHOT WINDOW_SCREENSHOT JITTER_CORRECT
 """
 import json
 import os
@@ -27,7 +31,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from png_images import png_pixels, xwd_to_png  # noqa: E402
 
-PARAVIEW, PLUGIN, SAMPLE, SCREENSHOT, WINDOW_SCREENSHOT = sys.argv[1:6]
+PARAVIEW, PLUGIN, SAMPLE, SCREENSHOT, WINDOW_SCREENSHOT, JITTER_CORRECT = sys.argv[1:7]
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
@@ -167,6 +171,33 @@ class GuiWindow(unittest.TestCase):
             at = 1024 + f * frame + 48
             self.assertEqual(written[at:at + 16], source[at:at + 16])  # the analog samples
         self.assertTrue(0 < changed <= 29, changed)
+
+    def test_joints_chosen_and_given_parameters_in_the_panel(self):
+        if not shutil.which("Xvfb"):
+            self.skipTest("no display server can be started: Xvfb is not installed")
+        folder = tempfile.mkdtemp(prefix="jitter-qt-joints-")
+        output = os.path.join(folder, "from-the-panel.tsv")
+        self.play("gui_joints_events.xml.in", {"@SAMPLE@": SAMPLE, "@OUTPUT@": output}, output,
+                  folder)
+        deadline = time.time() + 20
+        while time.time() < deadline and not os.path.getsize(output):
+            time.sleep(0.2)
+        with open(output, "rb") as handle:
+            written = handle.read()
+        # The same choices through the command line, and none.
+        chosen = os.path.join(folder, "chosen.tsv")
+        plain = os.path.join(folder, "plain.tsv")
+        subprocess.run([JITTER_CORRECT, SAMPLE, chosen, "--quiet",
+                        "--joints", "Neck,SpineBase,HandLeft,HandRight,FootLeft",
+                        "--joint-threshold", "HandRight=5"], check=True)
+        subprocess.run([JITTER_CORRECT, SAMPLE, plain, "--quiet"], check=True)
+        with open(chosen, "rb") as handle:
+            expected = handle.read()
+        with open(plain, "rb") as handle:
+            uncustomised = handle.read()
+        shutil.rmtree(folder)
+        self.assertNotEqual(expected, uncustomised)  # the choices change the correction
+        self.assertEqual(written, expected)
 
 
 if __name__ == "__main__":

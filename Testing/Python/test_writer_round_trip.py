@@ -44,6 +44,19 @@ class WriterRoundTrip(unittest.TestCase):
             # The text itself parses to the same doubles as the original file.
             self.assertEqual(read_table(target)[:2], read_table(source)[:2])
 
+    def test_save_data_by_extension_takes_this_writer(self):
+        # SaveData (and File > Save Data) choose the writer by the file's extension, and
+        # ParaView's own CSV writer claims .csv and .tsv too: the whole recording must
+        # still come out, every pose, in this project's format.
+        source = os.path.join(GOLDEN, "variable15.tsv")
+        original = self.every_step(source)
+        for name in ("saved.tsv", "saved.csv"):
+            target = os.path.join(self.folder, name)
+            reader = simple.JointSequenceReader(FileName=source)
+            simple.SaveData(target, proxy=reader)
+            simple.Delete(reader)
+            self.assertEqual(self.every_step(target), original, name)
+
     def test_writer_saves_the_corrected_recording(self):
         target = os.path.join(self.folder, "corrected.tsv")
         reader = simple.JointSequenceReader(FileName=os.path.join(GOLDEN, "steady30.tsv"))
