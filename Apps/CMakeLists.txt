@@ -1,9 +1,11 @@
 # jitter-correct: the command-line tool, a plain VTK pipeline of the modules' classes.
-add_executable(jitter-correct JitterCorrectMain.cxx JitterCorrectOptions.cxx JointParametersFile.cxx)
+add_executable(jitter-correct JitterCorrectMain.cxx JitterCorrectOptions.cxx JointParametersFile.cxx
+  SpeedPercentilesText.cxx)
 target_link_libraries(jitter-correct PRIVATE
   JitterCorrection::Filters
   JitterCorrection::IO
   JitterCorrectionCore # the names of the methods and units the options take
+  JitterCorrectionFormats # the speed table is written as the recording is, whole or not at all
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel

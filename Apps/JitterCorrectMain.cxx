@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // jitter-correct INPUT OUTPUT [options]: reader -> filter -> writer, the same classes the
 // ParaView plugin uses, in a plain VTK pipeline.
+#include "AtomicFile.h"
 #include "JitterCorrectOptions.h"
 #include "JitterError.h"
 #include "JointChoices.h"
 #include "JointParametersFile.h"
+#include "SpeedPercentilesText.h"
 
 #include "vtkCommand.h"
 #include "vtkFieldData.h"
@@ -16,12 +18,14 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkTable.h"
 
 #include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <sys/stat.h>
 #include <vector>
@@ -220,6 +224,24 @@ int main(int argc, char* argv[])
     return Fail(messages->Errors);
   }
 
+  // The speed table is made ready beside its target first, and takes its place only once
+  // the corrected recording is written: a failure leaves neither file behind.
+  std::unique_ptr<jitter::AtomicFile> speeds;
+  const bool printSpeeds = options.SpeedPercentiles == "-";
+  if (!options.SpeedPercentiles.empty() && !printSpeeds)
+  {
+    try
+    {
+      speeds = std::make_unique<jitter::AtomicFile>(options.SpeedPercentiles);
+      speeds->WriteText(
+        SpeedPercentilesText(vtkTable::SafeDownCast(filter->GetOutputDataObject(2))));
+    }
+    catch (const jitter::Error& error)
+    {
+      return Fail({ error.what() });
+    }
+  }
+
   writer->SetInputConnection(filter->GetOutputPort());
   writer->SetFileName(options.Output.c_str());
   if (!writer->Write() || !messages->Errors.empty())
@@ -229,6 +251,21 @@ int main(int argc, char* argv[])
       messages->Errors.push_back(options.Output + ": the table could not be written");
     }
     return Fail(messages->Errors);
+  }
+  if (speeds)
+  {
+    try
+    {
+      speeds->Commit();
+    }
+    catch (const jitter::Error& error)
+    {
+      return Fail({ error.what() });
+    }
+  }
+  if (printSpeeds)
+  {
+    std::cout << SpeedPercentilesText(vtkTable::SafeDownCast(filter->GetOutputDataObject(2)));
   }
 
   if (!options.Quiet)

@@ -144,6 +144,11 @@ std::string JitterCorrectUsage()
          "                         (both repeatable; a joint given again takes the later value)\n"
          "  --joint-parameters FILE  a table of columns Joint, VelocityThreshold, Window (tab\n"
          "                         or comma separated; an empty cell is the global value)\n"
+         "  --speed-percentiles FILE  also write each joint's input speeds (50th, 90th,\n"
+         "                         99th, 99.9th percentile, maximum, in m/s) and the steps\n"
+         "                         above its threshold, as a table ('-': print it); its\n"
+         "                         Joint and VelocityThreshold columns, edited, are a\n"
+         "                         --joint-parameters file\n"
          "  --quiet                print nothing on success\n"
          "  --help                 print this help\n"
          "  --version              print the version\n"
@@ -287,9 +292,11 @@ std::string ParseJitterCorrectOptions(
                                       ? std::vector<std::string>{ name, given, "" }
                                       : std::vector<std::string>{ name, "", given });
     }
-    else if (argument == "--joint-parameters")
+    else if (argument == "--joint-parameters" || argument == "--speed-percentiles")
     {
-      if (!(why = value(options.JointParametersFile)).empty())
+      if (!(why = value(argument == "--joint-parameters" ? options.JointParametersFile
+                                                         : options.SpeedPercentiles))
+             .empty())
       {
         return why;
       }

@@ -24,6 +24,7 @@ struct JitterCorrectOptions
   std::vector<std::string> Joints;
   std::vector<std::vector<std::string>> JointValues; // {name, threshold, window}
   std::string JointParametersFile;                   // --joint-parameters
+  std::string SpeedPercentiles; // --speed-percentiles: where the table goes ("-": stdout)
   bool Quiet = false;
   bool Help = false;
   bool Version = false;

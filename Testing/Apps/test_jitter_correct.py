@@ -164,6 +164,106 @@ class PerJoint(unittest.TestCase):
                 self.assertFalse(os.path.exists(target))
 
 
+class SpeedPercentiles(unittest.TestCase):
+    """--speed-percentiles: each joint's input speeds against NumPy's percentiles of the
+    sample (sample_recording_speeds.tsv, made by make_speed_percentiles.py), and the file
+    as a --joint-parameters file."""
+
+    def setUp(self):
+        self.folder = tempfile.mkdtemp(prefix="jitter-speeds-")
+        self.sample = os.path.join(DATA, "sample_recording.tsv")
+        self.expected = self.table(os.path.join(DATA, "sample_recording_speeds.tsv"))
+
+    def tearDown(self):
+        shutil.rmtree(self.folder)
+
+    @staticmethod
+    def table(path_or_text, text=False):
+        lines = (path_or_text if text else open(path_or_text).read()).splitlines()
+        header = lines[0].split("\t")
+        return [dict(zip(header, line.split("\t"))) for line in lines[1:]]
+
+    def test_each_joint_as_numpy_computes_it(self):
+        speeds = os.path.join(self.folder, "speeds.tsv")
+        result = run(self.sample, os.path.join(self.folder, "out.tsv"),
+                     "--joint-threshold", "HandLeft=2", "--joints",
+                     "Head,Neck,SpineBase,HandLeft,HandRight", "--speed-percentiles", speeds)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        rows = self.table(speeds)
+        self.assertEqual([r["Joint"] for r in rows], [r["Joint"] for r in self.expected])
+        for row, want in zip(rows, self.expected):
+            for column in ("Percentile50", "Percentile90", "Percentile99", "Percentile99_9",
+                           "Maximum"):
+                self.assertEqual(float(row[column]), float(want[column]),
+                                 (row["Joint"], column))
+            self.assertEqual(row["MeasuredSteps"], want["MeasuredSteps"])
+            self.assertEqual(row["Corrected"], "0" if row["Joint"] == "FootLeft" else "1")
+            if row["Joint"] == "HandLeft":
+                self.assertEqual(float(row["VelocityThreshold"]), 2.0)
+                # Above 2 m/s: fewer than above 1, at least the artifacts' steps.
+                self.assertLessEqual(int(row["StepsAboveThreshold"]),
+                                     int(want["StepsAboveOne"]))
+                self.assertGreater(int(row["StepsAboveThreshold"]), 0)
+            else:
+                self.assertEqual(float(row["VelocityThreshold"]), 1.0)
+                self.assertEqual(row["StepsAboveThreshold"], want["StepsAboveOne"])
+
+    def test_printed_and_fed_back_as_joint_parameters(self):
+        result = run(self.sample, os.path.join(self.folder, "printed.tsv"),
+                     "--speed-percentiles", "-")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        header = "Joint\tCorrected\tMeasuredSteps"
+        self.assertTrue(result.stdout.startswith(header), result.stdout[:200])
+        text = result.stdout[:result.stdout.index("jumps=")]
+        rows = self.table(text, text=True)
+        self.assertEqual(len(rows), len(self.expected))
+        # The user raises the hands' thresholds in the file and gives it back.
+        lines = text.splitlines()
+        column = lines[0].split("\t").index("VelocityThreshold")
+        edited = [lines[0]]
+        for line in lines[1:]:
+            cells = line.split("\t")
+            if cells[0].startswith("Hand"):
+                cells[column] = "3.5"
+            edited.append("\t".join(cells))
+        parameters = os.path.join(self.folder, "parameters.tsv")
+        with open(parameters, "w") as handle:
+            handle.write("\n".join(edited) + "\n")
+        from_file = os.path.join(self.folder, "from-file.tsv")
+        from_options = os.path.join(self.folder, "from-options.tsv")
+        self.assertEqual(run(self.sample, from_file, "--joint-parameters",
+                             parameters).returncode, 0)
+        self.assertEqual(run(self.sample, from_options, "--joint-threshold", "HandLeft=3.5",
+                             "--joint-threshold", "HandRight=3.5").returncode, 0)
+        with open(from_file, "rb") as a, open(from_options, "rb") as b, \
+                open(os.path.join(self.folder, "printed.tsv"), "rb") as c:
+            file_bytes, option_bytes, plain_bytes = a.read(), b.read(), c.read()
+        self.assertEqual(file_bytes, option_bytes)
+        self.assertNotEqual(file_bytes, plain_bytes)
+
+    def test_an_unwritable_speed_file_leaves_nothing(self):
+        output = os.path.join(self.folder, "out.tsv")
+        result = run(self.sample, output, "--speed-percentiles",
+                     os.path.join(self.folder, "no-such-folder", "speeds.tsv"))
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("no-such-folder", result.stderr)
+        self.assertEqual(os.listdir(self.folder), [])
+
+    def test_an_unwritable_output_leaves_no_speed_file(self):
+        result = run(self.sample, os.path.join(self.folder, "no-such-folder", "out.tsv"),
+                     "--speed-percentiles", os.path.join(self.folder, "speeds.tsv"))
+        self.assertEqual(result.returncode, 1)
+        self.assertEqual(os.listdir(self.folder), [])
+
+    def test_a_failed_correction_leaves_no_speed_file(self):
+        speeds = os.path.join(self.folder, "speeds.tsv")
+        result = run(self.sample, os.path.join(self.folder, "out.tsv"),
+                     "--joint-threshold", "Tail=2", "--speed-percentiles", speeds)
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("Tail", result.stderr)
+        self.assertEqual(os.listdir(self.folder), [])
+
+
 class Failures(unittest.TestCase):
     def setUp(self):
         self.folder = tempfile.mkdtemp(prefix="jitter-cli-")

@@ -79,5 +79,37 @@ class JointChoices(unittest.TestCase):
         self.assertEqual(fetch_step(self.filter, 0.0).GetNumberOfPoints(), 5)
 
 
+class SpeedPercentiles(unittest.TestCase):
+    """The third output, Speed Percentiles, fetched through ParaView's proxies: NumPy's
+    percentiles of the sample (sample_recording_speeds.tsv), each joint's threshold."""
+
+    def test_the_sample_as_numpy_computes_it(self):
+        data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data")
+        with open(os.path.join(data, "sample_recording_speeds.tsv")) as handle:
+            lines = handle.read().splitlines()
+        header = lines[0].split("\t")
+        expected = [dict(zip(header, line.split("\t"))) for line in lines[1:]]
+        reader = simple.JointSequenceReader(
+            FileName=os.path.join(data, "sample_recording.tsv"))
+        corrector = simple.JitterCorrection(Input=reader, JointParameters=["Head", "0.5", ""])
+        from paraview import servermanager
+        corrector.UpdatePipeline(reader.TimestepValues[0])
+        table = servermanager.Fetch(corrector, None, None, 2)
+        simple.Delete(corrector)
+        simple.Delete(reader)
+        self.assertEqual(table.GetNumberOfRows(), len(expected))
+        for r, want in enumerate(expected):
+            self.assertEqual(table.GetColumnByName("JointName").GetValue(r), want["Joint"])
+            for column in ("Percentile50", "Percentile90", "Percentile99", "Percentile99_9",
+                           "Maximum"):
+                self.assertEqual(table.GetColumnByName(column).GetValue(r),
+                                 float(want[column]), (want["Joint"], column))
+            threshold = table.GetColumnByName("VelocityThreshold").GetValue(r)
+            self.assertEqual(threshold, 0.5 if want["Joint"] == "Head" else 1.0)
+            if want["Joint"] != "Head":
+                self.assertEqual(table.GetColumnByName("StepsAboveThreshold").GetValue(r),
+                                 int(want["StepsAboveOne"]))
+
+
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0]], verbosity=2)
