@@ -5,7 +5,9 @@
   time, the input in grey and the corrected trajectory in blue, with the input samples
   that were corrected marked in red;
 - <OUT>/skeleton.png: the skeleton in 3D at a pose where that joint was corrected: the
-  input in dark grey, the corrected skeleton coloured by ArtifactType, with its legend.
+  input in dark grey, the corrected skeleton coloured by ArtifactType, with its legend;
+- <OUT>/speed-percentiles.png: the filter's Speed Percentiles output in a line chart, every
+  joint's 50th to 99.9th percentile and maximum speed beside its velocity threshold.
 
     xvfb-run -a pvpython Utilities/make_pictures.py --plugin PLUGIN [--recording FILE]
         [--joint NAME] [--axis X|Y|Z|speed] [--pose N] [--out FOLDER]
@@ -180,6 +182,63 @@ def main(argv):
     simple.SaveScreenshot(picture, view, ImageResolution=[700, 600])
     print(trajectory)
     print(picture)
+    print(speed_chart(simple, corrector, joints, options.out))
+
+
+# Series of the speed percentiles chart, lowest first, with their legend and colour: the
+# percentiles in blues that darken upwards, the maximum in red, the threshold in black.
+SPEED_SERIES = (("Percentile50", "50th percentile", [0.74, 0.84, 0.93]),
+                ("Percentile90", "90th percentile", [0.42, 0.68, 0.84]),
+                ("Percentile99", "99th percentile", [0.13, 0.44, 0.71]),
+                ("Percentile99_9", "99.9th percentile", [0.03, 0.19, 0.42]),
+                ("Maximum", "maximum", ARTIFACT_RED),
+                ("VelocityThreshold", "velocity threshold", [0.0, 0.0, 0.0]))
+
+
+def speed_chart(simple, corrector, joints, out):
+    """The Speed Percentiles output in a line chart view, as a user shows it in ParaView:
+    per joint, how fast it moves, on a log scale, beside its threshold."""
+    from paraview import servermanager
+    corrector.UpdatePipeline()
+    table = servermanager.Fetch(corrector, None, None, 2)
+    values = [table.GetColumnByName(name).GetValue(r) for name, _, _ in SPEED_SERIES
+              for r in range(table.GetNumberOfRows())]
+    values = [v for v in values if v > 0]  # a joint that never moves has no log
+    smallest, largest = min(values, default=0.1), max(values, default=10.0)
+    chart = simple.CreateView("XYChartView")
+    chart.ViewSize = [1000, 460]
+    chart.ChartTitle = "Speed Percentiles: how fast each joint moves in the input"
+    chart.LeftAxisTitle = "speed (m/s)"
+    chart.LeftAxisLogScale = 1
+    chart.LeftAxisUseCustomRange = 1  # whole decades, the fastest artifact inside
+    chart.LeftAxisRangeMinimum = 0.1 ** math.ceil(-math.log10(max(smallest, 1e-6)))
+    chart.LeftAxisRangeMaximum = 10.0 ** math.ceil(math.log10(max(largest, 1e-6)) + 0.01)
+    chart.BottomAxisTitle = "joint"
+    chart.BottomAxisUseCustomLabels = 1
+    chart.BottomAxisLabels = [v for j, name in enumerate(joints) for v in (str(j), name)]
+    chart.BottomAxisUseCustomRange = 1  # room for the markers, and for the legend on the right
+    chart.BottomAxisRangeMinimum = -0.5
+    chart.BottomAxisRangeMaximum = len(joints) + 1.0
+    chart.LegendLocation = "TopRight"
+    marks = simple.Show(simple.OutputPort(corrector, 2), chart)
+    marks.UseIndexForXAxis = 1
+    names = [name for name, _, _ in SPEED_SERIES]
+    marks.SeriesVisibility = names
+    marks.SeriesLabel = [v for name, label, _ in SPEED_SERIES for v in (name, label)]
+    marks.SeriesColor = [v for name, _, rgb in SPEED_SERIES for v in [name] + [str(c) for c in rgb]]
+    # Percentiles and maximum as markers (a joint is a category, not a point on a line);
+    # the thresholds as a dashed line, so that what lies above it stands out.
+    marks.SeriesLineStyle = [v for name in names
+                             for v in (name, "2" if name == "VelocityThreshold" else "0")]
+    marks.SeriesLineThickness = ["VelocityThreshold", "2"]
+    marks.SeriesMarkerStyle = [v for name in names
+                               for v in (name, {"Maximum": "5", "VelocityThreshold": "0"}
+                                         .get(name, "4"))]
+    marks.SeriesMarkerSize = [v for name in names for v in (name, "12")]
+    simple.Render(chart)
+    path = os.path.join(out, "speed-percentiles.png")
+    simple.SaveScreenshot(path, chart, ImageResolution=[1000, 460])
+    return path
 
 
 if __name__ == "__main__":

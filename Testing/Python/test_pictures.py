@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The pictures script (Utilities/make_pictures.py) under pvpython in Xvfb: it writes the
-line chart and the 3D view as PNGs of the documented sizes, not blank, with the red of the
-marked (corrected) input samples in the chart and the twitch colour of the corrected head
-in the 3D view; a joint the recording does not have is an error naming the joints.
+line chart, the 3D view and the speed percentiles chart as PNGs of the documented sizes,
+not blank, with the red of the marked (corrected) input samples in the chart, the twitch
+colour of the corrected head in the 3D view and the red of the maximum speeds; a joint the recording does not have is an error naming the joints.
 
     python3 test_pictures.py PVPYTHON SCRIPT PLUGIN OUT_DIR
 """
@@ -34,7 +34,8 @@ if result.returncode != 0:
     sys.exit("make_pictures.py failed:\n" + result.stdout)
 for name, size, colour, what in (
         ("trajectory.png", (1000, 420), (214, 56, 0), "the marked samples' red"),
-        ("skeleton.png", (700, 600), (214, 56, 0), "the twitch colour of the head")):
+        ("skeleton.png", (700, 600), (214, 56, 0), "the twitch colour of the head"),
+        ("speed-percentiles.png", (1000, 460), (214, 56, 0), "the maximum speeds' red")):
     path = os.path.join(OUT, name)
     if not os.path.exists(path):
         failures.append("%s was not written" % name)
