@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace jitter
 {
@@ -31,13 +32,13 @@ constexpr std::uint8_t DetectedLabel = static_cast<std::uint8_t>(Label::Detected
 class JointRangeCorrector
 {
 public:
-  // Per joint, when given (else every joint has the parameters' own): its threshold, its
-  // window per pose, and whether it is corrected at all.
+  // Per joint, when given (else every joint has the parameters' own): its threshold (an
+  // infinite one for a joint left out: no speed exceeds it, so the joint stays as it is,
+  // unlabelled) and its window per pose.
   struct PerJoint
   {
     const double* Thresholds = nullptr;
     const std::size_t* const* Windows = nullptr;
-    const std::uint8_t* Corrected = nullptr;
   };
 
   JointRangeCorrector(const double* times, std::size_t poses, std::size_t joints,
@@ -91,23 +92,30 @@ private:
 
     // Visiting every joint of the range at pose p before pose p + 1 reads the data in
     // memory order and gives the same result as one joint at a time.
+    // Locals, not members: the stores into the labels (bytes, which may alias anything)
+    // would otherwise have every member read again at every sample.
+    const double* const thresholds = this->Joint.Thresholds;
+    const std::size_t* const* const jointWindows = this->Joint.Windows;
     for (std::size_t p = 1; p < poses; ++p)
     {
       const double dt = this->Times[p] - this->Times[p - 1];
       const std::size_t window = this->Windows[p];
       const bool last = p == poses - 1;
+      // Most steps are far slower than the threshold. A squared distance below
+      // (threshold * dt / scale)^2, less a margin of 1e-12 (a thousand times the rounding
+      // of either side), is certainly below the threshold once rounded as the speed is, so
+      // the square root and the division are only computed near or above it: the same
+      // decisions to the bit, without their latency at every sample.
+      const double perSquaredThreshold = (dt / scale) * (dt / scale) * (1.0 - 1e-12);
+      const double globalLimit = globalThreshold * globalThreshold * perSquaredThreshold;
       for (std::size_t j = begin; j < end; ++j)
       {
         double threshold = globalThreshold;
-        std::size_t w = window;
+        double limit = globalLimit;
         if constexpr (PerJointSettings)
         {
-          if (!this->Joint.Corrected[j])
-          {
-            continue; // left out: unchanged, never labelled
-          }
-          threshold = this->Joint.Thresholds[j];
-          w = this->Joint.Windows[j][p];
+          threshold = thresholds[j];
+          limit = threshold * threshold * perSquaredThreshold;
         }
         const std::size_t i = p * joints + j;
         if (IsInterpolated(this->Labels[i]))
@@ -119,10 +127,21 @@ private:
           continue; // nothing is detected against, or across, a missing sample
         }
         const double* reference = this->At(p - 1, j);
-        const double speed = scale * Distance(reference, this->At(p, j)) / dt;
-        if (!(speed > threshold) || last)
+        const double* sample = this->At(p, j);
+        if (SquaredDistance(reference, sample) < limit || last)
         {
           continue; // the sample stays as it is
+        }
+        const double speed = scale * Distance(reference, sample) / dt;
+        if (!(speed > threshold))
+        {
+          continue;
+        }
+        // The window only once an artifact starts: rare, and a load per sample otherwise.
+        std::size_t w = window;
+        if constexpr (PerJointSettings)
+        {
+          w = jointWindows[j][p];
         }
         if (w < 2)
         {
@@ -337,7 +356,6 @@ InPlaceCorrection::InPlaceCorrection(const double* times, std::size_t poses, std
   std::vector<double> windows;
   std::vector<std::size_t> windowIndex(joints);
   this->Thresholds.resize(joints);
-  this->Corrected.resize(joints);
   for (std::size_t j = 0; j < joints; ++j)
   {
     const JointSetting& setting = settings[j];
@@ -350,8 +368,8 @@ InPlaceCorrection::InPlaceCorrection(const double* times, std::size_t poses, std
     {
       throw Error("joint " + std::to_string(j) + ": " + why);
     }
-    this->Thresholds[j] = own.VelocityThreshold;
-    this->Corrected[j] = setting.Corrected ? 1 : 0;
+    this->Thresholds[j] =
+      setting.Corrected ? own.VelocityThreshold : std::numeric_limits<double>::infinity();
     const auto known = std::find(windows.begin(), windows.end(), own.Window);
     windowIndex[j] = static_cast<std::size_t>(known - windows.begin());
     if (known == windows.end())
@@ -377,7 +395,7 @@ Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint
     {
       windows.push_back(this->WindowSets[w].data());
     }
-    perJoint = { this->Thresholds.data(), windows.data(), this->Corrected.data() };
+    perJoint = { this->Thresholds.data(), windows.data() };
   }
   return JointRangeCorrector(this->Times, this->PoseCount, this->JointCount, this->Params,
     this->Windows, perJoint, positions, labels, missing, undo, events)

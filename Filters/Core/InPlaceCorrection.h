@@ -41,10 +41,10 @@ private:
   std::size_t JointCount;
   Parameters Params;
   std::vector<std::size_t> Windows;
-  // With per-joint settings: each joint's threshold, whether it is corrected, and which of
-  // the distinct windows it has (WindowSets[WindowOf[j]], one per pose). Empty without.
+  // With per-joint settings: each joint's threshold (infinite for a joint left out), and
+  // which of the distinct windows it has (WindowSets[WindowOf[j]], one per pose). Empty
+  // without.
   std::vector<double> Thresholds;
-  std::vector<std::uint8_t> Corrected;
   std::vector<std::vector<std::size_t>> WindowSets;
   std::vector<std::size_t> WindowOf;
 };

@@ -12,12 +12,17 @@ namespace jitter
 // Euclidean distance in data units, with the operation order that Documentation/Algorithm.md
 // fixes ("Detection and the Default correction"), so that thresholds are met or missed
 // exactly as in the reference.
-inline double Distance(const double* a, const double* b)
+inline double SquaredDistance(const double* a, const double* b)
 {
   const double dx = b[0] - a[0];
   const double dy = b[1] - a[1];
   const double dz = b[2] - a[2];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
+  return dx * dx + dy * dy + dz * dz;
+}
+
+inline double Distance(const double* a, const double* b)
+{
+  return std::sqrt(SquaredDistance(a, b));
 }
 
 // Speeds of every joint at one pose, in m/s, along the corrected trajectory: 0 at the

@@ -42,6 +42,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -150,13 +151,19 @@ struct vtkJitterCorrectionFilter::Internals
   vtkMTimeType SettledMTime = 0;
   std::vector<jitter::Event> Events;        // in pose order, then joint order
   std::vector<jitter::SpeedSummary> Speeds; // of the input, one per joint
-  std::vector<std::string> Names;           // of every joint of the recording
-  jitter::JointChoices Choices;             // which joints, with which parameters
-  std::vector<std::string> InputNames;      // as upstream announces them, if it does
-  jitter::Parameters Used;                  // the parameters of the last correction
-  vtkSmartPointer<vtkTable> EventTable;     // what output port 1 shows
-  vtkSmartPointer<vtkTable> SpeedTable;     // what output port 2 shows
-  vtkIdType JointOffset = 0;                // of this process's first joint in the recording
+  // The input's speeds depend on the input, its unit and what is missing, not on the
+  // thresholds: kept between corrections, for that unit and rule.
+  std::vector<jitter::JointSpeeds> SpeedCache;
+  bool SpeedCacheValid = false;
+  double SpeedCacheScale = 1.0;
+  bool SpeedCacheZeros = false;
+  std::vector<std::string> Names;       // of every joint of the recording
+  jitter::JointChoices Choices;         // which joints, with which parameters
+  std::vector<std::string> InputNames;  // as upstream announces them, if it does
+  jitter::Parameters Used;              // the parameters of the last correction
+  vtkSmartPointer<vtkTable> EventTable; // what output port 1 shows
+  vtkSmartPointer<vtkTable> SpeedTable; // what output port 2 shows
+  vtkIdType JointOffset = 0;            // of this process's first joint in the recording
   jitter::Counts Totals;
   // The input's metadata with this correction recorded (MetadataKeys and processing_steps),
   // put over the input's own arrays of those names in every output step.
@@ -167,6 +174,8 @@ struct vtkJitterCorrectionFilter::Internals
     this->Recording.Forget();
     this->Events.clear();
     this->Speeds.clear();
+    this->SpeedCache.clear();
+    this->SpeedCacheValid = false;
     this->Labels.clear();
     this->Missing.clear();
     this->Settled = false;
@@ -429,18 +438,37 @@ void vtkJitterCorrectionFilter::Correct()
     internal.Missing.assign(samples, 0);
     internal.MetresPerUnit = parameters.MetresPerUnit;
     internal.Speeds.assign(static_cast<std::size_t>(joints), jitter::SpeedSummary{});
+    const bool speedsKept = internal.SpeedCacheValid &&
+                            internal.SpeedCacheScale == parameters.MetresPerUnit &&
+                            internal.SpeedCacheZeros == parameters.TreatZerosAsMissing &&
+                            internal.SpeedCache.size() == static_cast<std::size_t>(joints);
+    if (!speedsKept)
+    {
+      internal.SpeedCacheValid = false;
+      internal.SpeedCache.assign(static_cast<std::size_t>(joints), jitter::JointSpeeds{});
+    }
     // Joints are independent: blocks of them are corrected on as many threads as the SMP
     // backend offers; the result is the same whatever the number of threads.
     vtkSMPThreadLocal<jitter::Counts> counts;
     vtkSMPThreadLocal<std::vector<EventRun>> events;
-    vtkSMPThreadLocal<std::vector<double>> speedScratch;
     const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
     const vtkIdType grain = std::max<vtkIdType>(1, joints / (2 * threads));
     vtkSMPTools::For(0, joints, grain,
       [&](vtkIdType begin, vtkIdType end)
       {
         // The speeds of the input, while the block is as it came.
-        std::vector<double>& scratch = speedScratch.Local();
+        if (!speedsKept)
+        {
+          jitter::SummarizeSpeeds(internal.Times.data(), poses, static_cast<std::size_t>(joints),
+            positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+            parameters.MetresPerUnit, parameters.TreatZerosAsMissing,
+            internal.SpeedCache.data() + begin);
+        }
+        // Each joint's steps above its threshold: from the fastest speeds kept, or, for a
+        // threshold below them, counted through the block in one pass.
+        std::vector<double> throughBlock(
+          static_cast<std::size_t>(end - begin), std::numeric_limits<double>::quiet_NaN());
+        bool anyThrough = false;
         for (vtkIdType j = begin; j < end; ++j)
         {
           const auto joint = static_cast<std::size_t>(j);
@@ -448,9 +476,33 @@ void vtkJitterCorrectionFilter::Correct()
             joint < settings.size() && !std::isnan(settings[joint].VelocityThreshold)
               ? settings[joint].VelocityThreshold
               : parameters.VelocityThreshold;
-          internal.Speeds[joint] = jitter::SummarizeSpeeds(internal.Times.data(), poses,
-            static_cast<std::size_t>(joints), positions, joint, parameters.MetresPerUnit,
-            parameters.TreatZerosAsMissing, threshold, scratch);
+          const jitter::JointSpeeds& kept = internal.SpeedCache[joint];
+          jitter::SpeedSummary& summary = internal.Speeds[joint];
+          summary = kept.Summary;
+          if (kept.CountsAbove(threshold))
+          {
+            summary.StepsAboveThreshold = kept.StepsAbove(threshold);
+          }
+          else
+          {
+            throughBlock[static_cast<std::size_t>(j - begin)] = threshold;
+            anyThrough = true;
+          }
+        }
+        if (anyThrough)
+        {
+          std::vector<std::size_t> above(throughBlock.size());
+          jitter::CountStepsAbove(internal.Times.data(), poses, static_cast<std::size_t>(joints),
+            positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+            parameters.MetresPerUnit, parameters.TreatZerosAsMissing, throughBlock.data(),
+            above.data());
+          for (std::size_t k = 0; k < above.size(); ++k)
+          {
+            if (!std::isnan(throughBlock[k]))
+            {
+              internal.Speeds[static_cast<std::size_t>(begin) + k].StepsAboveThreshold = above[k];
+            }
+          }
         }
         EventRun& run = events.Local().emplace_back();
         run.FirstJoint = begin;
@@ -482,6 +534,9 @@ void vtkJitterCorrectionFilter::Correct()
       blocks.push_back(std::move(run.Events));
     }
     internal.Events = jitter::MergeEventRuns(blocks);
+    internal.SpeedCacheValid = true;
+    internal.SpeedCacheScale = parameters.MetresPerUnit;
+    internal.SpeedCacheZeros = parameters.TreatZerosAsMissing;
     const std::string unrecorded =
       RecordCorrection(internal.Recording.GetStructure(), parameters, internal.History);
     if (!unrecorded.empty())

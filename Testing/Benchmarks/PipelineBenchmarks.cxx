@@ -125,6 +125,9 @@ void FilterCorrectsAgain(benchmark::State& state)
   constexpr std::size_t Poses = 100000;
   const auto method = static_cast<int>(state.range(0));
   const auto threads = static_cast<int>(state.range(1));
+  // Every joint given a threshold and window of its own (the filter's own values, so that
+  // the work is the same): what per-joint parameters cost.
+  const bool perJoint = state.range(2) != 0;
   static const std::string path = []
   {
     const std::string file = "/tmp/jitter-benchmark-filter-100k.tsv";
@@ -145,6 +148,11 @@ void FilterCorrectsAgain(benchmark::State& state)
   filter->SetInputConnection(reader->GetOutputPort());
   filter->SetInterpolationMethod(method);
   filter->UpdateTimeStep(0.0);
+  for (int j = 0; perJoint && j < filter->GetNumberOfJoints(); ++j)
+  {
+    filter->AddJointParameters(filter->GetJointName(j), "1", "5");
+  }
+  filter->UpdateTimeStep(0.0);
   bool other = false;
   for (auto _ : state)
   {
@@ -155,19 +163,22 @@ void FilterCorrectsAgain(benchmark::State& state)
     benchmark::DoNotOptimize(filter->GetOutput()->GetPoints());
   }
   state.counters["threads"] = threads;
+  state.counters["per_joint"] = perJoint ? 1 : 0;
   state.counters["corrections"] = filter->GetNumberOfCorrections();
   state.SetItemsProcessed(
     static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(Poses * Joints));
   vtkSMPTools::SetBackend(backend.c_str());
 }
 BENCHMARK(FilterCorrectsAgain)
-  ->ArgNames({ "method", "threads" })
-  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 1 })
-  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 2 })
-  ->Args({ vtkJitterCorrectionFilter::PCHIP, 1 })
-  ->Args({ vtkJitterCorrectionFilter::PCHIP, 2 })
-  ->Args({ vtkJitterCorrectionFilter::CUBIC, 1 })
-  ->Args({ vtkJitterCorrectionFilter::CUBIC, 2 })
+  ->ArgNames({ "method", "threads", "per_joint" })
+  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 1, 0 })
+  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 2, 0 })
+  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 1, 1 })
+  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 2, 1 })
+  ->Args({ vtkJitterCorrectionFilter::PCHIP, 1, 0 })
+  ->Args({ vtkJitterCorrectionFilter::PCHIP, 2, 0 })
+  ->Args({ vtkJitterCorrectionFilter::CUBIC, 1, 0 })
+  ->Args({ vtkJitterCorrectionFilter::CUBIC, 2, 0 })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 
