@@ -51,7 +51,16 @@ def peak_memory():
 
 def main():
     with open(os.path.join(BUILD, "benchmarks.json")) as handle:
-        runs = {b["name"]: b for b in json.load(handle)["benchmarks"]}
+        results = json.load(handle)["benchmarks"]
+    # A benchmark repeated (the per-joint comparison) is represented by its fastest run:
+    # the least disturbed by the rest of the machine.
+    runs = {}
+    for b in results:
+        if b.get("run_type", "iteration") != "iteration":
+            continue
+        name = b["name"].replace("/repeats:%s" % b.get("repetitions", ""), "")
+        if name not in runs or b["real_time"] < runs[name]["real_time"]:
+            runs[name] = b
 
     def rate(name):
         return runs[name]["items_per_second"] / 1e6
@@ -65,6 +74,23 @@ def main():
                     rows.append("| correction (in place, as the filter runs it), %s, %s poses x 64, %s "
                                 "| %.0f M samples/s |" % (method, format(poses, ","),
                                                           "dirty" if dirty else "clean", rate(name)))
+    ratios = []
+    for poses in (100000, 1000000):
+        for dirty in (0, 1):
+            own = runs.get("CorrectInPlace/DefaultPerJoint/poses:%d/dirty:%d/real_time"
+                           % (poses, dirty))
+            if own:
+                ratios.append(own["real_time"] / runs[
+                    "CorrectInPlace/Default/poses:%d/dirty:%d/real_time" % (poses, dirty)]["real_time"])
+    if ratios:
+        rows.append("| correction, Default, every joint with a threshold and window of its own (the "
+                    "same values) / without: 100k clean, 100k dirty, 1M clean, 1M dirty (fastest of "
+                    "5 runs each) | %s |" % ", ".join("%.2fx" % r for r in ratios))
+    for poses in (100000, 1000000):
+        name = "SummarizeSpeeds/poses:%d/dirty:1/real_time" % poses
+        if name in runs:
+            rows.append("| speed percentiles of every joint (once per input), %s poses x 64, dirty "
+                        "| %.0f M samples/s |" % (format(poses, ","), rate(name)))
     for poses in (1000, 100000, 1000000):
         name = "Correct/Default/poses:%d/dirty:0/real_time" % poses
         if name in runs:
@@ -109,13 +135,15 @@ def main():
     later = runs["PipelineLaterTimeRequest/real_time"]
     rows.append("| pipeline, one more time request once corrected (%d upstream passes, %d corrections) "
                 "| %.1f us |" % (later["upstream_passes"], later["corrections"], later["real_time"]))
-    for method, label in ((0, "Default"), (3, "PCHIP"), (2, "Cubic")):
-        times = [runs.get("FilterCorrectsAgain/method:%d/threads:%d/real_time" % (method, t))
-                 for t in (1, 2)]
+    for method, label, per_joint in ((0, "Default", 0), (0, "Default, every joint with its own "
+                                      "threshold and window (the same values)", 1),
+                                     (3, "PCHIP", 0), (2, "Cubic", 0)):
+        times = [runs.get("FilterCorrectsAgain/method:%d/threads:%d/per_joint:%d/real_time"
+                          % (method, t, per_joint)) for t in (1, 2)]
         if all(times):
             rows.append("| filter, a property change (input put back, correction, figures, artifact "
-                        "table), %s, 100,000 poses x 64, dirty: 1 thread, 2 threads (`STDThread`) "
-                        "| %.0f ms, %.0f ms (%.2fx faster) |"
+                        "and speed tables), %s, 100,000 poses x 64, dirty: 1 thread, 2 threads "
+                        "(`STDThread`) | %.0f ms, %.0f ms (%.2fx faster) |"
                         % (label, times[0]["real_time"], times[1]["real_time"],
                            times[0]["real_time"] / times[1]["real_time"]))
     peak, size, summary = peak_memory()

@@ -107,8 +107,12 @@ void Sizes(benchmark::internal::Benchmark* b)
   b->ArgNames({ "poses", "dirty" })->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
-BENCHMARK_CAPTURE(CorrectInPlace, Default, jitter::Method::Default)->Apply(Sizes);
-BENCHMARK_CAPTURE(CorrectInPlace, DefaultPerJoint, jitter::Method::Default, true)->Apply(Sizes);
+// Repeated, both: per-joint parameters are compared with the recording's own by the
+// fastest of five runs each, the machine's noise being larger than the difference.
+BENCHMARK_CAPTURE(CorrectInPlace, Default, jitter::Method::Default)->Apply(Sizes)->Repetitions(5);
+BENCHMARK_CAPTURE(CorrectInPlace, DefaultPerJoint, jitter::Method::Default, true)
+  ->Apply(Sizes)
+  ->Repetitions(5);
 BENCHMARK_CAPTURE(CorrectInPlace, Cubic, jitter::Method::Cubic)->Apply(Sizes);
 BENCHMARK_CAPTURE(CorrectInPlace, PCHIP, jitter::Method::Pchip)->Apply(Sizes);
 BENCHMARK_CAPTURE(CorrectInPlace, Akima, jitter::Method::Akima)->Apply(Sizes);

@@ -99,6 +99,30 @@ TEST(CorrectionRules, ThresholdComparesTheEuclideanDistance)
   EXPECT_EQ(detected.Labels[1], Twitch);
 }
 
+TEST(CorrectionRules, OneRoundingStepAboveTheThresholdIsDetected)
+{
+  // Speeds one unit in the last place around the threshold, in every unit and at frame
+  // rates that make dt inexact: detection decides on the speed as computed, to the bit,
+  // even where it first compares squared distances.
+  for (const double scale : { 1.0, 0.01, 0.001 })
+  {
+    for (const double rate : { 1.0, 30.0, 120.0, 250.0 })
+    {
+      const double dt = 1.0 / rate;
+      const std::vector<double> t = { 0, dt, 2 * dt, 3 * dt };
+      const double step = 0.7; // data units
+      std::vector<double> p = { 0, 0, 0, step, 0, 0, 0, 0, 0, 0, 0, 0 };
+      const double speed = scale * std::sqrt(step * step) / (t[1] - t[0]);
+      jitter::Parameters parameters = WithWindow(5, speed);
+      parameters.MetresPerUnit = scale;
+      const jitter::RecordingView view{ t.data(), p.data(), 4, 1 };
+      EXPECT_EQ(jitter::Correct(view, parameters).Labels[1], None) << scale << " " << rate;
+      parameters.VelocityThreshold = std::nextafter(speed, 0.0);
+      EXPECT_EQ(jitter::Correct(view, parameters).Labels[1], Twitch) << scale << " " << rate;
+    }
+  }
+}
+
 TEST(CorrectionRules, ReturnExactlyAtTheThresholdIsNotATwitch)
 {
   // Pose 1 is 2 m away (2 m/s > 1). Pose 2 is back at distance 1 from pose 0: 1 m/s is
