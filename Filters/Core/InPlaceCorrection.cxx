@@ -96,11 +96,11 @@ private:
     // would otherwise have every member read again at every sample.
     const double* const thresholds = this->Joint.Thresholds;
     const std::size_t* const* const jointWindows = this->Joint.Windows;
-    for (std::size_t p = 1; p < poses; ++p)
+    // The last pose never starts an artifact: nothing happens there.
+    for (std::size_t p = 1; p + 1 < poses; ++p)
     {
       const double dt = this->Times[p] - this->Times[p - 1];
       const std::size_t window = this->Windows[p];
-      const bool last = p == poses - 1;
       // Most steps are far slower than the threshold. A squared distance below
       // (threshold * dt / scale)^2, less a margin of 1e-12 (a thousand times the rounding
       // of either side), is certainly below the threshold once rounded as the speed is, so
@@ -108,34 +108,23 @@ private:
       // decisions to the bit, without their latency at every sample.
       const double perSquaredThreshold = (dt / scale) * (dt / scale) * (1.0 - 1e-12);
       const double globalLimit = globalThreshold * globalThreshold * perSquaredThreshold;
-      for (std::size_t j = begin; j < end; ++j)
+      const std::size_t row = p * joints;
+      for (std::size_t j = begin;; ++j)
       {
-        double threshold = globalThreshold;
-        double limit = globalLimit;
-        if constexpr (PerJointSettings)
+        j = NextCandidate<PerJointSettings>(this->At(p - 1, 0), this->At(p, 0), this->Labels + row,
+          this->Missing + row, this->Missing + row - joints, j, end, globalLimit, thresholds,
+          perSquaredThreshold);
+        if (j >= end)
         {
-          threshold = thresholds[j];
-          limit = threshold * threshold * perSquaredThreshold;
+          break;
         }
-        const std::size_t i = p * joints + j;
-        if (IsInterpolated(this->Labels[i]))
-        {
-          continue; // corrected once: never detected or corrected again
-        }
-        if (this->Missing[i] | this->Missing[i - joints])
-        {
-          continue; // nothing is detected against, or across, a missing sample
-        }
+        const double threshold = PerJointSettings ? thresholds[j] : globalThreshold;
+        const std::size_t i = row + j;
         const double* reference = this->At(p - 1, j);
-        const double* sample = this->At(p, j);
-        if (SquaredDistance(reference, sample) < limit || last)
-        {
-          continue; // the sample stays as it is
-        }
-        const double speed = scale * Distance(reference, sample) / dt;
+        const double speed = scale * Distance(reference, this->At(p, j)) / dt;
         if (!(speed > threshold))
         {
-          continue;
+          continue; // the sample stays as it is
         }
         // The window only once an artifact starts: rare, and a load per sample otherwise.
         std::size_t w = window;
@@ -183,6 +172,39 @@ private:
       this->Reinterpolate(begin, end);
     }
     return totals;
+  }
+
+  // The first joint of [j, end) whose step into this pose may exceed its threshold: not
+  // corrected already, neither sample missing, and a squared distance not certainly below
+  // the joint's limit (see CorrectRange). A small loop of its own, so that the few values
+  // it needs stay in registers: nearly every sample ends here.
+  template<bool PerJointSettings>
+  static std::size_t NextCandidate(const double* previous, const double* current,
+    const std::uint8_t* labels, const std::uint8_t* missing, const std::uint8_t* missingBefore,
+    std::size_t j, std::size_t end, double globalLimit, const double* thresholds,
+    double perSquaredThreshold)
+  {
+    for (; j < end; ++j)
+    {
+      if (IsInterpolated(labels[j]))
+      {
+        continue; // corrected once: never detected or corrected again
+      }
+      if (missing[j] | missingBefore[j])
+      {
+        continue; // nothing is detected against, or across, a missing sample
+      }
+      double limit = globalLimit;
+      if constexpr (PerJointSettings)
+      {
+        limit = thresholds[j] * thresholds[j] * perSquaredThreshold;
+      }
+      if (!(SquaredDistance(previous + 3 * j, current + 3 * j) < limit))
+      {
+        return j;
+      }
+    }
+    return end;
   }
 
   double* At(std::size_t p, std::size_t j) const
