@@ -38,6 +38,7 @@ public:
   struct PerJoint
   {
     const double* Thresholds = nullptr;
+    const double* SquaredThresholds = nullptr; // for the squared-distance test
     const std::size_t* const* Windows = nullptr;
   };
 
@@ -95,6 +96,7 @@ private:
     // Locals, not members: the stores into the labels (bytes, which may alias anything)
     // would otherwise have every member read again at every sample.
     const double* const thresholds = this->Joint.Thresholds;
+    const double* const squaredThresholds = this->Joint.SquaredThresholds;
     const std::size_t* const* const jointWindows = this->Joint.Windows;
     // The last pose never starts an artifact: nothing happens there.
     for (std::size_t p = 1; p + 1 < poses; ++p)
@@ -112,7 +114,7 @@ private:
       for (std::size_t j = begin;; ++j)
       {
         j = NextCandidate<PerJointSettings>(this->At(p - 1, 0), this->At(p, 0), this->Labels + row,
-          this->Missing + row, this->Missing + row - joints, j, end, globalLimit, thresholds,
+          this->Missing + row, this->Missing + row - joints, j, end, globalLimit, squaredThresholds,
           perSquaredThreshold);
         if (j >= end)
         {
@@ -181,7 +183,7 @@ private:
   template<bool PerJointSettings>
   static std::size_t NextCandidate(const double* previous, const double* current,
     const std::uint8_t* labels, const std::uint8_t* missing, const std::uint8_t* missingBefore,
-    std::size_t j, std::size_t end, double globalLimit, const double* thresholds,
+    std::size_t j, std::size_t end, double globalLimit, const double* squaredThresholds,
     double perSquaredThreshold)
   {
     for (; j < end; ++j)
@@ -197,7 +199,7 @@ private:
       double limit = globalLimit;
       if constexpr (PerJointSettings)
       {
-        limit = thresholds[j] * thresholds[j] * perSquaredThreshold;
+        limit = squaredThresholds[j] * perSquaredThreshold;
       }
       if (!(SquaredDistance(previous + 3 * j, current + 3 * j) < limit))
       {
@@ -378,6 +380,7 @@ InPlaceCorrection::InPlaceCorrection(const double* times, std::size_t poses, std
   std::vector<double> windows;
   std::vector<std::size_t> windowIndex(joints);
   this->Thresholds.resize(joints);
+  this->SquaredThresholds.resize(joints);
   for (std::size_t j = 0; j < joints; ++j)
   {
     const JointSetting& setting = settings[j];
@@ -392,6 +395,7 @@ InPlaceCorrection::InPlaceCorrection(const double* times, std::size_t poses, std
     }
     this->Thresholds[j] =
       setting.Corrected ? own.VelocityThreshold : std::numeric_limits<double>::infinity();
+    this->SquaredThresholds[j] = this->Thresholds[j] * this->Thresholds[j];
     const auto known = std::find(windows.begin(), windows.end(), own.Window);
     windowIndex[j] = static_cast<std::size_t>(known - windows.begin());
     if (known == windows.end())
@@ -417,7 +421,7 @@ Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint
     {
       windows.push_back(this->WindowSets[w].data());
     }
-    perJoint = { this->Thresholds.data(), windows.data() };
+    perJoint = { this->Thresholds.data(), this->SquaredThresholds.data(), windows.data() };
   }
   return JointRangeCorrector(this->Times, this->PoseCount, this->JointCount, this->Params,
     this->Windows, perJoint, positions, labels, missing, undo, events)

@@ -45,6 +45,7 @@ private:
   // which of the distinct windows it has (WindowSets[WindowOf[j]], one per pose). Empty
   // without.
   std::vector<double> Thresholds;
+  std::vector<double> SquaredThresholds;
   std::vector<std::vector<std::size_t>> WindowSets;
   std::vector<std::size_t> WindowOf;
 };
