@@ -86,6 +86,17 @@ struct EventRun
   std::vector<jitter::Event> Events;
 };
 
+// `array`, named and sized for `rows` rows, as a new column of `table`.
+template<typename Array>
+vtkSmartPointer<Array> AddColumn(
+  vtkTable* table, vtkSmartPointer<Array> array, const char* name, vtkIdType rows)
+{
+  array->SetName(name);
+  array->SetNumberOfTuples(rows);
+  table->AddColumn(array);
+  return array;
+}
+
 vtkSmartPointer<vtkIdTypeArray> CountArray(const char* name, std::size_t value)
 {
   auto array = vtkSmartPointer<vtkIdTypeArray>::New();
@@ -818,13 +829,7 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
   }
   table->Initialize();
   const auto rows = static_cast<vtkIdType>(internal.Events.size());
-  auto column = [&](auto array, const char* name)
-  {
-    array->SetName(name);
-    array->SetNumberOfTuples(rows);
-    table->AddColumn(array);
-    return array;
-  };
+  auto column = [&](auto array, const char* name) { return AddColumn(table, array, name, rows); };
   auto joint = column(vtkSmartPointer<vtkIdTypeArray>::New(), "Joint");
   auto jointName = column(vtkSmartPointer<vtkStringArray>::New(), vtkJointArrays::JointName);
   auto type = column(vtkSmartPointer<vtkStringArray>::New(), "Type");
@@ -866,13 +871,7 @@ void vtkJitterCorrectionFilter::FillSpeeds(vtkTable* table)
   const Internals& internal = *this->Internal;
   table->Initialize();
   const auto rows = static_cast<vtkIdType>(internal.Speeds.size());
-  auto column = [&](auto array, const char* name)
-  {
-    array->SetName(name);
-    array->SetNumberOfTuples(rows);
-    table->AddColumn(array);
-    return array;
-  };
+  auto column = [&](auto array, const char* name) { return AddColumn(table, array, name, rows); };
   auto joint = column(vtkSmartPointer<vtkIdTypeArray>::New(), "Joint");
   auto jointName = column(vtkSmartPointer<vtkStringArray>::New(), vtkJointArrays::JointName);
   auto corrected = column(vtkSmartPointer<vtkUnsignedCharArray>::New(), "Corrected");
