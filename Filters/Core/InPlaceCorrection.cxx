@@ -306,10 +306,8 @@ private:
     {
       for (std::size_t j = begin; j < end; ++j)
       {
-        const double* xyz = this->At(p, j);
-        const bool finite = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
-        const bool zero = xyz[0] == 0.0 && xyz[1] == 0.0 && xyz[2] == 0.0;
-        this->Missing[p * this->Joints + j] = !finite || (this->Params.TreatZerosAsMissing && zero);
+        this->Missing[p * this->Joints + j] =
+          IsMissingSample(this->At(p, j), this->Params.TreatZerosAsMissing);
       }
     }
   }

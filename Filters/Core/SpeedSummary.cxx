@@ -16,12 +16,6 @@ namespace
 
 const double NaN = std::numeric_limits<double>::quiet_NaN();
 
-bool IsMissing(const double* xyz, bool zerosAreMissing)
-{
-  const bool finite = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
-  return !finite || (zerosAreMissing && xyz[0] == 0.0 && xyz[1] == 0.0 && xyz[2] == 0.0);
-}
-
 // NumPy's blend of the values at two neighbouring ranks: `low` exactly when the fraction
 // is 0, `high` when it is 1.
 double Blend(double low, double high, double fraction)
@@ -113,7 +107,7 @@ void SummarizeSpeeds(const double* times, std::size_t poses, std::size_t joints,
     std::array<bool, Block> wasMissing{};
     for (std::size_t b = 0; b < count; ++b)
     {
-      wasMissing[b] = poses == 0 || IsMissing(positions + (first + b) * 3, zerosAreMissing);
+      wasMissing[b] = poses == 0 || IsMissingSample(positions + (first + b) * 3, zerosAreMissing);
     }
     for (std::size_t p = 1; p < poses; ++p)
     {
@@ -127,7 +121,7 @@ void SummarizeSpeeds(const double* times, std::size_t poses, std::size_t joints,
       }
       for (std::size_t b = 0; b < count; ++b)
       {
-        const bool missing = IsMissing(current + 3 * b, zerosAreMissing);
+        const bool missing = IsMissingSample(current + 3 * b, zerosAreMissing);
         if (!missing && !wasMissing[b])
         {
           speeds[b].push_back(speed[b]);
@@ -178,8 +172,8 @@ void CountStepsAbove(const double* times, std::size_t poses, std::size_t joints,
       const double threshold = thresholds[j - begin];
       const double* a = positions + ((p - 1) * joints + j) * 3;
       const double* c = positions + (p * joints + j) * 3;
-      if (!std::isnan(threshold) && !IsMissing(a, zerosAreMissing) &&
-          !IsMissing(c, zerosAreMissing))
+      if (!std::isnan(threshold) && !IsMissingSample(a, zerosAreMissing) &&
+          !IsMissingSample(c, zerosAreMissing))
       {
         counts[j - begin] += metresPerUnit * Distance(a, c) / dt > threshold ? 1 : 0;
       }

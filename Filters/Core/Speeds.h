@@ -25,6 +25,14 @@ inline double Distance(const double* a, const double* b)
   return std::sqrt(SquaredDistance(a, b));
 }
 
+// The rule of a missing sample, for detection and for the speed summaries alike: a
+// coordinate that is not finite, or, when asked, the joint exactly at (0, 0, 0).
+inline bool IsMissingSample(const double* xyz, bool zerosAreMissing)
+{
+  const bool finite = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+  return !finite || (zerosAreMissing && xyz[0] == 0.0 && xyz[1] == 0.0 && xyz[2] == 0.0);
+}
+
 // Speeds of every joint at one pose, in m/s, along the corrected trajectory: 0 at the
 // first pose and where the previous sample is missing, NaN where the sample is missing.
 void ComputeSpeeds(const double* times, std::size_t joints, const double* positions,
