@@ -9,6 +9,7 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -84,9 +85,10 @@ double vtkGatheredRecording::TimeToRequest(const std::vector<double>& times)
 
 //------------------------------------------------------------------------------
 bool vtkGatheredRecording::Take(
-  vtkPolyData* input, const std::vector<double>& times, bool emptyAllowed)
+  vtkInformation* info, const std::vector<double>& times, bool emptyAllowed)
 {
-  const bool taken = this->Gather(input, times, this->NextStep, emptyAllowed);
+  vtkPolyData* input = vtkPolyData::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT()));
+  const bool taken = this->Gather(info, input, times, this->NextStep, emptyAllowed);
   if (taken && !this->Source && ++this->NextStep < times.size())
   {
     return true;
@@ -97,8 +99,8 @@ bool vtkGatheredRecording::Take(
 }
 
 //------------------------------------------------------------------------------
-bool vtkGatheredRecording::Gather(
-  vtkPolyData* input, const std::vector<double>& times, std::size_t step, bool emptyAllowed)
+bool vtkGatheredRecording::Gather(vtkInformation* info, vtkPolyData* input,
+  const std::vector<double>& times, std::size_t step, bool emptyAllowed)
 {
   const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
   if (step == 0)
@@ -119,7 +121,7 @@ bool vtkGatheredRecording::Gather(
     return true;
   }
   // The whole recording may come with the first step: then it is taken at once.
-  if (step == 0 && this->TakeWhole(input))
+  if (step == 0 && this->TakeWhole(info))
   {
     return true;
   }
@@ -182,7 +184,7 @@ bool vtkGatheredRecording::Start(
 }
 
 //------------------------------------------------------------------------------
-bool vtkGatheredRecording::TakeWhole(vtkPolyData* input)
+bool vtkGatheredRecording::TakeWhole(vtkInformation* input)
 {
   int first = 0;
   int total = 0;

@@ -26,6 +26,7 @@
 
 class vtkAbstractArray;
 class vtkDoubleArray;
+class vtkInformation;
 class vtkPointData;
 class vtkPolyData;
 
@@ -38,12 +39,13 @@ public:
   ///@{
   /// Gathering. TimeToRequest() is the time step to ask upstream for: the next one while
   /// gathering, the last one taken once done (upstream then need not execute again).
-  /// Take() copies that step of `input` in, and tells whether another step is needed.
+  /// Take() copies that step of the input (`input`, the information of the input
+  /// connection) in, and tells whether another step is needed.
   /// A piece of a distributed recording may hold no joints at all (`emptyAllowed`).
   bool IsGathering() const { return this->Gathering; }
   bool IsComplete() const { return this->Complete; }
   double TimeToRequest(const std::vector<double>& times);
-  bool Take(vtkPolyData* input, const std::vector<double>& times, bool emptyAllowed);
+  bool Take(vtkInformation* input, const std::vector<double>& times, bool emptyAllowed);
   ///@}
 
   /// Why the input was refused (empty when it was not): what and at which step.
@@ -77,10 +79,10 @@ public:
   ///@}
 
 private:
-  bool Gather(
-    vtkPolyData* input, const std::vector<double>& times, std::size_t step, bool emptyAllowed);
+  bool Gather(vtkInformation* info, vtkPolyData* input, const std::vector<double>& times,
+    std::size_t step, bool emptyAllowed);
   bool Start(vtkPolyData* input, const std::vector<double>& times, bool emptyAllowed);
-  bool TakeWhole(vtkPolyData* input);
+  bool TakeWhole(vtkInformation* input);
   bool TakeArrays(vtkPolyData* input, const std::vector<double>& times, std::size_t step);
   bool Fail(const std::string& why);
 

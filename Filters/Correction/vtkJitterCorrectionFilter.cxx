@@ -342,7 +342,7 @@ int vtkJitterCorrectionFilter::RequestData(
   vtkGatheredRecording& recording = internal.Recording;
   if (recording.IsGathering())
   {
-    if (recording.Take(input, internal.Times, group != nullptr))
+    if (recording.Take(inputVector[0]->GetInformationObject(0), internal.Times, group != nullptr))
     {
       request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
       return 1;

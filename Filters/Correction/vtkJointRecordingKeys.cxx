@@ -1,13 +1,22 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkJointRecordingKeys.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkDataObject.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
+#include "vtkInformationDoubleVectorKey.h"
+#include "vtkInformationExecutivePortKey.h"
 #include "vtkInformationIntegerVectorKey.h"
 #include "vtkInformationObjectBaseKey.h"
 #include "vtkInformationStringVectorKey.h"
+#include "vtkPointSet.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
 
 vtkInformationKeyMacro(vtkJointRecordingKeys, POSITIONS, ObjectBase);
 
@@ -50,16 +59,19 @@ void vtkJointRecordingKeys::Attach(
   info->Set(JOINTS(), first, end, total);
 }
 
-vtkDoubleArray* vtkJointRecordingKeys::Find(
+namespace
+{
+vtkDoubleArray* AttachedTo(
   vtkDataObject* data, long long steps, long long points, int& first, int& total)
 {
   vtkInformation* info = data ? data->GetInformation() : nullptr;
-  if (!info || !info->Has(POSITIONS()) || !info->Has(JOINTS()))
+  if (!info || !info->Has(vtkJointRecordingKeys::POSITIONS()) ||
+      !info->Has(vtkJointRecordingKeys::JOINTS()))
   {
     return nullptr;
   }
-  auto* positions = vtkDoubleArray::SafeDownCast(info->Get(POSITIONS()));
-  const int* joints = info->Get(JOINTS());
+  auto* positions = vtkDoubleArray::SafeDownCast(info->Get(vtkJointRecordingKeys::POSITIONS()));
+  const int* joints = info->Get(vtkJointRecordingKeys::JOINTS());
   if (!positions || positions->GetNumberOfComponents() != 3 || joints[0] < 0 ||
       joints[1] < joints[0] || joints[2] < joints[1] || joints[1] - joints[0] != points ||
       positions->GetNumberOfTuples() != steps * joints[2])
@@ -69,4 +81,66 @@ vtkDoubleArray* vtkJointRecordingKeys::Find(
   first = joints[0];
   total = joints[2];
   return positions;
+}
+
+// The same time steps announced, and the same one requested: a filter in between that
+// shifts, scales or forces time does not hand the recording on.
+bool SameTimes(vtkInformation* a, vtkInformation* b)
+{
+  vtkInformationDoubleKey* requested = vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP();
+  vtkInformationDoubleVectorKey* steps = vtkStreamingDemandDrivenPipeline::TIME_STEPS();
+  if (a->Has(requested) != b->Has(requested) || a->Has(steps) != b->Has(steps) ||
+      a->Length(steps) != b->Length(steps))
+  {
+    return false;
+  }
+  if (a->Has(requested) && a->Get(requested) != b->Get(requested))
+  {
+    return false;
+  }
+  return !a->Has(steps) ||
+         std::equal(a->Get(steps), a->Get(steps) + a->Length(steps), b->Get(steps));
+}
+
+// The information of the input of the filter that made the data of `info`, if that filter
+// has one input and handed its points object on unchanged, at the same time.
+vtkInformation* PassedThrough(vtkInformation* info)
+{
+  vtkExecutive* executive = nullptr;
+  int port = 0;
+  vtkExecutive::PRODUCER()->Get(info, executive, port);
+  vtkAlgorithm* algorithm = executive ? executive->GetAlgorithm() : nullptr;
+  if (!algorithm || algorithm->GetNumberOfInputPorts() != 1 ||
+      algorithm->GetNumberOfInputConnections(0) != 1)
+  {
+    return nullptr;
+  }
+  vtkInformation* upstream = executive->GetInputInformation(0, 0);
+  auto* here = vtkPointSet::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT()));
+  auto* there =
+    upstream ? vtkPointSet::SafeDownCast(upstream->Get(vtkDataObject::DATA_OBJECT())) : nullptr;
+  if (!here || !there || !here->GetPoints() || here->GetPoints() != there->GetPoints() ||
+      !SameTimes(info, upstream))
+  {
+    return nullptr;
+  }
+  return upstream;
+}
+} // namespace
+
+vtkDoubleArray* vtkJointRecordingKeys::Find(
+  vtkInformation* input, long long steps, long long points, int& first, int& total)
+{
+  // A few filters in between at most: a pipeline made of nothing else is not expected.
+  constexpr int MostFiltersLookedThrough = 8;
+  for (int depth = 0; input && depth <= MostFiltersLookedThrough; ++depth)
+  {
+    if (vtkDoubleArray* positions =
+          AttachedTo(input->Get(vtkDataObject::DATA_OBJECT()), steps, points, first, total))
+    {
+      return positions;
+    }
+    input = PassedThrough(input);
+  }
+  return nullptr;
 }

@@ -16,6 +16,10 @@
  *
  * The array is the producer's: read it during the request, do not keep or change it.
  *
+ * A filter in between that hands on the very same points object at the same time step
+ * (ParaView puts a pass-through filter after every source; any shallow copy does the
+ * same) leaves the recording valid: Find() looks through such filters to the producer.
+ *
  * - JOINT_NAMES(), in the producer's output pipeline information (set in
  *   RequestInformation): the name of every joint of the recording, so that a consumer can
  *   list them before any data flows (the filter's joint selection in ParaView's panel).
@@ -28,6 +32,7 @@
 class vtkDataObject;
 class vtkDataArray;
 class vtkDoubleArray;
+class vtkInformation;
 class vtkInformationIntegerVectorKey;
 class vtkInformationObjectBaseKey;
 class vtkInformationStringVectorKey;
@@ -42,10 +47,11 @@ public:
   // Attaches the whole recording to `data`: joints [first, end) of `total`.
   static void Attach(vtkDataObject* data, vtkDoubleArray* positions, int first, int end, int total);
 
-  // The whole recording attached to `data`, if it holds `steps` time steps of the data's
-  // `points` points; null otherwise. `first` and `total` say which joints the points are.
+  // The whole recording behind the data of `input` (the pipeline information of an input
+  // connection), if it holds `steps` time steps of the data's `points` points; null
+  // otherwise. `first` and `total` say which joints the points are.
   static vtkDoubleArray* Find(
-    vtkDataObject* data, long long steps, long long points, int& first, int& total);
+    vtkInformation* input, long long steps, long long points, int& first, int& total);
 };
 
 #endif

@@ -274,10 +274,10 @@ int vtkJointSequenceWriter::RequestData(
   // In one process, a recording that comes whole with its first step is written at once.
   int first = 0;
   int total = 0;
-  vtkDoubleArray* whole =
-    !group && step == 0 && problem.empty()
-      ? vtkJointRecordingKeys::Find(input, static_cast<long long>(steps), points, first, total)
-      : nullptr;
+  vtkDoubleArray* whole = !group && step == 0 && problem.empty()
+                            ? vtkJointRecordingKeys::Find(inputVector[0]->GetInformationObject(0),
+                                static_cast<long long>(steps), points, first, total)
+                            : nullptr;
   if (whole)
   {
     if (this->WriteWhole(whole, first, total) != DONE &&

@@ -2,6 +2,7 @@ add_executable(JitterFilterTests
   C3dPipelineTest.cxx
   FilterPipelineTest.cxx
   FilterGoldenTest.cxx
+  FiltersInBetweenTest.cxx
   JointArraysTest.cxx
   JointChoicesPipelineTest.cxx
   JointSequenceIOTest.cxx

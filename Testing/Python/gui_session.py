@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Run inside the real ParaView client (paraview --script=...) by test_gui_window.py:
 loads the plugin, opens the sample recording, applies Jitter Correction, colours the
-skeleton by ArtifactType at a pose with a twitch, saves a screenshot, and writes what it
-found to the result file. Arguments come through the environment (the client's own
+skeleton by ArtifactType at a pose with a twitch, saves a screenshot, counts the reader's
+executions, and writes what it found to the result file. Arguments come through the environment (the client's own
 command line is ParaView's)."""
 import json
 import os
@@ -15,6 +15,8 @@ try:
                                  SaveScreenshot, Show)
     LoadPlugin(os.environ["JITTER_PLUGIN"], ns=vars(simple))
     reader = simple.JointSequenceReader(FileName=os.environ["JITTER_SAMPLE"])
+    runs = []
+    reader.GetClientSideObject().AddObserver("StartEvent", lambda *_: runs.append(1))
     corrector = simple.JitterCorrection(Input=reader)
     pose = reader.TimestepValues[95]  # the head twitches here
     corrector.UpdatePipeline(pose)
@@ -46,6 +48,11 @@ try:
     ResetCamera()
     Render()
     SaveScreenshot(os.environ["JITTER_SCREENSHOT"], view, ImageResolution=[900, 600])
+    # Shown, played to the last pose and back: the whole recording came with one read.
+    for time in (reader.TimestepValues[-1], reader.TimestepValues[0]):
+        view.ViewTime = time
+        Render()
+    result["reader_executions"] = len(runs)
 except BaseException as error:  # reported to the test, which fails on it
     result["errors"].append(repr(error))
 finally:

@@ -4,7 +4,7 @@
 
 - through the client's own Python (gui_session.py): totals, skeleton lines, the twitch
   label at its pose, the menu category, the panel's groups, the categorical colour map and
-  its named labels, the joints' size, and a screenshot of the render view (a PNG of the
+  its named labels, the joints' size, the reader executed once, and a screenshot of the render view (a PNG of the
   requested size that is not blank);
 - through its widgets, as a user would (gui_panel_events.xml.in, played by the client's
   test player): File > Open with the Joint Sequence Reader, Filters > Temporal > Jitter
@@ -92,6 +92,7 @@ class GuiWindow(unittest.TestCase):
         self.assertEqual(len(result["colours"]), 15)
         self.assertEqual(result["point_size"], 10)
         self.assertEqual(result["reader_point_size"], 2)  # other data keep ParaView's default
+        self.assertEqual(result["reader_executions"], 1)  # not one per pose
         width, height, colours = png_pixels(SCREENSHOT)
         self.assertEqual((width, height), (900, 600))
         self.assertGreater(len(colours), 3, "the screenshot is blank")

@@ -119,6 +119,35 @@ class Proxies(unittest.TestCase):
                         for r in range(table.GetNumberOfRows()) if kinds[r] in ("jump", "twitch"))
         self.assertEqual(corrected, 226)
 
+    def count_reader_executions(self):
+        runs = []
+        self.reader.GetClientSideObject().AddObserver("StartEvent", lambda *_: runs.append(1))
+        return runs
+
+    def test_the_recording_reaches_the_filter_in_one_reader_execution(self):
+        # ParaView puts a filter of its own after every source: the whole recording must
+        # still reach the correction with the first pose, not one pose per execution.
+        runs = self.count_reader_executions()
+        self.corrector.UpdatePipeline(0.0)
+        self.assertEqual(len(runs), 1)
+        last = self.corrector.TimestepValues[-1]
+        self.corrector.UpdatePipeline(last)
+        self.corrector.VelocityThreshold = 0.5
+        self.corrector.UpdatePipeline(last)
+        self.assertEqual(len(runs), 1)
+
+    def test_saving_the_corrected_recording_runs_the_reader_once(self):
+        folder = tempfile.mkdtemp(prefix="jitter-pv-")
+        try:
+            runs = self.count_reader_executions()
+            path = os.path.join(folder, "corrected.tsv")
+            simple.SaveData(path, proxy=self.corrector)
+            self.assertEqual(len(runs), 1)
+            with open(path) as handle:
+                self.assertEqual(sum(1 for line in handle if line[:1].isdigit()), 400)
+        finally:
+            shutil.rmtree(folder)
+
     def test_invalid_threshold_gives_an_empty_output(self):
         self.corrector.VelocityThreshold = 0.0
         data = fetch_step(self.corrector, 0.0)
