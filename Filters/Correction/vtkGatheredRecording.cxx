@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGatheredRecording.h"
 
+#include "HugePages.h"
 #include "Labels.h"
 #include "vtkJointArrays.h"
 #include "vtkJointRecordingKeys.h"
@@ -161,6 +162,8 @@ bool vtkGatheredRecording::Start(
   {
     return this->Fail("not enough memory to keep the recording");
   }
+  jitter::AdviseHugePages(
+    this->GetPositions(), static_cast<std::size_t>(samples) * 3 * sizeof(double));
   this->Structure = vtkSmartPointer<vtkPolyData>::New();
   if (!input)
   {

@@ -148,8 +148,8 @@ void AtomicFile::WriteAt(std::size_t offset, const std::string& bytes)
   std::size_t done = 0;
   while (done < bytes.size())
   {
-    const ssize_t written = ::pwrite(in.Descriptor, bytes.data() + done, bytes.size() - done,
-      static_cast<off_t>(offset + done));
+    const ssize_t written = ::pwrite(
+      in.Descriptor, bytes.data() + done, bytes.size() - done, static_cast<off_t>(offset + done));
     if (written < 0)
     {
       if (errno == EINTR)

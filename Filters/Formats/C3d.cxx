@@ -8,6 +8,7 @@
 // (Intel, float storage).
 #include "AtomicFile.h"
 #include "Format.h"
+#include "HugePages.h"
 #include "JitterError.h"
 
 #include <algorithm>
@@ -734,22 +735,21 @@ public:
   UntouchedRoom(std::vector<double>& values, std::size_t count)
   {
     values.reserve(count);
-    const std::size_t huge = std::size_t(2) << 20;
-    const auto start = reinterpret_cast<std::uintptr_t>(values.data());
-    const std::uintptr_t first = (start + huge - 1) / huge * huge;
-    const std::uintptr_t end = (start + count * sizeof(double)) / huge * huge;
+    char* first = nullptr;
+    char* end = nullptr;
+    AdviseHugePages(values.data(), count * sizeof(double), &first, &end);
     if (end <= first)
     {
       return;
     }
-    ::madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
 #ifdef MADV_POPULATE_WRITE
-    const std::uintptr_t middle = first + (end - first) / 2 / huge * huge;
-    if (end - middle >= 16 * huge)
+    const std::size_t huge = HugePageBytes;
+    char* const middle = first + static_cast<std::size_t>(end - first) / 2 / huge * huge;
+    if (static_cast<std::size_t>(end - middle) >= 16 * huge)
     {
       // Fails harmlessly on a kernel without it: the pages then come as they are written.
       this->Helper = std::thread([middle, end]
-        { ::madvise(reinterpret_cast<void*>(middle), end - middle, MADV_POPULATE_WRITE); });
+        { ::madvise(middle, static_cast<std::size_t>(end - middle), MADV_POPULATE_WRITE); });
     }
 #endif
   }

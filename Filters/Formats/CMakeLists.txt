@@ -1,9 +1,11 @@
 # The VTK-free formats library: one source file per file format, each defining one Format
 # (Format.h), the registry that picks a format by content to read and by name to write
 # (FormatRegistry.h), and what the formats share (TableText.h: lines, cells, numbers and
-# errors naming the file and line; AtomicFile.h: files that appear whole or not at all).
+# errors naming the file and line; AtomicFile.h: files that appear whole or not at all;
+# Blocks.h: how long tables are parsed and formatted in parallel).
 add_library(JitterCorrectionFormats STATIC
   AtomicFile.cxx
+  Blocks.cxx
   FormatRegistry.cxx
   Skeleton.cxx
   TableText.cxx

@@ -58,6 +58,16 @@ public:
   virtual ~RecordingWriter() = default;
   // One pose: its time and 3 coordinates per joint.
   virtual void WriteRow(double time, const double* coordinates, std::size_t count) = 0;
+  // `rows` poses: pose i at times[i], its `count` coordinates from coordinates + i * stride.
+  // The same file as WriteRow pose by pose; a format may format them in parallel.
+  virtual void WriteRows(const double* times, const double* coordinates, std::size_t rows,
+    std::size_t stride, std::size_t count)
+  {
+    for (std::size_t i = 0; i < rows; ++i)
+    {
+      this->WriteRow(times[i], coordinates + i * stride, count);
+    }
+  }
   virtual void Commit() = 0;
 };
 

@@ -3,6 +3,7 @@
 
 #include "JitterError.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -33,8 +34,7 @@ TableText::TableText(std::FILE* file, std::size_t size, const std::string& sourc
   , FileDone(false)
   , FileSize(size)
 {
-  this->Buffer.reserve(BlockSize * 2);
-  this->Refill();
+  this->Refill(BlockSize);
   this->DropByteOrderMark();
 }
 
@@ -46,21 +46,33 @@ void TableText::DropByteOrderMark()
   }
 }
 
-bool TableText::Refill()
+bool TableText::Refill(std::size_t block)
 {
   if (this->FileDone)
   {
     return false;
   }
   // Keep what is not consumed yet at the front, then append a block.
+  const std::size_t kept = this->Text.size() - this->Position;
   this->Consumed += this->Position;
-  this->Buffer.erase(0, this->Position);
+  if (kept + block > this->Capacity)
+  {
+    const std::size_t capacity = std::max(kept + block, this->Capacity * 2);
+    std::unique_ptr<char[]> larger(new char[capacity]);
+    if (kept > 0)
+    {
+      std::memcpy(larger.get(), this->Text.data() + this->Position, kept);
+    }
+    this->Buffer = std::move(larger);
+    this->Capacity = capacity;
+  }
+  else if (kept > 0 && this->Position > 0)
+  {
+    std::memmove(this->Buffer.get(), this->Text.data() + this->Position, kept);
+  }
   this->Position = 0;
-  const std::size_t kept = this->Buffer.size();
-  this->Buffer.resize(kept + BlockSize);
-  const std::size_t got = std::fread(&this->Buffer[kept], 1, BlockSize, this->File);
-  this->Buffer.resize(kept + got);
-  if (got < BlockSize)
+  const std::size_t got = std::fread(this->Buffer.get() + kept, 1, block, this->File);
+  if (got < block)
   {
     if (std::ferror(this->File))
     {
@@ -69,7 +81,7 @@ bool TableText::Refill()
     }
     this->FileDone = true;
   }
-  this->Text = this->Buffer;
+  this->Text = std::string_view(this->Buffer.get(), kept + got);
   return got > 0;
 }
 
@@ -79,7 +91,7 @@ bool TableText::NextLine(std::string_view& line)
   while (end == std::string_view::npos && !this->FileDone)
   {
     const std::size_t searched = this->Text.size() - this->Position;
-    this->Refill();
+    this->Refill(BlockSize);
     end = this->Text.find('\n', searched);
   }
   if (this->Position >= this->Text.size())
@@ -97,6 +109,34 @@ bool TableText::NextLine(std::string_view& line)
   return true;
 }
 
+bool TableText::NextLines(std::string_view& lines, std::size_t atLeast)
+{
+  while (!this->FileDone && this->Text.size() - this->Position < atLeast)
+  {
+    this->Refill(std::max(atLeast, BlockSize));
+  }
+  std::size_t cut = this->Text.size();
+  while (!this->FileDone)
+  {
+    const std::string_view at = this->Text.substr(this->Position);
+    const std::size_t last = at.rfind('\n');
+    if (last != std::string_view::npos)
+    {
+      cut = this->Position + last + 1;
+      break;
+    }
+    this->Refill(std::max(at.size(), BlockSize)); // one line longer than all at hand
+    cut = this->Text.size();
+  }
+  if (this->Position >= cut)
+  {
+    return false;
+  }
+  lines = this->Text.substr(this->Position, cut - this->Position);
+  this->Position = cut;
+  return true;
+}
+
 std::string_view TableText::PeekContentLine()
 {
   std::size_t start = this->Position;
@@ -106,7 +146,7 @@ std::string_view TableText::PeekContentLine()
     if (end == std::string_view::npos && !this->FileDone)
     {
       const std::size_t offset = start - this->Position;
-      this->Refill(); // moves the unconsumed text to the front of the buffer
+      this->Refill(BlockSize); // moves the unconsumed text to the front of the buffer
       start = this->Position + offset;
       continue;
     }
@@ -141,14 +181,29 @@ bool TableText::Empty()
 
 void TableText::Fail(std::size_t line, const std::string& what) const
 {
+  FailAt(this->Name, line, what);
+}
+
+void LinePlace::Fail(std::size_t line, const std::string& what) const
+{
+  FailAt(this->Name, line, what);
+}
+
+void FailAt(const std::string& source, std::size_t line, const std::string& what)
+{
   std::ostringstream message;
-  message << this->Name << ": ";
+  message << source << ": ";
   if (line > 0)
   {
     message << "line " << line << ": ";
   }
   message << what;
   throw Error(message.str());
+}
+
+std::string TimestampOrderProblem(double value, double previous)
+{
+  return "timestamps must increase strictly, but " + Text(value) + " follows " + Text(previous);
 }
 
 bool IsBlankLine(std::string_view line)

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -30,6 +31,12 @@ public:
   // The next physical line without its end-of-line characters; false at the end. The
   // line stays valid until the next call.
   bool NextLine(std::string_view& line);
+  // The next whole lines, at least `atLeast` bytes of them unless the text ends first,
+  // with their end-of-line characters; false at the end. They stay valid until the next
+  // call. Their first line is number LineNumber() + 1: the caller, which splits them,
+  // says how many there were with SkipLineNumbers().
+  bool NextLines(std::string_view& lines, std::size_t atLeast);
+  void SkipLineNumbers(std::size_t lines) { this->Line += lines; }
   // The first line that is not blank, without consuming it; empty at the end.
   std::string_view PeekContentLine();
   // 1-based number of the line NextLine() returned last.
@@ -47,8 +54,8 @@ public:
   [[noreturn]] void Fail(std::size_t line, const std::string& what) const;
 
 private:
-  // Reads the next block of the file after the unconsumed text; false at the end of file.
-  bool Refill();
+  // Reads the next `block` bytes of the file after the unconsumed text; false at the end.
+  bool Refill(std::size_t block);
   void DropByteOrderMark();
 
   std::string_view Text; // what is at hand: all of it in memory, a window of a file
@@ -59,8 +66,33 @@ private:
   bool FileDone = true;
   std::size_t FileSize = 0;
   std::size_t Consumed = 0; // bytes of the file before Text
-  std::string Buffer;       // holds Text when reading a file
+  // Holds Text when reading a file; not zeroed before it is read into.
+  std::unique_ptr<char[]> Buffer;
+  std::size_t Capacity = 0;
 };
+
+// Where a line is, for the messages of a parser that is not reading it from a TableText
+// (a block of lines parsed apart): the same interface as TableText's.
+class LinePlace
+{
+public:
+  LinePlace(const std::string& source, std::size_t line)
+    : Name(source)
+    , Line(line)
+  {
+  }
+  std::size_t LineNumber() const { return this->Line; }
+  void SetLineNumber(std::size_t line) { this->Line = line; }
+  const std::string& Source() const { return this->Name; }
+  [[noreturn]] void Fail(std::size_t line, const std::string& what) const;
+
+private:
+  const std::string& Name;
+  std::size_t Line;
+};
+
+// Throws jitter::Error "<source>: line N: <what>" (no line part when line is 0).
+[[noreturn]] void FailAt(const std::string& source, std::size_t line, const std::string& what);
 
 bool IsBlankLine(std::string_view line);
 // Drops padding spaces (and one pair of surrounding double quotes); a tab is padding only
@@ -86,9 +118,9 @@ NumberText ParseDouble(std::string_view cell, double& value);
 
 // Shared by the parsers: a coordinate is finite, or NaN for a missing sample; anything else
 // is an error naming the line and the column. `describe` names the column, and is only
-// called for the message.
-template<typename Describe>
-double ParseCoordinate(const TableText& text, std::string_view cell, Describe describe)
+// called for the message. `text` says where the line is: a TableText or a LinePlace.
+template<typename Place, typename Describe>
+double ParseCoordinate(const Place& text, std::string_view cell, Describe describe)
 {
   double value = 0.0;
   switch (ParseDouble(cell, value))
@@ -109,22 +141,31 @@ double ParseCoordinate(const TableText& text, std::string_view cell, Describe de
   return value;
 }
 
-// A timestamp: a finite number greater than the one before.
-template<typename Describe>
+// Why a timestamp cannot follow the one before it.
+std::string TimestampOrderProblem(double value, double previous);
+
+// A timestamp: a finite number greater than the one before (`previous`, null for the first).
+template<typename Place, typename Describe>
 double ParseTimestamp(
-  const TableText& text, std::string_view cell, Describe describe, const std::vector<double>& times)
+  const Place& text, std::string_view cell, Describe describe, const double* previous)
 {
   const double value = ParseCoordinate(text, cell, describe);
   if (value != value)
   {
     text.Fail(text.LineNumber(), describe() + ": the timestamp is not a number");
   }
-  if (!times.empty() && !(value > times.back()))
+  if (previous && !(value > *previous))
   {
-    text.Fail(text.LineNumber(),
-      "timestamps must increase strictly, but " + Text(value) + " follows " + Text(times.back()));
+    text.Fail(text.LineNumber(), TimestampOrderProblem(value, *previous));
   }
   return value;
+}
+
+template<typename Place, typename Describe>
+double ParseTimestamp(
+  const Place& text, std::string_view cell, Describe describe, const std::vector<double>& times)
+{
+  return ParseTimestamp(text, cell, describe, times.empty() ? nullptr : &times.back());
 }
 
 } // namespace detail

@@ -3,8 +3,10 @@
 // `key<TAB>value` metadata lines, a `Timestamp <Joint>_X <Joint>_Y <Joint>_Z ...` header
 // (tab or comma separated), then one row per pose.
 #include "AtomicFile.h"
+#include "Blocks.h"
 #include "Format.h"
 #include "FormatRegistry.h"
+#include "HugePages.h"
 #include "JitterError.h"
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <set>
 
 namespace jitter
@@ -206,64 +209,268 @@ private:
     return name + this->Table.JointNames[(column - 1) / 3] + axes[(column - 1) % 3] + ")";
   }
 
-  void ReadRows()
+  // Lines of rows parsed apart: a chunk of the text is cut into blocks at line ends, each
+  // block's rows are counted, then parsed into their place, blocks perhaps at once.
+  struct RowBlock
+  {
+    std::string_view Text; // whole lines
+    std::size_t Lines = 0;
+    std::size_t Rows = 0;
+    std::size_t FirstLine = 0; // the number of its first line
+    std::size_t FirstRow = 0;  // the index of its first row in the table
+    // The first error in the block, if any.
+    bool Failed = false;
+    std::size_t ErrorLine = 0;
+    std::string Error;
+    // The line of the block's first row, and whether its timestamp was read: the order of
+    // the timestamps across blocks is checked once all are parsed.
+    std::size_t FirstRowLine = 0;
+    bool FirstTimeRead = false;
+  };
+
+  static constexpr std::size_t ChunkBytes = std::size_t(8) << 20;
+  static constexpr std::size_t BlockBytes = std::size_t(256) << 10;
+
+  static void CutIntoBlocks(std::string_view chunk, std::vector<RowBlock>& blocks)
+  {
+    blocks.clear();
+    std::size_t start = 0;
+    while (start < chunk.size())
+    {
+      std::size_t stop = start + BlockBytes;
+      if (stop >= chunk.size())
+      {
+        stop = chunk.size();
+      }
+      else
+      {
+        const std::size_t end = chunk.find('\n', stop);
+        stop = end == std::string_view::npos ? chunk.size() : end + 1;
+      }
+      blocks.emplace_back();
+      blocks.back().Text = chunk.substr(start, stop - start);
+      start = stop;
+    }
+  }
+
+  // Calls each(line) for every line of `text`, without its end-of-line characters.
+  template<typename Each>
+  static void ForEachLine(std::string_view text, Each each)
+  {
+    std::size_t start = 0;
+    while (start < text.size())
+    {
+      const void* found = std::memchr(text.data() + start, '\n', text.size() - start);
+      const std::size_t end =
+        found ? static_cast<std::size_t>(static_cast<const char*>(found) - text.data())
+              : text.size();
+      std::string_view line = text.substr(start, end - start);
+      if (!line.empty() && line.back() == '\r')
+      {
+        line.remove_suffix(1);
+      }
+      each(line);
+      start = end + 1;
+    }
+  }
+
+  static bool IsBlankRow(std::string_view line)
+  {
+    const char first = line.empty() ? ' ' : line.front();
+    return (first == ' ' || first == '\t' || first == '\r') && IsBlankLine(line);
+  }
+
+  static void CountRows(RowBlock& block)
+  {
+    ForEachLine(block.Text,
+      [&block](std::string_view line)
+      {
+        ++block.Lines;
+        block.Rows += IsBlankRow(line) ? 0 : 1;
+      });
+  }
+
+  // A row whose cells are plain numbers between single separators, as written by the
+  // writers of tables: parsed without trimming. False for anything else, left to ParseRow.
+  bool ParseRowFast(
+    std::string_view line, double* time, double* coordinates, const double* previous) const
   {
     const char delimiter = this->Table.Delimiter;
     const std::size_t expected = 1 + 3 * this->Table.Joints();
+    const char* at = line.data();
+    const char* const end = at + line.size();
+    for (std::size_t column = 0; column < expected; ++column)
+    {
+      double value = 0.0;
+      const auto [stop, error] = std::from_chars(at, end, value);
+      const bool last = column + 1 == expected;
+      if (error != std::errc() || stop == at ||
+          (last ? stop != end : (stop == end || *stop != delimiter)))
+      {
+        return false;
+      }
+      if (value - value != 0.0 && value == value)
+      {
+        return false; // infinite: ParseRow says so
+      }
+      if (column == 0)
+      {
+        if (value != value || (previous && !(value > *previous)))
+        {
+          return false;
+        }
+        *time = value;
+      }
+      else
+      {
+        coordinates[column - 1] = value;
+      }
+      at = stop + 1;
+    }
+    return true;
+  }
+
+  // Any row: cells trimmed, every problem reported with its line and column.
+  void ParseRow(const LinePlace& place, std::string_view line, double* time, double* coordinates,
+    const double* previous, bool& timeRead) const
+  {
+    const char delimiter = this->Table.Delimiter;
+    const std::size_t expected = 1 + 3 * this->Table.Joints();
+    std::size_t column = 0;
+    std::size_t start = 0;
+    while (true)
+    {
+      const std::size_t next = line.find(delimiter, start);
+      const std::string_view cell = Trim(
+        line.substr(start, next == std::string_view::npos ? std::string_view::npos : next - start),
+        delimiter);
+      if (column >= expected)
+      {
+        place.Fail(place.LineNumber(), "expected " + std::to_string(expected) +
+                                         " cells (Timestamp and 3 per joint), found more");
+      }
+      auto describe = [this, column] { return this->ColumnName(column); };
+      if (column == 0)
+      {
+        *time = ParseTimestamp(place, cell, describe, previous);
+        timeRead = true;
+      }
+      else
+      {
+        coordinates[column - 1] = ParseCoordinate(place, cell, describe);
+      }
+      ++column;
+      if (next == std::string_view::npos)
+      {
+        break;
+      }
+      start = next + 1;
+    }
+    if (column != expected)
+    {
+      place.Fail(place.LineNumber(), "expected " + std::to_string(expected) +
+                                       " cells (Timestamp and 3 per joint), found " +
+                                       std::to_string(column));
+    }
+  }
+
+  void ParseBlock(RowBlock& block)
+  {
+    const std::size_t width = 3 * this->Table.Joints();
+    LinePlace place(this->Text.Source(), block.FirstLine);
+    std::size_t row = block.FirstRow;
+    try
+    {
+      ForEachLine(block.Text,
+        [&](std::string_view line)
+        {
+          if (!IsBlankRow(line))
+          {
+            const bool first = row == block.FirstRow;
+            double* time = this->Table.Times.data() + row;
+            double* coordinates = this->Table.Positions.data() + row * width;
+            // The block's first row is checked against the one before once all are read.
+            const double* previous = first ? nullptr : time - 1;
+            if (first)
+            {
+              block.FirstRowLine = place.LineNumber();
+            }
+            bool otherRow = false;
+            bool& timeRead = first ? block.FirstTimeRead : otherRow;
+            if (this->ParseRowFast(line, time, coordinates, previous))
+            {
+              timeRead = true;
+            }
+            else
+            {
+              this->ParseRow(place, line, time, coordinates, previous, timeRead);
+            }
+            ++row;
+          }
+          place.SetLineNumber(place.LineNumber() + 1);
+        });
+    }
+    catch (const Error& error)
+    {
+      block.Failed = true;
+      block.ErrorLine = place.LineNumber();
+      block.Error = error.what();
+    }
+  }
+
+  void ReadRows()
+  {
+    const std::size_t width = 3 * this->Table.Joints();
     // A rough row count from the size of the rest keeps reallocation rare.
     const std::size_t guess =
-      std::min<std::size_t>(this->Text.BytesLeft() / (expected * 8 + 1), std::size_t(1) << 24);
+      std::min<std::size_t>(this->Text.BytesLeft() / ((width + 1) * 8 + 1), std::size_t(1) << 24);
     this->Table.Times.reserve(guess);
-    this->Table.Positions.reserve(guess * (expected - 1));
-    std::string_view line;
-    while (this->Text.NextLine(line))
+    this->Table.Positions.reserve(guess * width);
+    AdviseHugePages(this->Table.Positions.data(), guess * width * sizeof(double));
+    std::vector<RowBlock> blocks;
+    std::string_view chunk;
+    while (this->Text.NextLines(chunk, ChunkBytes))
     {
-      if (IsBlankLine(line))
+      CutIntoBlocks(chunk, blocks);
+      RunBlocks(blocks.size(), [&blocks](std::size_t b) { CountRows(blocks[b]); });
+      std::size_t line = this->Text.LineNumber() + 1;
+      std::size_t rows = this->Table.Times.size();
+      for (RowBlock& block : blocks)
       {
-        continue;
+        block.FirstLine = line;
+        block.FirstRow = rows;
+        line += block.Lines;
+        rows += block.Rows;
       }
-      std::size_t column = 0;
-      std::size_t start = 0;
-      while (true)
-      {
-        const std::size_t next = line.find(delimiter, start);
-        const std::string_view cell =
-          Trim(line.substr(
-                 start, next == std::string_view::npos ? std::string_view::npos : next - start),
-            delimiter);
-        if (column >= expected)
-        {
-          this->Text.Fail(
-            this->Text.LineNumber(), "expected " + std::to_string(expected) +
-                                       " cells (Timestamp and 3 per joint), found more");
-        }
-        auto describe = [this, column] { return this->ColumnName(column); };
-        if (column == 0)
-        {
-          this->Table.Times.push_back(
-            ParseTimestamp(this->Text, cell, describe, this->Table.Times));
-        }
-        else
-        {
-          this->Table.Positions.push_back(ParseCoordinate(this->Text, cell, describe));
-        }
-        ++column;
-        if (next == std::string_view::npos)
-        {
-          break;
-        }
-        start = next + 1;
-      }
-      if (column != expected)
-      {
-        this->Text.Fail(this->Text.LineNumber(), "expected " + std::to_string(expected) +
-                                                   " cells (Timestamp and 3 per joint), found " +
-                                                   std::to_string(column));
-      }
+      this->Text.SkipLineNumbers(line - (this->Text.LineNumber() + 1));
+      this->Table.Times.resize(rows);
+      this->Table.Positions.resize(rows * width);
+      RunBlocks(blocks.size(), [this, &blocks](std::size_t b) { this->ParseBlock(blocks[b]); });
+      this->ReportFirstProblem(blocks);
     }
     if (this->Table.Times.empty())
     {
       this->Text.Fail(this->HeaderLine, "the header is not followed by any data row");
+    }
+  }
+
+  // The first problem in the file's order, as reading the rows one by one would meet it:
+  // a block's first timestamp not after the one before comes before the rest of its row.
+  void ReportFirstProblem(const std::vector<RowBlock>& blocks) const
+  {
+    const std::vector<double>& times = this->Table.Times;
+    for (const RowBlock& block : blocks)
+    {
+      if (block.FirstTimeRead && block.FirstRow > 0 &&
+          !(times[block.FirstRow] > times[block.FirstRow - 1]))
+      {
+        this->Text.Fail(block.FirstRowLine,
+          TimestampOrderProblem(times[block.FirstRow], times[block.FirstRow - 1]));
+      }
+      if (block.Failed)
+      {
+        throw Error(block.Error);
+      }
     }
   }
 
@@ -468,12 +675,20 @@ void AppendRow(std::string& out, double time, double perSecond, const double* co
   std::size_t count, char delimiter)
 {
   AppendTime(out, time, perSecond);
+  // Room for the longest numbers, written in place, then cut to what they took: one
+  // resize a row rather than an append a number.
+  constexpr std::size_t LongestNumber = 24; // "-2.2250738585072014e-308"
+  const std::size_t start = out.size();
+  out.resize(start + count * (LongestNumber + 1) + 1);
+  char* at = out.data() + start;
+  char* const end = out.data() + out.size();
   for (std::size_t i = 0; i < count; ++i)
   {
-    out += delimiter;
-    AppendNumber(out, coordinates[i]);
+    *at++ = delimiter;
+    at = std::to_chars(at, end, coordinates[i]).ptr;
   }
-  out += '\n';
+  *at++ = '\n';
+  out.resize(static_cast<std::size_t>(at - out.data()));
 }
 
 bool EndsWith(const std::string& text, const std::string& suffix)
@@ -506,12 +721,47 @@ public:
     this->File.Wrote();
   }
 
+  void WriteRows(const double* times, const double* coordinates, std::size_t rows,
+    std::size_t stride, std::size_t count) override
+  {
+    // Blocks of rows formatted apart, perhaps at once, then written in order: a batch of
+    // them at a time, so that the text held stays small.
+    constexpr std::size_t BlockBytes = std::size_t(512) << 10;
+    constexpr std::size_t BlocksPerBatch = 16;
+    const std::size_t rowsPerBlock = std::max<std::size_t>(1, BlockBytes / (24 * (count + 1)));
+    this->Blocks.resize(BlocksPerBatch);
+    for (std::size_t done = 0; done < rows;)
+    {
+      const std::size_t batchRows = std::min(rows - done, rowsPerBlock * BlocksPerBatch);
+      const std::size_t blocks = (batchRows + rowsPerBlock - 1) / rowsPerBlock;
+      RunBlocks(blocks,
+        [&, done](std::size_t b)
+        {
+          std::string& text = this->Blocks[b];
+          text.clear();
+          const std::size_t from = done + b * rowsPerBlock;
+          const std::size_t to = std::min(done + batchRows, from + rowsPerBlock);
+          for (std::size_t r = from; r < to; ++r)
+          {
+            AppendRow(
+              text, times[r], this->PerSecond, coordinates + r * stride, count, this->Delimiter);
+          }
+        });
+      for (std::size_t b = 0; b < blocks; ++b)
+      {
+        this->File.WriteText(this->Blocks[b]);
+      }
+      done += batchRows;
+    }
+  }
+
   void Commit() override { this->File.Commit(); }
 
 private:
   AtomicFile File;
   char Delimiter;
   double PerSecond;
+  std::vector<std::string> Blocks; // formatted rows, reused from batch to batch
 };
 
 bool ClaimsWideTable(std::string_view head)

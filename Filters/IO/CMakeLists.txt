@@ -3,5 +3,9 @@
 vtk_module_add_module(JitterCorrection::IO
   CLASSES
     vtkJointSequenceReader
-    vtkJointSequenceWriter)
+    vtkJointSequenceWriter
+  SOURCES
+    SmpBlocks.cxx
+  PRIVATE_HEADERS
+    SmpBlocks.h)
 vtk_module_link(JitterCorrection::IO PRIVATE JitterCorrectionFormats jitter_warnings)

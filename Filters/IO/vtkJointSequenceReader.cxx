@@ -5,6 +5,7 @@
 #include "JitterError.h"
 #include "ProcessGroup.h"
 #include "Skeleton.h"
+#include "SmpBlocks.h"
 #include "TimeSteps.h"
 #include "Units.h"
 #include "vtkJointArrays.h"
@@ -15,8 +16,10 @@
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkInformationObjectBaseKey.h"
 #include "vtkInformationStringVectorKey.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -32,6 +35,41 @@ vtkStandardNewMacro(vtkJointSequenceReader);
 static_assert(
   vtkJointSequenceReader::HUNDRED_NANOSECONDS == static_cast<int>(jitter::NumberOfTimeUnits),
   "the time units differ from the core's (0 is Auto, then the core's table)");
+
+namespace
+{
+// The positions as parsed, kept alive by the array that wraps them (through the array's
+// information) rather than copied into it: the array may outlive the reader's table,
+// held by a consumer.
+class ParsedPositions : public vtkObject
+{
+public:
+  static ParsedPositions* New();
+  vtkTypeMacro(ParsedPositions, vtkObject);
+  std::vector<double> Values;
+};
+vtkStandardNewMacro(ParsedPositions);
+
+vtkInformationObjectBaseKey* ParsedPositionsKey()
+{
+  // Never deleted, as vtkJointRecordingKeys' own keys.
+  static auto* const key =
+    new vtkInformationObjectBaseKey("PARSED_POSITIONS", "vtkJointSequenceReader");
+  return key;
+}
+
+// An array of the table's positions, which it takes from the table without a copy.
+vtkSmartPointer<vtkDoubleArray> PositionArray(std::vector<double>& positions)
+{
+  vtkNew<ParsedPositions> owner;
+  owner->Values.swap(positions);
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetNumberOfComponents(3);
+  array->SetArray(owner->Values.data(), static_cast<vtkIdType>(owner->Values.size()), 1);
+  array->GetInformation()->Set(ParsedPositionsKey(), owner);
+  return array;
+}
+} // namespace
 
 struct vtkJointSequenceReader::Internals
 {
@@ -106,6 +144,7 @@ vtkJointSequenceReader::vtkJointSequenceReader()
   : Internal(new Internals)
 {
   this->SetNumberOfInputPorts(0);
+  jitter::RunFormatBlocksWithSmpTools();
 }
 
 //------------------------------------------------------------------------------
@@ -184,20 +223,7 @@ int vtkJointSequenceReader::RequestInformation(
     return 1;
   }
   jitter::JointTable& table = internal.Table;
-  const auto samples = static_cast<vtkIdType>(table.Poses() * table.Joints());
-  internal.Positions = vtkSmartPointer<vtkDoubleArray>::New();
-  internal.Positions->SetNumberOfComponents(3);
-  internal.Positions->SetNumberOfTuples(samples);
-  if (internal.Positions->GetNumberOfTuples() != samples) // the allocation failed
-  {
-    internal.Positions = nullptr;
-    internal.Table = jitter::JointTable();
-    vtkErrorMacro(<< this->FileName << ": not enough memory to read the file");
-    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
-    return 1;
-  }
-  std::copy(table.Positions.begin(), table.Positions.end(), internal.Positions->GetPointer(0));
-  std::vector<double>().swap(table.Positions); // kept once, in the array
+  internal.Positions = PositionArray(table.Positions); // kept once, in the array
 
   internal.LengthUnit = vtkSmartPointer<vtkStringArray>::New();
   internal.LengthUnit->SetName(vtkJointArrays::LengthUnit);

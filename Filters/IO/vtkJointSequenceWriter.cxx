@@ -5,6 +5,7 @@
 #include "JitterError.h"
 #include "JointTable.h"
 #include "ProcessGroup.h"
+#include "SmpBlocks.h"
 #include "Units.h"
 #include "vtkJointArrays.h"
 #include "vtkJointRecordingKeys.h"
@@ -96,6 +97,7 @@ vtkJointSequenceWriter::vtkJointSequenceWriter()
   : Controller(vtkMultiProcessController::GetGlobalController())
   , Internal(new Internals)
 {
+  jitter::RunFormatBlocksWithSmpTools();
 }
 
 //------------------------------------------------------------------------------
@@ -332,15 +334,9 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteWhole(
 {
   Internals& internal = *this->Internal;
   const std::size_t steps = std::max<std::size_t>(internal.Times.size(), 1);
-  const double* all = positions->GetPointer(0);
-  StepOutcome decision = GO_ON;
-  for (std::size_t step = 0; decision == GO_ON; ++step)
-  {
-    const double* row =
-      all + (step * static_cast<std::size_t>(total) + static_cast<std::size_t>(first)) * 3;
-    decision = this->WriteRow(step, steps, row, internal.Joints * 3);
-  }
-  return decision;
+  const double* all = positions->GetPointer(0) + static_cast<std::size_t>(first) * 3;
+  return this->WriteRows(
+    0, steps, steps, all, static_cast<std::size_t>(total) * 3, internal.Joints * 3);
 }
 
 //------------------------------------------------------------------------------
@@ -366,12 +362,13 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteStep(
     }
     internal.Row.insert(internal.Row.end(), piece + 1, piece + internal.Lengths[p]);
   }
-  return this->WriteRow(step, steps, internal.Row.data(), internal.Row.size());
+  return this->WriteRows(
+    step, 1, steps, internal.Row.data(), internal.Row.size(), internal.Row.size());
 }
 
 //------------------------------------------------------------------------------
-vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteRow(
-  std::size_t step, std::size_t steps, const double* row, std::size_t count)
+vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteRows(std::size_t step,
+  std::size_t rows, std::size_t steps, const double* row, std::size_t stride, std::size_t count)
 {
   Internals& internal = *this->Internal;
   const std::string file = this->FileName ? this->FileName : "";
@@ -387,8 +384,15 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteRow(
       }
       internal.File = jitter::OpenRecordingWriter(file, internal.Description);
     }
-    internal.File->WriteRow(internal.Times.empty() ? 0.0 : internal.Times[step], row, count);
-    if (step + 1 < steps)
+    if (internal.Times.empty())
+    {
+      internal.File->WriteRow(0.0, row, count);
+    }
+    else
+    {
+      internal.File->WriteRows(internal.Times.data() + step, row, rows, stride, count);
+    }
+    if (step + rows < steps)
     {
       return GO_ON;
     }

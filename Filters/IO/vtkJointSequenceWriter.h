@@ -95,9 +95,10 @@ private:
   };
   // Writes the gathered step (on the first process).
   StepOutcome WriteStep(std::size_t step, std::size_t steps);
-  // Writes one row of `count` coordinates (the header before the first, the file made
-  // whole after the last).
-  StepOutcome WriteRow(std::size_t step, std::size_t steps, const double* row, std::size_t count);
+  // Writes `rows` rows from `step` on, row i's `count` coordinates at row + i * stride (the
+  // header before the first step, the file made whole after the last).
+  StepOutcome WriteRows(std::size_t step, std::size_t rows, std::size_t steps, const double* row,
+    std::size_t stride, std::size_t count);
   // Writes every step of a recording that came whole (vtkJointRecordingKeys): DONE or
   // FAILED.
   StepOutcome WriteWhole(vtkDoubleArray* positions, int first, int total);

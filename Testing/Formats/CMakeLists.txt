@@ -1,4 +1,5 @@
 add_executable(JitterFormatsTests
+  BlockParsingTest.cxx
   C3dTest.cxx
   FormatRegistryTest.cxx
   FormatsTest.cxx
