@@ -61,7 +61,7 @@ TEST(FormatRegistry, ContentTellsTheFormat)
   EXPECT_EQ(ClaimedBy(wrongKey), "c3d");
   wrongKey[512 + 3] = 87;
   EXPECT_EQ(ClaimedBy(wrongKey), "none");
-  EXPECT_EQ(ClaimedBy("2P"), "none");                      // text starting like a C3D's bytes
+  EXPECT_EQ(ClaimedBy("2P"), "none");                     // text starting like a C3D's bytes
   EXPECT_EQ(ClaimedBy(std::string("\tPUVT", 5)), "none"); // a table's empty first key
 }
 
