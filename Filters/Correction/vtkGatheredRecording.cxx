@@ -88,8 +88,7 @@ double vtkGatheredRecording::TimeToRequest(const std::vector<double>& times)
 bool vtkGatheredRecording::Take(
   vtkInformation* info, const std::vector<double>& times, bool emptyAllowed)
 {
-  vtkPolyData* input = vtkPolyData::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT()));
-  const bool taken = this->Gather(info, input, times, this->NextStep, emptyAllowed);
+  const bool taken = this->Gather(info, times, this->NextStep, emptyAllowed);
   if (taken && !this->Source && ++this->NextStep < times.size())
   {
     return true;
@@ -100,9 +99,10 @@ bool vtkGatheredRecording::Take(
 }
 
 //------------------------------------------------------------------------------
-bool vtkGatheredRecording::Gather(vtkInformation* info, vtkPolyData* input,
-  const std::vector<double>& times, std::size_t step, bool emptyAllowed)
+bool vtkGatheredRecording::Gather(
+  vtkInformation* info, const std::vector<double>& times, std::size_t step, bool emptyAllowed)
 {
+  vtkPolyData* input = vtkPolyData::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT()));
   const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
   if (step == 0)
   {

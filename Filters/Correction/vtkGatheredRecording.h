@@ -79,8 +79,8 @@ public:
   ///@}
 
 private:
-  bool Gather(vtkInformation* info, vtkPolyData* input, const std::vector<double>& times,
-    std::size_t step, bool emptyAllowed);
+  bool Gather(
+    vtkInformation* info, const std::vector<double>& times, std::size_t step, bool emptyAllowed);
   bool Start(vtkPolyData* input, const std::vector<double>& times, bool emptyAllowed);
   bool TakeWhole(vtkInformation* input);
   bool TakeArrays(vtkPolyData* input, const std::vector<double>& times, std::size_t step);

@@ -220,7 +220,6 @@ private:
     std::size_t FirstRow = 0;  // the index of its first row in the table
     // The first error in the block, if any.
     bool Failed = false;
-    std::size_t ErrorLine = 0;
     std::string Error;
     // The line of the block's first row, and whether its timestamp was read: the order of
     // the timestamps across blocks is checked once all are parsed.
@@ -413,7 +412,6 @@ private:
     catch (const Error& error)
     {
       block.Failed = true;
-      block.ErrorLine = place.LineNumber();
       block.Error = error.what();
     }
   }
@@ -671,13 +669,15 @@ void AppendTime(std::string& out, double seconds, double perSecond)
   AppendNumber(out, inUnit);
 }
 
+// The longest shortest-round-trip text of a double: "-2.2250738585072014e-308".
+constexpr std::size_t LongestNumber = 24;
+
 void AppendRow(std::string& out, double time, double perSecond, const double* coordinates,
   std::size_t count, char delimiter)
 {
   AppendTime(out, time, perSecond);
   // Room for the longest numbers, written in place, then cut to what they took: one
   // resize a row rather than an append a number.
-  constexpr std::size_t LongestNumber = 24; // "-2.2250738585072014e-308"
   const std::size_t start = out.size();
   out.resize(start + count * (LongestNumber + 1) + 1);
   char* at = out.data() + start;
@@ -728,7 +728,8 @@ public:
     // them at a time, so that the text held stays small.
     constexpr std::size_t BlockBytes = std::size_t(512) << 10;
     constexpr std::size_t BlocksPerBatch = 16;
-    const std::size_t rowsPerBlock = std::max<std::size_t>(1, BlockBytes / (24 * (count + 1)));
+    const std::size_t rowsPerBlock =
+      std::max<std::size_t>(1, BlockBytes / ((LongestNumber + 1) * (count + 1)));
     this->Blocks.resize(BlocksPerBatch);
     for (std::size_t done = 0; done < rows;)
     {

@@ -3,6 +3,7 @@
 // filter after every source: the recording must still come whole with the first step
 // through it, and must not through a filter that changes the points or the time.
 #include "GoldenCases.h"
+#include "PipelineTestUtilities.h"
 #include "vtkJitterCorrectionFilter.h"
 #include "vtkJointSequenceReader.h"
 
@@ -92,13 +93,7 @@ protected:
 };
 vtkStandardNewMacro(PassOn);
 
-class ExecutionCounter : public vtkCommand
-{
-public:
-  static ExecutionCounter* New() { return new ExecutionCounter; }
-  void Execute(vtkObject*, unsigned long, void*) override { ++this->Count; }
-  int Count = 0;
-};
+using jitter_testing::ExecutionCounter;
 
 // Every point of the filter's output at each of `times`, in order.
 std::vector<double> Trajectories(vtkAlgorithm* filter, const std::vector<double>& times)

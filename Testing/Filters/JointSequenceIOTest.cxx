@@ -383,17 +383,7 @@ TEST(JointSequenceWriter, FailureLeavesNoFileAndKeepsAnExistingOne)
 
 } // namespace
 
-namespace
-{
-// Counts the executions of an algorithm (its RequestData passes).
-class ExecutionCounter : public vtkCommand
-{
-public:
-  static ExecutionCounter* New() { return new ExecutionCounter; }
-  void Execute(vtkObject*, unsigned long, void*) override { ++this->Count; }
-  int Count = 0;
-};
-} // namespace
+using jitter_testing::ExecutionCounter;
 
 TEST(JointSequenceIO, TheWholeRecordingPassesInOneExecution)
 {

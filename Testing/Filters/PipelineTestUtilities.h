@@ -43,6 +43,15 @@ protected:
 // and interp1d_cubic are the linear and cubic methods.
 bool ConfigureForCase(vtkAlgorithm* jitterCorrectionFilter, const GoldenCase& c);
 
+// Counts the events it observes: an algorithm's StartEvent, its executions.
+class ExecutionCounter : public vtkCommand
+{
+public:
+  static ExecutionCounter* New() { return new ExecutionCounter; }
+  void Execute(vtkObject*, unsigned long, void*) override { ++this->Count; }
+  int Count = 0;
+};
+
 class MessageObserver : public vtkCommand
 {
 public:
