@@ -64,4 +64,15 @@ std::size_t UndoLog::Size() const
   return size;
 }
 
+std::vector<UndoEntry> UndoLog::Entries() const
+{
+  std::vector<UndoEntry> entries;
+  entries.reserve(this->Size());
+  for (std::size_t b = 0; b < this->Used; ++b)
+  {
+    entries.insert(entries.end(), this->Blocks[b].begin(), this->Blocks[b].end());
+  }
+  return entries;
+}
+
 } // namespace jitter

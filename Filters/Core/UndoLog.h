@@ -28,6 +28,8 @@ public:
   // keeping its memory for the next correction (a property change corrects again).
   void Restore(double* positions);
   std::size_t Size() const;
+  // Every entry, in the order they were added.
+  std::vector<UndoEntry> Entries() const;
 
 private:
   static constexpr std::size_t BlockEntries = 1 << 14;

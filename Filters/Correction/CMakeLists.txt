@@ -7,9 +7,10 @@ vtk_module_add_module(JitterCorrection::Filters
     vtkJointArrays
     vtkJointRecordingKeys
   # The whole input of the filter, gathered from its time steps.
-  SOURCES ProcessGroup.cxx vtkGatheredRecording.cxx
+  SOURCES ExecutionProgress.cxx ProcessGroup.cxx vtkGatheredRecording.cxx
   HEADERS ProcessGroup.h
-  PRIVATE_HEADERS vtkGatheredRecording.h)
+  # Used by JitterCorrection::IO's sources too, never by a header of either module.
+  PRIVATE_HEADERS ExecutionProgress.h vtkGatheredRecording.h)
 # The core is an implementation detail of the module: its headers are not part of the
 # module's interface, so it is linked privately.
 vtk_module_link(JitterCorrection::Filters PRIVATE JitterCorrectionCore jitter_warnings)

@@ -57,6 +57,8 @@ void vtkGatheredRecording::Forget()
   this->PointArrays.clear();
   this->Source = nullptr;
   this->Undo = jitter::UndoLog();
+  this->UndoBySample.clear();
+  this->UndoSorted = false;
 }
 
 //------------------------------------------------------------------------------
@@ -278,6 +280,7 @@ jitter::UndoLog* vtkGatheredRecording::UndoLogToFill()
 void vtkGatheredRecording::KeepUndo(jitter::UndoLog& entries)
 {
   this->Undo.Take(entries);
+  this->UndoSorted = false;
 }
 
 //------------------------------------------------------------------------------
@@ -290,6 +293,8 @@ void vtkGatheredRecording::Restore(const std::vector<std::uint8_t>& labels)
   if (!this->Source)
   {
     this->Undo.Restore(this->GetPositions());
+    this->UndoBySample.clear();
+    this->UndoSorted = false;
     return;
   }
   // A correction changes only the samples it labels so: they are copied back.
@@ -310,6 +315,50 @@ void vtkGatheredRecording::Restore(const std::vector<std::uint8_t>& labels)
         std::copy_n(
           source + (p * this->SourceTotal + this->SourceFirst + j) * 3, 3, target + i * 3);
       }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkGatheredRecording::CopyInputStep(
+  std::size_t step, const std::vector<std::uint8_t>& labels, double* positions) const
+{
+  const auto joints = static_cast<std::size_t>(this->Joints);
+  const std::size_t first = step * joints;
+  std::copy_n(this->GetPositions() + first * 3, joints * 3, positions);
+  if (labels.size() != this->Poses * joints)
+  {
+    return; // nothing corrected
+  }
+  if (this->Source)
+  {
+    const double* source = this->Source->GetPointer(0);
+    for (std::size_t j = 0; j < joints; ++j)
+    {
+      if (jitter::IsChanged(labels[first + j]))
+      {
+        std::copy_n(
+          source + (step * this->SourceTotal + this->SourceFirst + j) * 3, 3, positions + j * 3);
+      }
+    }
+    return;
+  }
+  if (!this->UndoSorted)
+  {
+    // A sample is logged once, when first changed; stable, so that the first entry of a
+    // sample is its original in any case.
+    this->UndoBySample = this->Undo.Entries();
+    std::stable_sort(this->UndoBySample.begin(), this->UndoBySample.end(),
+      [](const jitter::UndoEntry& a, const jitter::UndoEntry& b) { return a.Sample < b.Sample; });
+    this->UndoSorted = true;
+  }
+  auto entry = std::lower_bound(this->UndoBySample.begin(), this->UndoBySample.end(), first,
+    [](const jitter::UndoEntry& e, std::size_t sample) { return e.Sample < sample; });
+  for (; entry != this->UndoBySample.end() && entry->Sample < first + joints; ++entry)
+  {
+    if (entry == this->UndoBySample.begin() || (entry - 1)->Sample != entry->Sample)
+    {
+      std::copy_n(entry->Original, 3, positions + (entry->Sample - first) * 3);
     }
   }
 }

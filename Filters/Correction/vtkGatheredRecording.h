@@ -44,6 +44,7 @@ public:
   /// A piece of a distributed recording may hold no joints at all (`emptyAllowed`).
   bool IsGathering() const { return this->Gathering; }
   bool IsComplete() const { return this->Complete; }
+  std::size_t StepsTaken() const { return this->NextStep; }
   double TimeToRequest(const std::vector<double>& times);
   bool Take(vtkInformation* input, const std::vector<double>& times, bool emptyAllowed);
   ///@}
@@ -76,6 +77,10 @@ public:
   jitter::UndoLog* UndoLogToFill();
   void KeepUndo(jitter::UndoLog& entries);
   void Restore(const std::vector<std::uint8_t>& labels);
+  /// The input's positions at `step`, 3 per joint, as they were before the correction
+  /// that gave `labels`: the corrected samples' originals, from where Restore() takes them.
+  void CopyInputStep(
+    std::size_t step, const std::vector<std::uint8_t>& labels, double* positions) const;
   ///@}
 
 private:
@@ -112,6 +117,9 @@ private:
   std::size_t SourceFirst = 0;
   std::size_t SourceTotal = 0;
   jitter::UndoLog Undo;
+  // The undo log by sample, for CopyInputStep(): made when first needed after a correction.
+  mutable std::vector<jitter::UndoEntry> UndoBySample;
+  mutable bool UndoSorted = false;
 };
 
 #endif

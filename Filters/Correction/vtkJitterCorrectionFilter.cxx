@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkJitterCorrectionFilter.h"
 
+#include "ExecutionProgress.h"
 #include "InPlaceCorrection.h"
 #include "JitterError.h"
 #include "JointChoices.h"
@@ -138,6 +139,13 @@ std::string RecordCorrection(vtkDataObject* input, const jitter::Parameters& par
 
 struct vtkJitterCorrectionFilter::Internals
 {
+  explicit Internals(vtkAlgorithm* self)
+    : Execution(self)
+  {
+  }
+  jitter::ExecutionProgress Execution;
+  jitter::Progress Taking; // while the input is taken in step by step
+
   // What upstream announced.
   bool Temporal = false;
   std::vector<double> Times;
@@ -206,7 +214,7 @@ struct vtkJitterCorrectionFilter::Internals
 //------------------------------------------------------------------------------
 vtkJitterCorrectionFilter::vtkJitterCorrectionFilter()
   : Controller(vtkMultiProcessController::GetGlobalController())
-  , Internal(new Internals)
+  , Internal(new Internals(this))
 {
   this->SetNumberOfOutputPorts(3);
 }
@@ -225,6 +233,12 @@ void vtkJitterCorrectionFilter::SetController(vtkMultiProcessController* control
 vtkMultiProcessController* vtkJitterCorrectionFilter::GetController()
 {
   return this->Controller;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkJitterCorrectionFilter::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->Internal->Execution.ModifiedTime());
 }
 
 //------------------------------------------------------------------------------
@@ -320,10 +334,17 @@ int vtkJitterCorrectionFilter::RequestData(
     }
   }
 
+  jitter::ExecutionProgress& execution = internal.Execution;
+  execution.ClearStopped();
   if (!internal.Temporal)
   {
-    vtkWarningMacro("The input has a single time step: there is no motion to correct, so it "
-                    "passes through unchanged.");
+    // An empty input is what a source that failed (and said why) or was stopped gives: no
+    // second message about it.
+    if (input && input->GetNumberOfPoints() > 0)
+    {
+      vtkWarningMacro("The input has a single time step: there is no motion to correct, so it "
+                      "passes through unchanged. Give a recording of two poses or more.");
+    }
     output->ShallowCopy(input);
     return 1;
   }
@@ -340,26 +361,59 @@ int vtkJitterCorrectionFilter::RequestData(
   vtkMultiProcessController* group =
     jitter::parallel::DistributedGroup(this->Controller, internal.Piece, internal.Pieces);
   vtkGatheredRecording& recording = internal.Recording;
+  bool stopped = false;
   if (recording.IsGathering())
   {
-    if (recording.Take(inputVector[0]->GetInformationObject(0), internal.Times, group != nullptr))
+    const bool more =
+      recording.Take(inputVector[0]->GetInformationObject(0), internal.Times, group != nullptr);
+    // Step by step, taking the input in is most of the work: a quarter of the progress.
+    const double fraction =
+      recording.IsComplete() || !more
+        ? 1.0
+        : static_cast<double>(recording.StepsTaken()) / static_cast<double>(internal.Times.size());
+    if (more)
     {
-      request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
-      return 1;
+      if (recording.StepsTaken() == 1)
+      {
+        internal.Taking = execution.Stage("Taking the recording in", 0.0, 0.25);
+      }
+      try
+      {
+        internal.Taking.Report(fraction, 1.0);
+        request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+        return 1;
+      }
+      catch (const jitter::Stopped&)
+      {
+        stopped = true; // what was taken is dropped below
+      }
     }
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
     internal.Settled = false;
   }
 
   // Correct and share, once per input and set of properties.
-  if (!internal.Settled || this->GetMTime() > internal.SettledMTime)
+  if (stopped || !internal.Settled || this->GetMTime() > internal.SettledMTime)
   {
     internal.ResultError.clear();
-    if (recording.Error().empty())
+    if (!stopped && recording.Error().empty())
     {
-      this->Correct();
+      stopped = !this->Correct();
     }
-    this->Share(group);
+    this->Share(group, stopped);
+    if (stopped)
+    {
+      // Nothing is shown of a recording taken in part, or corrected in part (Correct() has
+      // put the input back): the next update starts again.
+      if (recording.IsGathering() || !recording.IsComplete())
+      {
+        internal.ForgetInput();
+      }
+      internal.Settled = false;
+      execution.MarkStopped();
+      output->Initialize();
+      return 1;
+    }
     internal.Settled = true;
     internal.SettledMTime = this->GetMTime();
     // The tables do not change with time: made once, then handed out by reference.
@@ -404,7 +458,7 @@ int vtkJitterCorrectionFilter::RequestData(
 }
 
 //------------------------------------------------------------------------------
-void vtkJitterCorrectionFilter::Correct()
+bool vtkJitterCorrectionFilter::Correct()
 {
   Internals& internal = *this->Internal;
   vtkGatheredRecording& recording = internal.Recording;
@@ -426,7 +480,7 @@ void vtkJitterCorrectionFilter::Correct()
   }
   if (!internal.ResultError.empty())
   {
-    return;
+    return true;
   }
 
   recording.Restore(internal.Labels); // a previous correction is undone first
@@ -463,64 +517,74 @@ void vtkJitterCorrectionFilter::Correct()
     vtkSMPThreadLocal<jitter::Counts> counts;
     vtkSMPThreadLocal<std::vector<EventRun>> events;
     const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-    const vtkIdType grain = std::max<vtkIdType>(1, joints / (2 * threads));
-    vtkSMPTools::For(0, joints, grain,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        // The speeds of the input, while the block is as it came.
-        if (!speedsKept)
+    // Progress and stopping between blocks of about a twentieth of the joints, each shared
+    // out between the threads.
+    const vtkIdType perBlock = std::max<vtkIdType>(2 * threads, (joints + 19) / 20);
+    const vtkIdType grain = std::max<vtkIdType>(1, perBlock / (2 * threads));
+    const jitter::Progress progress =
+      internal.Execution.Stage("Correcting jitter", recording.StepsTaken() > 1 ? 0.25 : 0.0, 1.0);
+    for (vtkIdType block = 0; block < joints; block += perBlock)
+    {
+      progress.Report(static_cast<double>(block), static_cast<double>(joints));
+      vtkSMPTools::For(block, std::min(joints, block + perBlock), grain,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          jitter::SummarizeSpeeds(internal.Times.data(), poses, static_cast<std::size_t>(joints),
-            positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-            parameters.MetresPerUnit, parameters.TreatZerosAsMissing,
-            internal.SpeedCache.data() + begin);
-        }
-        // Each joint's steps above its threshold: from the fastest speeds kept, or, for a
-        // threshold below them, counted through the block in one pass.
-        std::vector<double> throughBlock(
-          static_cast<std::size_t>(end - begin), std::numeric_limits<double>::quiet_NaN());
-        bool anyThrough = false;
-        for (vtkIdType j = begin; j < end; ++j)
-        {
-          const auto joint = static_cast<std::size_t>(j);
-          const double threshold =
-            joint < settings.size() && !std::isnan(settings[joint].VelocityThreshold)
-              ? settings[joint].VelocityThreshold
-              : parameters.VelocityThreshold;
-          const jitter::JointSpeeds& kept = internal.SpeedCache[joint];
-          jitter::SpeedSummary& summary = internal.Speeds[joint];
-          summary = kept.Summary;
-          if (kept.CountsAbove(threshold))
+          // The speeds of the input, while the block is as it came.
+          if (!speedsKept)
           {
-            summary.StepsAboveThreshold = kept.StepsAbove(threshold);
+            jitter::SummarizeSpeeds(internal.Times.data(), poses, static_cast<std::size_t>(joints),
+              positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+              parameters.MetresPerUnit, parameters.TreatZerosAsMissing,
+              internal.SpeedCache.data() + begin);
           }
-          else
+          // Each joint's steps above its threshold: from the fastest speeds kept, or, for a
+          // threshold below them, counted through the block in one pass.
+          std::vector<double> throughBlock(
+            static_cast<std::size_t>(end - begin), std::numeric_limits<double>::quiet_NaN());
+          bool anyThrough = false;
+          for (vtkIdType j = begin; j < end; ++j)
           {
-            throughBlock[static_cast<std::size_t>(j - begin)] = threshold;
-            anyThrough = true;
-          }
-        }
-        if (anyThrough)
-        {
-          std::vector<std::size_t> above(throughBlock.size());
-          jitter::CountStepsAbove(internal.Times.data(), poses, static_cast<std::size_t>(joints),
-            positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-            parameters.MetresPerUnit, parameters.TreatZerosAsMissing, throughBlock.data(),
-            above.data());
-          for (std::size_t k = 0; k < above.size(); ++k)
-          {
-            if (!std::isnan(throughBlock[k]))
+            const auto joint = static_cast<std::size_t>(j);
+            const double threshold =
+              joint < settings.size() && !std::isnan(settings[joint].VelocityThreshold)
+                ? settings[joint].VelocityThreshold
+                : parameters.VelocityThreshold;
+            const jitter::JointSpeeds& kept = internal.SpeedCache[joint];
+            jitter::SpeedSummary& summary = internal.Speeds[joint];
+            summary = kept.Summary;
+            if (kept.CountsAbove(threshold))
             {
-              internal.Speeds[static_cast<std::size_t>(begin) + k].StepsAboveThreshold = above[k];
+              summary.StepsAboveThreshold = kept.StepsAbove(threshold);
+            }
+            else
+            {
+              throughBlock[static_cast<std::size_t>(j - begin)] = threshold;
+              anyThrough = true;
             }
           }
-        }
-        EventRun& run = events.Local().emplace_back();
-        run.FirstJoint = begin;
-        counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
-          static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-          logUndo ? &undo.Local() : nullptr, &run.Events);
-      });
+          if (anyThrough)
+          {
+            std::vector<std::size_t> above(throughBlock.size());
+            jitter::CountStepsAbove(internal.Times.data(), poses, static_cast<std::size_t>(joints),
+              positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+              parameters.MetresPerUnit, parameters.TreatZerosAsMissing, throughBlock.data(),
+              above.data());
+            for (std::size_t k = 0; k < above.size(); ++k)
+            {
+              if (!std::isnan(throughBlock[k]))
+              {
+                internal.Speeds[static_cast<std::size_t>(begin) + k].StepsAboveThreshold = above[k];
+              }
+            }
+          }
+          EventRun& run = events.Local().emplace_back();
+          run.FirstJoint = begin;
+          counts.Local() += correction.Run(positions, internal.Labels.data(),
+            internal.Missing.data(), static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+            logUndo ? &undo.Local() : nullptr, &run.Events);
+        });
+    }
+    progress.Report(1.0, 1.0);
     internal.Totals = jitter::Counts{};
     for (const jitter::Counts& c : counts)
     {
@@ -562,6 +626,19 @@ void vtkJitterCorrectionFilter::Correct()
   {
     internal.ResultError = error.what();
   }
+  catch (const jitter::Stopped&)
+  {
+    // Whatever was changed is put back: the kept input stays whole, for the next run.
+    for (jitter::UndoLog& entries : undo)
+    {
+      entries.Restore(positions);
+    }
+    recording.Restore(internal.Labels);
+    internal.Labels.clear();
+    internal.Events.clear();
+    internal.SpeedCacheValid = false;
+    return false;
+  }
   catch (const std::bad_alloc&)
   {
     // Whatever was changed before memory ran out is put back: the kept input stays whole.
@@ -572,6 +649,7 @@ void vtkJitterCorrectionFilter::Correct()
     recording.Restore(internal.Labels);
     internal.ResultError = "not enough memory to correct the recording";
   }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -640,10 +718,11 @@ void vtkJitterCorrectionFilter::ClearJointParameters()
 }
 
 //------------------------------------------------------------------------------
-void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
+void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group, bool stopped)
 {
   Internals& internal = *this->Internal;
-  const bool failed = !internal.Recording.Error().empty() || !internal.ResultError.empty();
+  const bool failed =
+    stopped || !internal.Recording.Error().empty() || !internal.ResultError.empty();
   if (!group)
   {
     if (!failed)
@@ -664,7 +743,8 @@ void vtkJitterCorrectionFilter::Share(vtkMultiProcessController* group)
     {
       internal.ResultError =
         "process " + std::to_string(firstFailure) +
-        " could not correct its joints (see its error), so the recording is left uncorrected";
+        " could not correct its joints (see its error, or it was stopped), so the recording is "
+        "left uncorrected";
     }
     return;
   }
@@ -785,6 +865,15 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   missing->SetNumberOfTuples(joints);
   std::copy_n(internal.Missing.data() + first, joints, missing->GetPointer(0));
   pd->AddArray(missing);
+  if (this->KeepInputPositions)
+  {
+    auto before = vtkSmartPointer<vtkDoubleArray>::New();
+    before->SetName(vtkJointArrays::InputPosition);
+    before->SetNumberOfComponents(3);
+    before->SetNumberOfTuples(joints);
+    recording.CopyInputStep(step, internal.Labels, before->GetPointer(0));
+    pd->AddArray(before);
+  }
 
   output->GetCellData()->ShallowCopy(recording.GetStructure()->GetCellData());
   vtkFieldData* fd = output->GetFieldData();
@@ -917,6 +1006,7 @@ void vtkJitterCorrectionFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CorrectJumps: " << this->CorrectJumps << "\n";
   os << indent << "LengthUnit: " << this->LengthUnit << "\n";
   os << indent << "TreatZerosAsMissing: " << this->TreatZerosAsMissing << "\n";
+  os << indent << "KeepInputPositions: " << this->KeepInputPositions << "\n";
   os << indent << "NumberOfCorrections: " << this->NumberOfCorrections << "\n";
   for (const jitter::JointChoices::Entry& e : this->Internal->Choices.Parameters())
   {

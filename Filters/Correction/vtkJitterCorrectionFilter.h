@@ -24,7 +24,16 @@
  * and is added, with its key in `RecordingMetadataKeys`, when the input has none.
  *
  * Cells and cell data come from the first time step; point arrays that differ between
- * steps are kept per step.
+ * steps are kept per step. With KeepInputPositions, every step also has the point array
+ * `InputPosition` (the input coordinates), to compare a joint's trajectory before and
+ * after (ParaView's Plot Selection Over Time draws both).
+ *
+ * Progress is reported while the recording is taken in (step by step when upstream does
+ * not hand it over whole; progress text "Taking the recording in") and while it is
+ * corrected ("Correcting jitter", by blocks of joints). An observer of the progress events
+ * may stop the filter (SetAbortExecute(1)): its outputs are then empty, without an error,
+ * nothing kept is left half corrected, and the filter is out of date, so that the next
+ * update runs it again.
  *
  * Output port 1 is a vtkTable of the detected events, one row each, in pose order:
  * `Joint` (index), `JointName`, `Type` (twitch, jump, held, detected), `FirstPose`,
@@ -168,6 +177,16 @@ public:
 
   ///@{
   /**
+   * Whether every output step also has the point array `InputPosition`: the coordinates
+   * of the input at that step (3 components, in the input's unit). Off by default.
+   */
+  vtkSetMacro(KeepInputPositions, vtkTypeBool);
+  vtkGetMacro(KeepInputPositions, vtkTypeBool);
+  vtkBooleanMacro(KeepInputPositions, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Unit of the input coordinates. AUTO (default) takes the string field-data array
    * `LengthUnit` of the input ("m", "cm" or "mm") when there is one, else metres.
    */
@@ -229,6 +248,9 @@ public:
   vtkMultiProcessController* GetController();
   ///@}
 
+  /// Newer than anything while an execution stopped on request is not done again.
+  vtkMTimeType GetMTime() override;
+
 protected:
   vtkJitterCorrectionFilter();
   ~vtkJitterCorrectionFilter() override;
@@ -246,12 +268,15 @@ protected:
   vtkTypeBool CorrectJumps = 1;
   int LengthUnit = AUTO;
   vtkTypeBool TreatZerosAsMissing = 0;
+  vtkTypeBool KeepInputPositions = 0;
   int NumberOfCorrections = 0;
   vtkSmartPointer<vtkMultiProcessController> Controller;
 
 private:
-  void Correct();
-  void Share(vtkMultiProcessController* group);
+  // False when stopped on request, the input put back as it came.
+  bool Correct();
+  // `stopped`: this process was stopped, and shares nothing but that.
+  void Share(vtkMultiProcessController* group, bool stopped);
   // Every joint named in the selection or the parameters is one of the input's, once the
   // names of the whole recording are known; else the result is an error naming them.
   void CheckJointNames();

@@ -32,6 +32,8 @@ public:
   static constexpr const char* ArtifactType = "ArtifactType";
   static constexpr const char* Speed = "Speed";
   static constexpr const char* Missing = "Missing";
+  /// The input's coordinates, beside the corrected ones (KeepInputPositions).
+  static constexpr const char* InputPosition = "InputPosition";
   ///@}
 
   ///@{

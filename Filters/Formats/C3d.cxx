@@ -767,7 +767,7 @@ private:
   std::thread Helper;
 };
 
-JointTable ReadC3d(const ByteSource& source)
+JointTable ReadC3d(const ByteSource& source, const Progress* progress)
 {
   Layout layout = ReadLayout(source);
   JointTable table;
@@ -799,6 +799,10 @@ JointTable ReadC3d(const ByteSource& source)
       for (std::size_t first = 0; first < frames; first += perChunk)
       {
         const std::size_t count = std::min(perChunk, frames - first);
+        if (progress)
+        {
+          progress->Report(static_cast<double>(first), static_cast<double>(frames));
+        }
         chunk.resize(count * layout.FrameBytes);
         source.Read(layout.DataOffset + first * layout.FrameBytes, chunk.size(), chunk.data(),
           "the data section");
@@ -853,12 +857,12 @@ JointTable ReadC3dInput(FormatInput& input)
   if (input.Path().empty())
   {
     const ByteSource memory(input.Head(), input.Name());
-    JointTable table = ReadC3d(memory);
+    JointTable table = ReadC3d(memory, nullptr);
     table.SourceFile.clear(); // nothing to carry over from memory
     return table;
   }
   const ByteSource file(input.Path());
-  return ReadC3d(file);
+  return ReadC3d(file, input.GetProgress());
 }
 
 // The C3D a recording was read from, with the point samples that differ from it replaced:

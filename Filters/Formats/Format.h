@@ -41,12 +41,17 @@ public:
   std::string_view Head() const { return this->Lines->Head(); }
   // The content as lines, for the text formats.
   detail::TableText& Text() { return *this->Lines; }
+  // Who is told how far the reading is: the text formats report the bytes read through
+  // Text(), the others report their own way. Null for none.
+  void SetProgress(const Progress* progress);
+  const Progress* GetProgress() const { return this->Reports; }
 
 private:
   std::string Source;
   std::string FilePath;
   std::FILE* File = nullptr;
   std::unique_ptr<detail::TableText> Lines;
+  const Progress* Reports = nullptr;
 };
 
 // Streams a recording into a file pose by pose, without holding its text. Nothing

@@ -47,6 +47,12 @@ FormatInput::FormatInput(std::string_view content, const std::string& name)
 {
 }
 
+void FormatInput::SetProgress(const Progress* progress)
+{
+  this->Reports = progress;
+  this->Lines->SetProgress(progress);
+}
+
 FormatInput::FormatInput(const std::string& path)
   : Source(path)
   , FilePath(path)
@@ -156,9 +162,10 @@ JointTable ParseJointTable(std::string_view content, const std::string& source)
   return ReadAnyFormat(input);
 }
 
-JointTable ReadJointTableFile(const std::string& path)
+JointTable ReadJointTableFile(const std::string& path, const Progress* progress)
 {
   FormatInput input(path);
+  input.SetProgress(progress);
   return ReadAnyFormat(input);
 }
 

@@ -36,8 +36,9 @@ const Format& FormatForWriting(const std::string& path);
 // a partial table. Non-fatal findings are in JointTable::Warnings.
 JointTable ParseJointTable(std::string_view text, const std::string& source);
 
-// Reads and parses a file; errors name the path.
-JointTable ReadJointTableFile(const std::string& path);
+// Reads and parses a file; errors name the path. `progress`, when given, is told how far
+// the reading is, and may stop it (jitter::Stopped, Progress.h).
+JointTable ReadJointTableFile(const std::string& path, const Progress* progress = nullptr);
 
 // Whether the file exists and some format claims its content.
 bool CanReadJointTableFile(const std::string& path);

@@ -55,6 +55,10 @@ bool TableText::Refill(std::size_t block)
   // Keep what is not consumed yet at the front, then append a block.
   const std::size_t kept = this->Text.size() - this->Position;
   this->Consumed += this->Position;
+  if (this->Reports)
+  {
+    this->Reports->Report(static_cast<double>(this->Consumed), static_cast<double>(this->FileSize));
+  }
   if (kept + block > this->Capacity)
   {
     const std::size_t capacity = std::max(kept + block, this->Capacity * 2);

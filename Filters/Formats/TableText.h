@@ -5,6 +5,8 @@
 #ifndef TableText_h
 #define TableText_h
 
+#include "Progress.h"
+
 #include <cstddef>
 #include <cstdio>
 #include <memory>
@@ -49,6 +51,9 @@ public:
   // block of a file. For telling the formats apart before parsing.
   std::string_view Head() const { return this->Text.substr(this->Position); }
   const std::string& Source() const { return this->Name; }
+  // Told the bytes of the file read so far, block by block (nothing for text in memory);
+  // its Stopped goes through the parser. Null for none.
+  void SetProgress(const Progress* progress) { this->Reports = progress; }
 
   // Throws jitter::Error "<source>: line N: <what>" (no line part when line is 0).
   [[noreturn]] void Fail(std::size_t line, const std::string& what) const;
@@ -69,6 +74,7 @@ private:
   // Holds Text when reading a file; not zeroed before it is read into.
   std::unique_ptr<char[]> Buffer;
   std::size_t Capacity = 0;
+  const Progress* Reports = nullptr;
 };
 
 // Where a line is, for the messages of a parser that is not reading it from a TableText

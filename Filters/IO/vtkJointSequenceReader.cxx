@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkJointSequenceReader.h"
 
+#include "ExecutionProgress.h"
 #include "FormatRegistry.h"
 #include "JitterError.h"
 #include "ProcessGroup.h"
@@ -73,6 +74,11 @@ vtkSmartPointer<vtkDoubleArray> PositionArray(std::vector<double>& positions)
 
 struct vtkJointSequenceReader::Internals
 {
+  explicit Internals(vtkAlgorithm* self)
+    : Execution(self)
+  {
+  }
+  jitter::ExecutionProgress Execution;
   bool Loaded = false;
   jitter::JointTable Table; // its positions moved to Positions
   // Every time step, also given whole to the consumers that need them all at once
@@ -141,7 +147,7 @@ struct vtkJointSequenceReader::Internals
 
 //------------------------------------------------------------------------------
 vtkJointSequenceReader::vtkJointSequenceReader()
-  : Internal(new Internals)
+  : Internal(new Internals(this))
 {
   this->SetNumberOfInputPorts(0);
   jitter::RunFormatBlocksWithSmpTools();
@@ -175,6 +181,12 @@ const char* vtkJointSequenceReader::GetJointName(vtkIdType index) const
 }
 
 //------------------------------------------------------------------------------
+vtkMTimeType vtkJointSequenceReader::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->Internal->Execution.ModifiedTime());
+}
+
+//------------------------------------------------------------------------------
 int vtkJointSequenceReader::CanReadFile(const char* fileName)
 {
   return fileName && jitter::CanReadJointTableFile(fileName) ? 1 : 0;
@@ -193,6 +205,10 @@ int vtkJointSequenceReader::RequestInformation(
   internal.Piece = -1;
   outputVector->GetInformationObject(0)->Remove(vtkJointRecordingKeys::JOINT_NAMES());
   this->SetErrorCode(vtkErrorCode::NoError);
+  // The abort flag is the executive's to clear before RequestData only: one left over from
+  // a stopped read must not stop this one.
+  this->SetAbortExecute(0);
+  internal.Execution.ClearStopped();
   // A bad file is reported once, clearly, and gives an empty output; the pipeline itself
   // carries on (returning failure would add the executive's own, much less readable,
   // report). ErrorCode tells programs what happened.
@@ -204,7 +220,10 @@ int vtkJointSequenceReader::RequestInformation(
   }
   try
   {
-    internal.Table = jitter::ReadJointTableFile(this->FileName);
+    const std::string file = this->FileName;
+    const jitter::Progress progress =
+      internal.Execution.Stage("Reading " + file.substr(file.find_last_of("/\\") + 1), 0.0, 1.0);
+    internal.Table = jitter::ReadJointTableFile(file, &progress);
     // The property's values: auto, then the core's table of units in order.
     jitter::ConvertTimes(internal.Table,
       this->TimeUnit == AUTO ? "auto" : jitter::TimeUnitTable[this->TimeUnit - 1].Name,
@@ -214,6 +233,12 @@ int vtkJointSequenceReader::RequestInformation(
   {
     vtkErrorMacro(<< error.what());
     this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  catch (const jitter::Stopped&)
+  {
+    internal.Table = jitter::JointTable();
+    internal.Execution.MarkStopped(); // asked for: no error, and read again next time
     return 1;
   }
   catch (const std::bad_alloc&)

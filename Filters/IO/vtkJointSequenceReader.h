@@ -90,6 +90,14 @@ public:
   const char* GetJointName(vtkIdType index) const;
   ///@}
 
+  /**
+   * The file is parsed when its information is requested, reporting progress by bytes
+   * read (progress text "Reading <file name>"). An observer of the progress events may
+   * stop the reading (SetAbortExecute(1)): the output is then empty, without an error,
+   * and the reader is out of date, so that the next update reads the file again.
+   */
+  vtkMTimeType GetMTime() override;
+
 protected:
   vtkJointSequenceReader();
   ~vtkJointSequenceReader() override;

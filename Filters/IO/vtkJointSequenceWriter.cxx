@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkJointSequenceWriter.h"
 
+#include "ExecutionProgress.h"
 #include "FormatRegistry.h"
 #include "JitterError.h"
 #include "JointTable.h"
@@ -66,6 +67,13 @@ MetadataList GatherMetadata(vtkMultiProcessController* group, const MetadataList
 
 struct vtkJointSequenceWriter::Internals
 {
+  explicit Internals(vtkAlgorithm* self)
+    : Execution(self)
+  {
+  }
+  jitter::ExecutionProgress Execution;
+  jitter::Progress Writing; // of the file being written
+
   std::vector<double> Times; // the input's TIME_STEPS; empty for a single step
   std::size_t NextStep = 0;
   std::size_t Joints = 0; // of this process's piece
@@ -95,7 +103,7 @@ struct vtkJointSequenceWriter::Internals
 //------------------------------------------------------------------------------
 vtkJointSequenceWriter::vtkJointSequenceWriter()
   : Controller(vtkMultiProcessController::GetGlobalController())
-  , Internal(new Internals)
+  , Internal(new Internals(this))
 {
   jitter::RunFormatBlocksWithSmpTools();
 }
@@ -170,6 +178,9 @@ int vtkJointSequenceWriter::RequestData(
   if (step == 0)
   {
     this->SetErrorCode(vtkErrorCode::NoError);
+    const std::string file = this->FileName ? this->FileName : "";
+    internal.Writing =
+      internal.Execution.Stage("Writing " + file.substr(file.find_last_of("/\\") + 1), 0.0, 1.0);
     internal.Group =
       jitter::parallel::DistributedGroup(this->Controller, this->Piece, this->NumberOfPieces);
   }
@@ -390,7 +401,15 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteRows(std::size_
     }
     else
     {
-      internal.File->WriteRows(internal.Times.data() + step, row, rows, stride, count);
+      // In about a hundred parts, for progress and stopping; large enough for a format
+      // to format each in parallel.
+      const std::size_t part = std::max<std::size_t>(4096, (steps + 99) / 100);
+      for (std::size_t done = 0; done < rows; done += part)
+      {
+        internal.Writing.Report(static_cast<double>(step + done), static_cast<double>(steps));
+        internal.File->WriteRows(internal.Times.data() + step + done, row + done * stride,
+          std::min(part, rows - done), stride, count);
+      }
     }
     if (step + rows < steps)
     {
@@ -404,6 +423,11 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteRows(std::size_
   {
     vtkErrorMacro(<< error.what());
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+  }
+  catch (const jitter::Stopped&)
+  {
+    internal.Execution.MarkStopped();
+    this->SetErrorCode(vtkErrorCode::UserError); // asked for: no message
   }
   catch (const std::bad_alloc&)
   {

@@ -15,6 +15,11 @@
  * file. Every time step is asked for in turn, unless the input hands the whole recording over with
  * the first (vtkJointSequenceReader and vtkJitterCorrectionFilter do): then one execution suffices.
  *
+ * Progress is reported by rows written (progress text "Writing <file name>"). An observer
+ * of the progress events may stop the writer (SetAbortExecute(1)): the temporary file is
+ * removed, FileName is left as it was, and ErrorCode is vtkErrorCode::UserError, without an
+ * error message.
+ *
  * Distributed (Piece r of NumberOfPieces N on process r of the Controller's N, as ParaView
  * sets it on every process): each process asks for its piece, the pieces of every time
  * step are gathered on process 0 in rank order, and process 0 alone writes the whole

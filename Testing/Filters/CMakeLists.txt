@@ -8,6 +8,7 @@ add_executable(JitterFilterTests
   JointSequenceIOTest.cxx
   MetadataPipelineTest.cxx
   PiecesTest.cxx
+  ProgressAndStopTest.cxx
   SpeedPercentilesPipelineTest.cxx
   PipelineTestUtilities.cxx
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
