@@ -1,6 +1,6 @@
 # jitter-correct: the command-line tool, a plain VTK pipeline of the modules' classes.
 add_executable(jitter-correct JitterCorrectMain.cxx JitterCorrectOptions.cxx JointParametersFile.cxx
-  SpeedPercentilesText.cxx)
+  ProgressLine.cxx SpeedPercentilesText.cxx)
 target_link_libraries(jitter-correct PRIVATE
   JitterCorrection::Filters
   JitterCorrection::IO

@@ -6,6 +6,7 @@
 #include "JitterError.h"
 #include "JointChoices.h"
 #include "JointParametersFile.h"
+#include "ProgressLine.h"
 #include "SpeedPercentilesText.h"
 
 #include "vtkCommand.h"
@@ -28,6 +29,7 @@
 #include <memory>
 #include <string>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 namespace
@@ -188,19 +190,37 @@ int main(int argc, char* argv[])
   vtkNew<vtkJointSequenceReader> reader;
   vtkNew<vtkJitterCorrectionFilter> filter;
   vtkNew<vtkJointSequenceWriter> writer;
+  // Progress on stderr: on a terminal once the work takes a while, or when asked for; never
+  // with --quiet.
+  vtkNew<ProgressLine> progress;
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  const bool showProgress = !options.Quiet && (options.Progress || terminal);
+  if (showProgress)
+  {
+    progress->Start(&std::cerr, terminal, options.Progress);
+  }
   for (vtkObject* object : { static_cast<vtkObject*>(reader), static_cast<vtkObject*>(filter),
          static_cast<vtkObject*>(writer) })
   {
     object->AddObserver(vtkCommand::ErrorEvent, messages);
     object->AddObserver(vtkCommand::WarningEvent, messages);
+    if (showProgress)
+    {
+      object->AddObserver(vtkCommand::ProgressEvent, progress);
+    }
   }
+  auto fail = [&progress](const std::vector<std::string>& errors)
+  {
+    progress->Finish(); // the line wiped before the errors
+    return Fail(errors);
+  };
 
   reader->SetFileName(options.Input.c_str());
   reader->SetTimeUnit(options.TimeUnit);
   reader->UpdateInformation();
   if (!messages->Errors.empty())
   {
-    return Fail(messages->Errors);
+    return fail(messages->Errors);
   }
 
   filter->SetInputConnection(reader->GetOutputPort());
@@ -215,13 +235,13 @@ int main(int argc, char* argv[])
   const std::string problem = ChooseJoints(options, reader, filter);
   if (!problem.empty())
   {
-    return Fail({ problem });
+    return fail({ problem });
   }
   // Correct once up front: a bad parameter stops here, before any file is touched.
   filter->Update();
   if (!messages->Errors.empty())
   {
-    return Fail(messages->Errors);
+    return fail(messages->Errors);
   }
 
   // The speed table is made ready beside its target first, and takes its place only once
@@ -238,7 +258,7 @@ int main(int argc, char* argv[])
     }
     catch (const jitter::Error& error)
     {
-      return Fail({ error.what() });
+      return fail({ error.what() });
     }
   }
 
@@ -250,7 +270,7 @@ int main(int argc, char* argv[])
     {
       messages->Errors.push_back(options.Output + ": the table could not be written");
     }
-    return Fail(messages->Errors);
+    return fail(messages->Errors);
   }
   if (speeds)
   {
@@ -260,9 +280,10 @@ int main(int argc, char* argv[])
     }
     catch (const jitter::Error& error)
     {
-      return Fail({ error.what() });
+      return fail({ error.what() });
     }
   }
+  progress->Finish();
   if (printSpeeds)
   {
     std::cout << SpeedPercentilesText(vtkTable::SafeDownCast(filter->GetOutputDataObject(2)));

@@ -149,7 +149,10 @@ std::string JitterCorrectUsage()
          "                         above its threshold, as a table ('-': print it); its\n"
          "                         Joint and VelocityThreshold columns, edited, are a\n"
          "                         --joint-parameters file\n"
-         "  --quiet                print nothing on success\n"
+         "  --quiet                print nothing on success, and no progress\n"
+         "  --progress             show the stage and how far it is on stderr from the start,\n"
+         "                         a line per tenth when stderr is not a terminal (by default:\n"
+         "                         on a terminal only, once the work has taken a second)\n"
          "  --help                 print this help\n"
          "  --version              print the version\n"
          "\n"
@@ -190,6 +193,10 @@ std::string ParseJitterCorrectOptions(
     else if (argument == "--quiet" || argument == "-q")
     {
       options.Quiet = true;
+    }
+    else if (argument == "--progress")
+    {
+      options.Progress = true;
     }
     else if (argument == "--no-twitches")
     {

@@ -26,6 +26,9 @@ struct JitterCorrectOptions
   std::string JointParametersFile;                   // --joint-parameters
   std::string SpeedPercentiles; // --speed-percentiles: where the table goes ("-": stdout)
   bool Quiet = false;
+  // --progress: report progress on stderr from the start, terminal or not (by default: only
+  // on a terminal, once the work has taken a second).
+  bool Progress = false;
   bool Help = false;
   bool Version = false;
 };

@@ -141,6 +141,16 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="KeepInputPositions"
+                         command="SetKeepInputPositions"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Adds the point array InputPosition, the input coordinates, beside the corrected ones: select a joint and use Plot Selection Over Time to see both trajectories.
+        </Documentation>
+      </IntVectorProperty>
+
       <StringVectorProperty name="JointInfo"
                             information_only="1">
         <ArraySelectionInformationHelper attribute_name="Joint"/>
@@ -198,6 +208,9 @@
       <PropertyGroup label="Joints">
         <Property name="JointSelection"/>
         <Property name="JointParameters"/>
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="KeepInputPositions"/>
       </PropertyGroup>
 
       <Hints>

@@ -23,6 +23,11 @@ Progress ExecutionProgress::Stage(const std::string& text, double from, double t
     });
 }
 
+ExecutionProgress::StagesScope::~StagesScope()
+{
+  this->Algorithm->SetProgressText(nullptr);
+}
+
 bool ExecutionProgress::StopRequested() const
 {
   return this->Algorithm->GetAbortExecute() != 0;

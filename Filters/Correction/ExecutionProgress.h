@@ -30,6 +30,15 @@ public:
   Progress Stage(const std::string& text, double from, double to) const;
   // Whether the algorithm was asked to stop (its abort flag).
   bool StopRequested() const;
+  // Until the returned object goes, the stages' texts stand; then none does, so that the
+  // executive's own reports at the end of an execution (and at the start of the next) are
+  // not taken for a stage's.
+  struct StagesScope
+  {
+    vtkAlgorithm* Algorithm;
+    ~StagesScope();
+  };
+  StagesScope Stages() const { return StagesScope{ this->Algorithm }; }
 
   // The execution was cut short (Stopped): its output is not what the properties say.
   // The request to stop is taken, so that the next execution is not stopped by it too

@@ -336,6 +336,7 @@ int vtkJitterCorrectionFilter::RequestData(
 
   jitter::ExecutionProgress& execution = internal.Execution;
   execution.ClearStopped();
+  const auto stages = execution.Stages();
   if (!internal.Temporal)
   {
     // An empty input is what a source that failed (and said why) or was stopped gives: no

@@ -209,6 +209,7 @@ int vtkJointSequenceReader::RequestInformation(
   // a stopped read must not stop this one.
   this->SetAbortExecute(0);
   internal.Execution.ClearStopped();
+  const auto stages = internal.Execution.Stages();
   // A bad file is reported once, clearly, and gives an empty output; the pipeline itself
   // carries on (returning failure would add the executive's own, much less readable,
   // report). ErrorCode tells programs what happened.
@@ -224,6 +225,7 @@ int vtkJointSequenceReader::RequestInformation(
     const jitter::Progress progress =
       internal.Execution.Stage("Reading " + file.substr(file.find_last_of("/\\") + 1), 0.0, 1.0);
     internal.Table = jitter::ReadJointTableFile(file, &progress);
+    progress.Report(1.0, 1.0);
     // The property's values: auto, then the core's table of units in order.
     jitter::ConvertTimes(internal.Table,
       this->TimeUnit == AUTO ? "auto" : jitter::TimeUnitTable[this->TimeUnit - 1].Name,

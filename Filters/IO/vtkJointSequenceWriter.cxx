@@ -173,6 +173,7 @@ int vtkJointSequenceWriter::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   Internals& internal = *this->Internal;
+  const auto stages = internal.Execution.Stages();
   const std::size_t step = internal.NextStep;
   const std::size_t steps = std::max<std::size_t>(internal.Times.size(), 1);
   if (step == 0)
@@ -415,6 +416,7 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteRows(std::size_
     {
       return GO_ON;
     }
+    internal.Writing.Report(1.0, 1.0); // a stop asked for now still leaves no file
     internal.File->Commit();
     internal.File.reset();
     return DONE;

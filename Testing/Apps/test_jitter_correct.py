@@ -599,7 +599,7 @@ class Usage(unittest.TestCase):
         result = run("--help")
         self.assertEqual(result.returncode, 0)
         for option in ("--threshold", "--window", "--window-unit", "--method", "--no-twitches",
-                       "--no-jumps", "--length-unit", "--time-unit", "--quiet"):
+                       "--no-jumps", "--length-unit", "--time-unit", "--quiet", "--progress"):
             self.assertIn(option, result.stdout)
 
     def test_quiet_and_csv(self):
@@ -630,6 +630,94 @@ class Usage(unittest.TestCase):
                              "jumps=0 twitches=0 corrected_points=0 poses=400 joints=5\n")
         finally:
             shutil.rmtree(folder)
+
+
+def run_on_terminal(*arguments):
+    """The tool with stderr on a pseudo-terminal (stdout a pipe): what a user at a shell
+    sees on stderr, and the exit status."""
+    import pty
+    main, secondary = pty.openpty()
+    try:
+        process = subprocess.Popen([TOOL, *arguments], stdout=subprocess.PIPE,
+                                   stderr=secondary, text=True)
+        os.close(secondary)
+        secondary = None
+        seen = b""
+        while True:
+            try:
+                chunk = os.read(main, 65536)
+            except OSError:  # the terminal closed with the last writer
+                break
+            if not chunk:
+                break
+            seen += chunk
+        output, _ = process.communicate(timeout=300)
+        return process.returncode, output, seen.decode()
+    finally:
+        os.close(main)
+        if secondary is not None:
+            os.close(secondary)
+
+
+class Progress(unittest.TestCase):
+    """Progress on stderr: asked for with --progress (a line per tenth of each stage when
+    stderr is not a terminal; one line rewritten in place on a terminal, wiped at the end),
+    shown unasked on a terminal only once the work takes about a second, never with
+    --quiet. Scripts reading stderr through a pipe see what they always saw."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.folder = tempfile.mkdtemp(prefix="jitter-cli-")
+        cls.source = os.path.join(GOLDEN, "steady30.tsv")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.folder)
+
+    def test_asked_for_through_a_pipe_a_line_per_tenth(self):
+        output = os.path.join(self.folder, "piped.tsv")
+        result = run(self.source, output, "--progress")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        lines = result.stderr.splitlines()
+        stages = []
+        for line in lines:
+            stage, _, percent = line.rpartition(": ")
+            self.assertRegex(percent, r"^(0|[1-9]0|100)%$", line)
+            if not stages or stages[-1] != stage:
+                stages.append(stage)
+        self.assertEqual(stages, ["Reading steady30.tsv", "Correcting jitter",
+                                  "Writing piped.tsv"])
+        for stage in stages:
+            percents = [int(l.rpartition(": ")[2][:-1]) for l in lines
+                        if l.rpartition(": ")[0] == stage]
+            self.assertEqual(percents, sorted(set(percents)), stage)
+            self.assertEqual(percents[-1], 100, stage)
+        # The summary on stdout, as without progress.
+        self.assertEqual(result.stdout, run(self.source, output).stdout)
+
+    def test_not_asked_for_a_pipe_sees_nothing_new(self):
+        result = run(self.source, os.path.join(self.folder, "plain.tsv"))
+        self.assertEqual((result.returncode, result.stderr), (0, ""))
+
+    def test_on_a_terminal_one_line_rewritten_then_wiped(self):
+        output = os.path.join(self.folder, "terminal.tsv")
+        code, stdout, seen = run_on_terminal(self.source, output, "--progress")
+        self.assertEqual(code, 0, seen)
+        self.assertNotIn("\n", seen.replace("\r\n", "\n").rstrip("\n"))
+        updates = [u for u in seen.split("\r") if u]
+        self.assertTrue(all(u.endswith("%\x1b[K") for u in updates[:-1]), updates)
+        self.assertEqual(updates[-1], "\x1b[K")  # the line wiped at the end
+        self.assertIn("Correcting jitter 100%\x1b[K", updates)
+        self.assertTrue(stdout.startswith("jumps="))
+
+    def test_on_a_terminal_a_short_job_shows_nothing_unasked(self):
+        code, _, seen = run_on_terminal(self.source, os.path.join(self.folder, "short.tsv"))
+        self.assertEqual((code, seen), (0, ""))
+
+    def test_quiet_wins(self):
+        code, stdout, seen = run_on_terminal(self.source, os.path.join(self.folder, "q.tsv"),
+                                             "--progress", "--quiet")
+        self.assertEqual((code, stdout, seen), (0, "", ""))
 
 
 if __name__ == "__main__":

@@ -85,7 +85,7 @@ class GuiWindow(unittest.TestCase):
         self.assertEqual(result["lines"], 5)
         self.assertEqual(result["labels"], [1, 0, 0, 0, 0, 0])  # the head's twitch
         self.assertEqual(result["menu"], "Temporal")
-        self.assertEqual(result["groups"], ["Detection", "Correction", "Data", "Joints"])
+        self.assertEqual(result["groups"], ["Detection", "Correction", "Data", "Joints", "Output"])
         self.assertEqual(result["categorical"], 1)
         self.assertEqual(result["annotations"], ["0", "none", "1", "twitch", "2", "jump",
                                                  "3", "held", "4", "detected"])
