@@ -7,7 +7,8 @@
 Every .tsv, .csv, .txt, .trc and .c3d file of INPUT_DIR is read, corrected and written to
 OUTPUT_DIR under the same name (.csv stays comma separated; a .c3d stays a C3D, with only
 the corrected samples changed; the other formats become tab separated .tsv tables). One
-progress line per file, then a summary table. A file that cannot be read, corrected or
+progress line per file, then a summary table; a file that takes long also gets a line when it
+enters each stage (reading, correcting, writing) and at each quarter of it. A file that cannot be read, corrected or
 written is reported and skipped; the others are still written. The exit status is 0 when every file was corrected, 1 otherwise, 2 on bad usage.
 
 With --symmetric, every MPI process runs this script and takes its share of the files
@@ -77,6 +78,9 @@ def parse_arguments(argv):
     parser.add_argument("--joint-parameters", metavar="FILE",
                         help="a table of columns Joint, VelocityThreshold, Window (tab or comma "
                              "separated; an empty cell is the global value)")
+    parser.add_argument("--stages-after", type=float, default=2.0, metavar="SECONDS",
+                        help="show the stages of a file once it has taken this long "
+                             "(default 2; 0: always)")
     parser.add_argument("--plugin", help="the JitterCorrection plugin to load")
     options = parser.parse_args(argv)
     if not os.path.isdir(options.input_dir):
@@ -178,13 +182,39 @@ class ErrorCollector:
         proxy.GetClientSideObject().AddObserver("ErrorEvent", on_error)
 
 
-def correct_file(simple, options, source, target):
+class StageReporter:
+    """Prints the stage a long file is in: once the file has taken `after` seconds, a line
+    when a stage starts (the progress text the plugin's classes give) and at each quarter
+    of it, so that a long file shows it is moving."""
+
+    def __init__(self, prefix, after):
+        self.prefix = prefix
+        self.after = after
+        self.started = time.time()
+        self.shown = (None, -1)
+
+    def watch(self, proxy):
+        proxy.GetClientSideObject().AddObserver("ProgressEvent", self.on_progress)
+
+    def on_progress(self, algorithm, _event):
+        stage = algorithm.GetProgressText()
+        if not stage or time.time() - self.started < self.after:
+            return
+        quarter = int(algorithm.GetProgress() * 4)
+        if (stage, quarter) != self.shown and (stage != self.shown[0] or quarter > self.shown[1]):
+            self.shown = (stage, quarter)
+            print("%s   %s %d%%" % (self.prefix, stage, quarter * 25))
+            sys.stdout.flush()
+
+
+def correct_file(simple, options, source, target, stages):
     """Reader -> filter -> writer on one file; returns the figures of the result."""
     from paraview import servermanager
     errors = ErrorCollector()
     # Watched before it is given the file, so that a read error is caught too.
     reader = servermanager.sources.JointSequenceReader()
     errors.watch(reader)
+    stages.watch(reader)
     proxies = [reader]
     try:
         reader.TimeUnit = TIME_UNITS[options.time_unit]
@@ -202,6 +232,7 @@ def correct_file(simple, options, source, target):
             TreatZerosAsMissing=1 if options.zeros_missing else 0)
         proxies.append(corrector)
         errors.watch(corrector)
+        stages.watch(corrector)
         choose_joints(corrector, options)
         times = list(reader.TimestepValues) or [0.0]
         corrector.UpdatePipeline(times[0])
@@ -218,6 +249,7 @@ def correct_file(simple, options, source, target):
         writer = simple.JointSequenceWriter(Input=corrector, FileName=target)
         proxies.append(writer)
         errors.watch(writer)
+        stages.watch(writer)
         writer.UpdatePipeline()
         if errors.messages:
             raise RuntimeError(errors.messages[0])
@@ -349,16 +381,17 @@ def main(argv):
             target = os.path.join(options.output_dir, targets[index])
             begin = time.time()
             result = {"index": index, "file": name}
+            prefix = "[%d/%d]" % (index + 1, len(names))
+            if processes > 1:
+                prefix = "process %d: %s" % (rank, prefix)
+            stages = StageReporter("%s %s:" % (prefix, name), options.stages_after)
             try:
-                result.update(correct_file(simple, options, source, target))
+                result.update(correct_file(simple, options, source, target, stages))
                 result["ok"] = True
             except RuntimeError as error:
                 result.update(ok=False, error=str(error))
             result["seconds"] = time.time() - begin
             results.append(result)
-            prefix = "[%d/%d]" % (index + 1, len(names))
-            if processes > 1:
-                prefix = "process %d: %s" % (rank, prefix)
             if result["ok"]:
                 print("%s %s -> %s: %d poses, %d joints, %d jumps, %d twitches, %d corrected "
                       "points (%.2f s)" % (prefix, name, target, result["poses"],

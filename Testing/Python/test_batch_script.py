@@ -87,6 +87,8 @@ for label, command in runs.items():
     check(re.search(r"^all files +6 of 7 +2000 ", text, re.M),
           "%s: summary does not count 6 of 7:\n%s" % (label, text))
     check("notes.md" not in text, "%s: a file that is not a table was taken" % label)
+    check(not re.search(r"^\S.*:   (Reading|Correcting|Writing) ", text, re.M),
+          "%s: stage lines for files that took no time:\n%s" % (label, text))
     written[label] = digest(out)
     check(digest(inputs) == before, "%s: the input folder was changed" % label)
 
@@ -188,6 +190,26 @@ result = run([PVBATCH, SCRIPT, joint_inputs, os.path.join(WORK, "no-tail"), "--j
 check(result.returncode == 1 and "no joint named 'Tail' in the input (its joints: Head, Neck, "
       "HandLeft, HandRight, FootLeft)" in result.stdout,
       "unknown joint: exit %d, %s" % (result.returncode, result.stdout))
+
+# The stages of a long file: shown once a file has taken --stages-after seconds; with 0,
+# every file's, in order, each from its start, between the file's start and its line.
+stages = os.path.join(WORK, "stages")
+result = run([PVBATCH, SCRIPT, joint_inputs, stages, "--stages-after", "0"])
+lines = [l for l in result.stdout.splitlines() if l.startswith("[1/1] steady30.tsv")]
+shown = [re.match(r"\[1/1\] steady30.tsv:   (.*) (\d+)%$", l) for l in lines[:-1]]
+check(result.returncode == 0 and lines and all(shown) and " -> " in lines[-1],
+      "stages: exit %d, lines %s" % (result.returncode, lines))
+if all(shown):
+    order = []
+    for m in shown:
+        if not order or order[-1] != m.group(1):
+            order.append(m.group(1))
+    check(order == ["Reading steady30.tsv", "Correcting jitter", "Writing steady30.tsv"],
+          "stages: in order %s" % order)
+    for stage in order:
+        percents = [int(m.group(2)) for m in shown if m.group(1) == stage]
+        check(percents == sorted(set(percents)) and set(percents) <= {0, 25, 50, 75, 100} and
+              percents[-1] == 100, "stages: %s went %s" % (stage, percents))
 
 # Usage errors.
 result = run([PVBATCH, SCRIPT, inputs, inputs])
