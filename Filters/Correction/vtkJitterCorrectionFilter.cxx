@@ -335,6 +335,13 @@ int vtkJitterCorrectionFilter::RequestData(
   }
 
   jitter::ExecutionProgress& execution = internal.Execution;
+  // An update asks for each output port in turn (ParaView's always does): a stop stands for
+  // the tables of the same update, and the next request for the recording runs again.
+  if (execution.WasStopped() && request->Get(vtkExecutive::FROM_OUTPUT_PORT()) > 0)
+  {
+    output->Initialize();
+    return 1;
+  }
   execution.ClearStopped();
   const auto stages = execution.Stages();
   if (!internal.Temporal)

@@ -33,7 +33,8 @@
  * corrected ("Correcting jitter", by blocks of joints). An observer of the progress events
  * may stop the filter (SetAbortExecute(1)): its outputs are then empty, without an error,
  * nothing kept is left half corrected, and the filter is out of date, so that the next
- * update runs it again.
+ * request for output port 0 runs it again (the tables asked for in the same update, as
+ * ParaView asks for every port in turn, stay empty).
  *
  * Output port 1 is a vtkTable of the detected events, one row each, in pose order:
  * `Joint` (index), `JointName`, `Type` (twitch, jump, held, detected), `FirstPose`,

@@ -16,6 +16,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -314,6 +315,12 @@ TEST_F(ProgressAndStop, AStoppedCorrectionLeavesEmptyOutputsAndTheKeptInputWhole
   EXPECT_EQ(progress->Values.back(), 1.0);
   EXPECT_EQ(filter->GetAbortExecute(), 0); // the request taken
   EXPECT_EQ(runs->Count, 1);
+  // The tables asked for next, as ParaView asks for each port of an update in turn: the
+  // stop stands.
+  filter->GetExecutive()->Update(1);
+  filter->GetExecutive()->Update(2);
+  EXPECT_EQ(vtkTable::SafeDownCast(filter->GetOutputDataObject(1))->GetNumberOfColumns(), 0);
+  EXPECT_EQ(filter->GetNumberOfCorrections(), 0);
 
   // Then as if it had never been stopped, from the input it kept: the half-corrected
   // joints were put back, or they would be corrected twice.

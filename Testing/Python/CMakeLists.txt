@@ -47,6 +47,14 @@ foreach (name IN ITEMS golden_cases writer_round_trip plugin_proxies metadata jo
   set_tests_properties(pvpython.${name} PROPERTIES ENVIRONMENT "${environment}" TIMEOUT 600)
 endforeach ()
 
+# Progress through ParaView's handler, stopping, KeepInputPositions, states and traces
+# loaded in a new pvpython.
+add_test(NAME pvpython.progress_and_states
+  COMMAND "${JITTER_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_progress_and_states.py"
+    "${plugin}" "${JITTER_GOLDEN_DIR}" "${JITTER_PVPYTHON}")
+set_tests_properties(pvpython.progress_and_states PROPERTIES ENVIRONMENT "${environment}"
+  TIMEOUT 600)
+
 # Found through PV_PLUGIN_PATH, with no LoadPlugin call.
 add_test(NAME pvpython.plugin_path
   COMMAND "${JITTER_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_proxies.py"
