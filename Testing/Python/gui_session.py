@@ -2,7 +2,10 @@
 """Run inside the real ParaView client (paraview --script=...) by test_gui_window.py:
 loads the plugin, opens the sample recording, applies Jitter Correction, colours the
 skeleton by ArtifactType at a pose with a twitch, saves a screenshot, counts the reader's
-executions, and writes what it found to the result file. Arguments come through the environment (the client's own
+executions; sees the stages' progress texts reach the session's progress handler (what the
+progress bar shows), stops a correction half way, keeps the input positions beside the
+corrected ones, saves a state and the corrected recording; and writes what it found to the
+result file. Arguments come through the environment (the client's own
 command line is ParaView's)."""
 import json
 import os
@@ -53,6 +56,64 @@ try:
         view.ViewTime = time
         Render()
     result["reader_executions"] = len(runs)
+
+    # Progress as the client's progress bar gets it: from the session's handler, which
+    # passes on one report per 10 ms at most (the filter is slowed down to see each).
+    import time
+    algorithm = corrector.GetClientSideObject()
+    handler = servermanager.ActiveConnection.Session.GetProgressHandler()
+    handler.SetProgressInterval(0.01)
+    texts = []
+    watching = handler.AddObserver("ProgressEvent",
+                                   lambda h, _: texts.append(h.GetLastProgressText()))
+    slowing = algorithm.AddObserver("ProgressEvent", lambda *_: time.sleep(0.02))
+    corrector.VelocityThreshold = 0.9
+    corrector.UpdatePipeline(pose)
+    handler.RemoveObserver(watching)
+    result["progress_texts"] = sorted(set(texts))
+
+    # Stopped half way by an observer (as an abort does): empty, then whole on the next
+    # update.
+    stops = []
+
+    def stop_at_half(caller, _event):
+        if not stops and caller.GetProgressText() == "Correcting jitter" and \
+                caller.GetProgress() >= 0.5:
+            stops.append(1)
+            caller.SetAbortExecute(1)
+
+    stopping = algorithm.AddObserver("ProgressEvent", stop_at_half)
+    corrector.VelocityThreshold = 1.0
+    corrector.UpdatePipeline(pose)
+    result["stopped_points"] = algorithm.GetOutputDataObject(0).GetNumberOfPoints()
+    algorithm.RemoveObserver(stopping)
+    algorithm.RemoveObserver(slowing)
+    corrector.UpdatePipeline(pose)
+    again = servermanager.Fetch(corrector)
+    result["points_after_stop"] = again.GetNumberOfPoints()
+    result["counts_after_stop"] = [again.GetFieldData().GetArray(name).GetValue(0) for name in
+                                   ("NumberOfJumps", "NumberOfTwitches",
+                                    "NumberOfCorrectedPoints")]
+
+    # Before and after in one dataset.
+    corrector.KeepInputPositions = 1
+    corrector.UpdatePipeline(pose)
+    both = servermanager.Fetch(corrector)
+    before = both.GetPointData().GetArray("InputPosition")
+    result["input_positions"] = [list(before.GetTuple3(i))
+                                 for i in range(before.GetNumberOfTuples())] if before else None
+    reader.UpdatePipeline(pose)
+    read = servermanager.Fetch(reader)
+    result["read_positions"] = [list(read.GetPoint(i)) for i in range(read.GetNumberOfPoints())]
+
+    # A state of the reader and the filter with properties of its own, for a new client to
+    # load; and what this client saves from it.
+    corrector.WindowUnit = "Seconds"
+    corrector.Window = 0.2
+    corrector.InterpolationMethod = "Cubic"
+    corrector.CorrectJumps = 0
+    simple.SaveData(os.environ["JITTER_SAVED"], proxy=corrector)
+    simple.SaveState(os.environ["JITTER_STATE"])
 except BaseException as error:  # reported to the test, which fails on it
     result["errors"].append(repr(error))
 finally:

@@ -5,7 +5,10 @@
 - through the client's own Python (gui_session.py): totals, skeleton lines, the twitch
   label at its pose, the menu category, the panel's groups, the categorical colour map and
   its named labels, the joints' size, the reader executed once, and a screenshot of the render view (a PNG of the
-  requested size that is not blank);
+  requested size that is not blank); the stage's progress text reaching the session's
+  progress handler, a correction stopped half way then whole, the input positions beside
+  the corrected ones; a state saved with non-default properties, loaded by a new client,
+  saving the same file;
 - through its widgets, as a user would (gui_panel_events.xml.in, played by the client's
   test player): File > Open with the Joint Sequence Reader, Filters > Temporal > Jitter
   Correction, every property's widget at its default, Apply, the totals in the
@@ -60,26 +63,28 @@ class GuiWindow(unittest.TestCase):
             self.skipTest("no display server can be started: xvfb-run is not installed")
         folder = tempfile.mkdtemp(prefix="jitter-gui-")
         result_path = os.path.join(folder, "result.json")
+        state = os.path.join(folder, "corrected.pvsm")
+        saved = os.path.join(folder, "saved.tsv")
+        reloaded = os.path.join(folder, "reloaded.tsv")
         environment = dict(os.environ, JITTER_PLUGIN=PLUGIN, JITTER_SAMPLE=SAMPLE,
-                           JITTER_SCREENSHOT=SCREENSHOT, JITTER_RESULT=result_path)
-        session = os.path.join(os.path.dirname(os.path.abspath(__file__)), "gui_session.py")
-        # A session of its own, so that a client that does not exit is killed with its
-        # Xvfb at the time-out.
-        process = subprocess.Popen(["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", PARAVIEW,
-                                    "--dr", "--script=" + session], env=environment,
-                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                   start_new_session=True)
-        try:
-            output, _ = process.communicate(timeout=240)
-        except subprocess.TimeoutExpired:
-            os.killpg(process.pid, signal.SIGKILL)
-            output, _ = process.communicate()
-            self.fail("the ParaView client did not finish within 240 s:\n" + output[-2000:])
-        run = subprocess.CompletedProcess(process.args, process.returncode, output, "")
-        self.assertTrue(os.path.exists(result_path), run.stdout + run.stderr)
-        with open(result_path) as handle:
-            result = json.load(handle)
+                           JITTER_SCREENSHOT=SCREENSHOT, JITTER_RESULT=result_path,
+                           JITTER_STATE=state, JITTER_SAVED=saved, JITTER_RELOADED=reloaded)
+        result = self.run_client(["--script=" + os.path.join(HERE, "gui_session.py")],
+                                 environment, result_path)
+        # The state in a new client (the client's LoadState, as File > Load State); the
+        # plugin found through PV_PLUGIN_PATH, as an installed plugin is.
+        environment["PV_PLUGIN_PATH"] = os.path.dirname(os.path.abspath(PLUGIN))
+        os.remove(result_path)
+        loaded = self.run_client(["--script=" + os.path.join(HERE, "gui_state_session.py")],
+                                 environment, result_path) if os.path.exists(state) else {}
+        with open(saved, "rb") as first, open(reloaded, "rb") as second:
+            saved_bytes, reloaded_bytes = first.read(), second.read()
         shutil.rmtree(folder)
+        self.assertEqual(loaded.get("errors"), [])
+        # Seconds, 0.2, Cubic, jumps left, the input positions kept.
+        self.assertEqual(loaded["properties"], [1, 0.2, 2, 0, 1])
+        self.assertGreater(len(saved_bytes), 1000)
+        self.assertEqual(reloaded_bytes, saved_bytes)
         self.assertEqual(result["errors"], [])
         self.assertEqual(result["counts"], [6, 4, 29])
         self.assertEqual(result["lines"], 5)
@@ -93,9 +98,36 @@ class GuiWindow(unittest.TestCase):
         self.assertEqual(result["point_size"], 10)
         self.assertEqual(result["reader_point_size"], 2)  # other data keep ParaView's default
         self.assertEqual(result["reader_executions"], 1)  # not one per pose
+        # What the progress bar is given: the stage's name (the class name at an
+        # execution's start and end, as ParaView does for every filter).
+        self.assertIn("Correcting jitter", result["progress_texts"])
+        self.assertEqual(result["stopped_points"], 0)
+        self.assertEqual(result["points_after_stop"], 6)
+        self.assertEqual(result["counts_after_stop"], [6, 4, 29])
+        self.assertEqual(result["input_positions"], result["read_positions"])
+        self.assertEqual(len(result["input_positions"]), 6)
         width, height, colours = png_pixels(SCREENSHOT)
         self.assertEqual((width, height), (900, 600))
         self.assertGreater(len(colours), 3, "the screenshot is blank")
+
+    def run_client(self, arguments, environment, result_path):
+        """The client with `arguments`, in a display of xvfb-run's; the result file its
+        script wrote."""
+        # A session of its own, so that a client that does not exit is killed with its
+        # Xvfb at the time-out.
+        process = subprocess.Popen(["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", PARAVIEW,
+                                    "--dr"] + arguments, env=environment,
+                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                   start_new_session=True)
+        try:
+            output, _ = process.communicate(timeout=240)
+        except subprocess.TimeoutExpired:
+            os.killpg(process.pid, signal.SIGKILL)
+            output, _ = process.communicate()
+            self.fail("the ParaView client did not finish within 240 s:\n" + output[-2000:])
+        self.assertTrue(os.path.exists(result_path), output)
+        with open(result_path) as handle:
+            return json.load(handle)
 
     def play(self, template, replacements, done, folder):
         """Plays an events file in the client, in an X server of our own; returns the
