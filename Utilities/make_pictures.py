@@ -7,7 +7,10 @@
 - <OUT>/skeleton.png: the skeleton in 3D at a pose where that joint was corrected: the
   input in dark grey, the corrected skeleton coloured by ArtifactType, with its legend;
 - <OUT>/speed-percentiles.png: the filter's Speed Percentiles output in a line chart, every
-  joint's 50th to 99.9th percentile and maximum speed beside its velocity threshold.
+  joint's 50th to 99.9th percentile and maximum speed beside its velocity threshold;
+- <OUT>/before-after.png: ParaView's own Plot Selection Over Time of the joint, the filter
+  run with Keep Input Positions: the InputPosition and the corrected point coordinate of
+  the chosen axis in one chart, as a user gets it in the client.
 
     xvfb-run -a pvpython Utilities/make_pictures.py --plugin PLUGIN [--recording FILE]
         [--joint NAME] [--axis X|Y|Z|speed] [--pose N] [--out FOLDER]
@@ -183,6 +186,38 @@ def main(argv):
     print(trajectory)
     print(picture)
     print(speed_chart(simple, corrector, joints, options.out))
+    print(before_after_chart(simple, reader, joint, options))
+
+
+def before_after_chart(simple, reader, joint, options):
+    """Before and after in one view, the way the README tells users to get it: Keep Input
+    Positions on, the joint selected, Filters > Data Analysis > Plot Selection Over Time,
+    the two arrays' components shown in its line chart."""
+    axis = "Y" if options.axis == "speed" else options.axis.upper()
+    corrector = simple.JitterCorrection(Input=reader, KeepInputPositions=1)
+    selection = simple.IDSelectionSource(IDs=[0, joint], FieldType="POINT")
+    plot = simple.PlotSelectionOverTime(Input=corrector, Selection=selection,
+                                        OnlyReportSelectionStatistics=0)
+    chart = simple.CreateView("XYChartView")
+    chart.ViewSize = [1000, 420]
+    chart.ChartTitle = "%s, %s: Plot Selection Over Time with Keep Input Positions" % (
+        options.joint, axis)
+    chart.BottomAxisTitle = "time (s)"
+    chart.LeftAxisTitle = "%s (file units)" % axis
+    chart.LegendLocation = "TopRight"
+    lines = simple.Show(plot, chart)
+    before = "InputPosition_%s (originalId=%d)" % (axis, joint)
+    after = "Point Coordinates_%s (originalId=%d)" % (axis, joint)
+    lines.SeriesVisibility = [before, after]
+    lines.SeriesLabel = [before, "InputPosition_%s (input)" % axis,
+                         after, "Points_%s (corrected)" % axis]
+    lines.SeriesColor = ([before] + [str(c) for c in INPUT_GREY] +
+                         [after] + [str(c) for c in CORRECTED_BLUE])
+    lines.SeriesLineThickness = [before, "2", after, "2"]
+    simple.Render(chart)
+    path = os.path.join(options.out, "before-after.png")
+    simple.SaveScreenshot(path, chart, ImageResolution=[1000, 420])
+    return path
 
 
 # Series of the speed percentiles chart, lowest first, with their legend and colour: the

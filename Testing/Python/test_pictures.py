@@ -2,7 +2,9 @@
 """The pictures script (Utilities/make_pictures.py) under pvpython in Xvfb: it writes the
 line chart, the 3D view and the speed percentiles chart as PNGs of the documented sizes,
 not blank, with the red of the marked (corrected) input samples in the chart, the twitch
-colour of the corrected head in the 3D view and the red of the maximum speeds; a joint the recording does not have is an error naming the joints.
+colour of the corrected head in the 3D view, the red of the maximum speeds and the blue of
+the corrected trajectory in ParaView's Plot Selection Over Time; a joint the recording does
+not have is an error naming the joints.
 
     python3 test_pictures.py PVPYTHON SCRIPT PLUGIN OUT_DIR
 """
@@ -35,7 +37,8 @@ if result.returncode != 0:
 for name, size, colour, what in (
         ("trajectory.png", (1000, 420), (214, 56, 0), "the marked samples' red"),
         ("skeleton.png", (700, 600), (214, 56, 0), "the twitch colour of the head"),
-        ("speed-percentiles.png", (1000, 460), (214, 56, 0), "the maximum speeds' red")):
+        ("speed-percentiles.png", (1000, 460), (214, 56, 0), "the maximum speeds' red"),
+        ("before-after.png", (1000, 420), (0, 115, 179), "the corrected trajectory's blue")):
     path = os.path.join(OUT, name)
     if not os.path.exists(path):
         failures.append("%s was not written" % name)
