@@ -132,6 +132,14 @@ def main():
                    first["passes_s"]))
     rows.append("| ... of which the correction (timed as the same update after a property change) "
                 "| %.2f s |" % first["correction_s"])
+    cost = runs.get("PipelineFirstUpdateProgressCost/iterations:1/real_time")
+    if cost:
+        rows.append("| progress reporting in that first update: %d reports of %.2f us (observer "
+                    "included) | %.4f%% of the update |"
+                    % (cost["reports"], cost["report_us"], cost["bound_percent"]))
+        rows.append("| ... the same update watched (reader and filter observed) and not, fastest "
+                    "of 3 each, alternated (the difference is the machine's noise) | %.2f s, "
+                    "%.2f s |" % (cost["watched_s"], cost["unwatched_s"]))
     later = runs["PipelineLaterTimeRequest/real_time"]
     rows.append("| pipeline, one more time request once corrected (%d upstream passes, %d corrections) "
                 "| %.1f us |" % (later["upstream_passes"], later["corrections"], later["real_time"]))

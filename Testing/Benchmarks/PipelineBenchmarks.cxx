@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Reader -> filter through the real VTK pipeline on one hour at 120 Hz of 64 joints: the
 // first full update (split between parsing, the upstream passes and the correction), then
-// one more time request once the result is kept; and the filter correcting again after a
-// property change on 1 and 2 threads.
+// one more time request once the result is kept; what progress reporting costs; and the
+// filter correcting again after a property change on 1 and 2 threads.
 #include "FormatRegistry.h"
 #include "SyntheticRecording.h"
 #include "vtkJitterCorrectionFilter.h"
 #include "vtkJointSequenceReader.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -15,8 +16,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
 
@@ -93,6 +96,81 @@ void PipelineFirstUpdate(benchmark::State& state)
   state.counters["upstream_passes"] = static_cast<double>(passes);
 }
 BENCHMARK(PipelineFirstUpdate)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+// What an observer of the progress events does in ParaView's progress handler or
+// jitter-correct's progress line: reads the stage's text and the value.
+class ProgressWatcher : public vtkCommand
+{
+public:
+  static ProgressWatcher* New() { return new ProgressWatcher; }
+  void Execute(vtkObject* caller, unsigned long, void* data) override
+  {
+    const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+    this->Length += text ? std::strlen(text) : 0;
+    this->Last = *static_cast<double*>(data);
+    ++this->Reports;
+  }
+  long Reports = 0;
+  std::size_t Length = 0;
+  double Last = 0.0;
+};
+
+// The first full update of the hour (reading included) with the reader and the filter
+// watched as ParaView or jitter-correct watch them, and without: how much progress costs.
+// Alternated, three of each, the fastest of each kept; and the cost of one report, timed
+// alone, times the reports of an update, as an upper bound the noise cannot hide.
+void PipelineFirstUpdateProgressCost(benchmark::State& state)
+{
+  const std::string& path = HourFile();
+  const jitter::JointTable& table =
+    jitter_benchmarks::CachedRecording(HourPoses, Joints, 120.0, true);
+  double fastest[2] = { 1e30, 1e30 };
+  long reports = 0;
+  for (auto _ : state)
+  {
+    for (int run = 0; run < 6; ++run)
+    {
+      const bool watched = run % 2 == 1;
+      vtkNew<vtkJointSequenceReader> reader;
+      reader->SetFileName(path.c_str());
+      vtkNew<vtkJitterCorrectionFilter> filter;
+      filter->SetInputConnection(reader->GetOutputPort());
+      vtkNew<ProgressWatcher> watcher;
+      if (watched)
+      {
+        reader->AddObserver(vtkCommand::ProgressEvent, watcher);
+        filter->AddObserver(vtkCommand::ProgressEvent, watcher);
+      }
+      const auto start = std::chrono::steady_clock::now();
+      reader->UpdateInformation();
+      filter->UpdateTimeStep(table.Times[HourPoses / 2]);
+      fastest[watched] = std::min(fastest[watched], Seconds(start));
+      if (watched)
+      {
+        reports = watcher->Reports;
+      }
+    }
+  }
+  // One report as the algorithms make it, observer included.
+  vtkNew<vtkJitterCorrectionFilter> lone;
+  vtkNew<ProgressWatcher> watcher;
+  lone->AddObserver(vtkCommand::ProgressEvent, watcher);
+  constexpr int calls = 200000;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < calls; ++i)
+  {
+    lone->SetProgressText("Correcting jitter");
+    lone->UpdateProgress(static_cast<double>(i) / calls);
+  }
+  const double perReport = Seconds(start) / calls;
+  state.counters["unwatched_s"] = fastest[0];
+  state.counters["watched_s"] = fastest[1];
+  state.counters["reports"] = static_cast<double>(reports);
+  state.counters["report_us"] = perReport * 1e6;
+  state.counters["bound_percent"] = 100.0 * perReport * static_cast<double>(reports) / fastest[0];
+  state.counters["measured_percent"] = 100.0 * (fastest[1] - fastest[0]) / fastest[0];
+}
+BENCHMARK(PipelineFirstUpdateProgressCost)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 void PipelineLaterTimeRequest(benchmark::State& state)
 {

@@ -217,6 +217,28 @@ TEST_F(ProgressAndStop, AStoppedReadGivesAnEmptyOutputAndTheNextUpdateReadsTheFi
   EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
 }
 
+TEST_F(ProgressAndStop, AC3dReadIsReportedAndStoppedToo)
+{
+  TemporaryFolder folder;
+  const std::string c3d = folder.File("long.c3d");
+  jitter::WriteJointTableFile(c3d, MakeRecording(3000, 20));
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(c3d.c_str());
+  vtkNew<ProgressRecorder> progress;
+  progress->StopIn = "Reading long.c3d";
+  progress->StopAt = 0.0; // at its first report
+  reader->AddObserver(vtkCommand::ProgressEvent, progress);
+  vtkNew<MessageObserver> messages;
+  reader->AddObserver(vtkCommand::ErrorEvent, messages);
+  reader->Update();
+  ASSERT_TRUE(progress->Stopped);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+  reader->Update();
+  EXPECT_EQ(reader->GetNumberOfPoses(), 3000);
+  EXPECT_EQ(progress->ValuesOf("Reading long.c3d").back(), 1.0);
+}
+
 // Totals and one corrected pose of a filter that ran to the end, to compare with.
 struct Result
 {
