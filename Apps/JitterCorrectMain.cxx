@@ -54,7 +54,14 @@ public:
     {
       text.pop_back();
     }
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings).push_back(text);
+    std::vector<std::string>& kept =
+      event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings;
+    // The pipeline runs the filter once to check the parameters and once to write: what it
+    // says twice is said once.
+    if (std::find(kept.begin(), kept.end(), text) == kept.end())
+    {
+      kept.push_back(text);
+    }
   }
   std::vector<std::string> Errors;
   std::vector<std::string> Warnings;
@@ -209,9 +216,14 @@ int main(int argc, char* argv[])
       object->AddObserver(vtkCommand::ProgressEvent, progress);
     }
   }
-  auto fail = [&progress](const std::vector<std::string>& errors)
+  auto fail = [&](const std::vector<std::string>& errors)
   {
     progress->Finish(); // the line wiped before the errors
+    // What was found before the error may explain it (a header count that disagrees).
+    for (const auto& warning : options.Quiet ? std::vector<std::string>() : messages->Warnings)
+    {
+      std::cerr << "warning: " << warning << "\n";
+    }
     return Fail(errors);
   };
 

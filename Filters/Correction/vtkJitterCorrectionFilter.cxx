@@ -135,6 +135,21 @@ std::string RecordCorrection(vtkDataObject* input, const jitter::Parameters& par
   return {};
 }
 
+// The properties as the core takes them, unchecked: the core alone validates them. The
+// length unit is resolved against the input's separately.
+jitter::Parameters ParametersOf(vtkJitterCorrectionFilter* filter)
+{
+  jitter::Parameters parameters;
+  parameters.VelocityThreshold = filter->GetVelocityThreshold();
+  parameters.Window = filter->GetWindow();
+  parameters.Unit = static_cast<jitter::WindowUnit>(filter->GetWindowUnit());
+  parameters.InterpolationMethod = static_cast<jitter::Method>(filter->GetInterpolationMethod());
+  parameters.CorrectTwitches = filter->GetCorrectTwitches() != 0;
+  parameters.CorrectJumps = filter->GetCorrectJumps() != 0;
+  parameters.TreatZerosAsMissing = filter->GetTreatZerosAsMissing() != 0;
+  return parameters;
+}
+
 } // namespace
 
 struct vtkJitterCorrectionFilter::Internals
@@ -344,16 +359,37 @@ int vtkJitterCorrectionFilter::RequestData(
   }
   execution.ClearStopped();
   const auto stages = execution.Stages();
+  // Refused until corrected: a consumer of an empty output says nothing more about it.
+  auto refuse = [outputVector](bool refused)
+  {
+    for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+    {
+      vtkJointRecordingKeys::SetRefused(outputVector->GetInformationObject(port), refused);
+    }
+  };
+  refuse(true);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   if (!internal.Temporal)
   {
     // An empty input is what a source that failed (and said why) or was stopped gives: no
     // second message about it.
-    if (input && input->GetNumberOfPoints() > 0)
+    if (!input || input->GetNumberOfPoints() == 0)
     {
-      vtkWarningMacro("The input has a single time step: there is no motion to correct, so it "
-                      "passes through unchanged. Give a recording of two poses or more.");
+      output->Initialize();
+      return 1;
     }
+    // Nothing to correct, but parameters that could never correct anything are still wrong.
+    const std::string invalid = jitter::ValidateParameters(ParametersOf(this));
+    if (!invalid.empty())
+    {
+      vtkErrorMacro(<< invalid);
+      output->Initialize();
+      return 1;
+    }
+    vtkWarningMacro("The input has a single time step: there is no motion to correct, so it "
+                    "passes through unchanged. Give a recording of two poses or more.");
     output->ShallowCopy(input);
+    refuse(false);
     return 1;
   }
   if (!internal.TimesError.empty())
@@ -369,6 +405,12 @@ int vtkJitterCorrectionFilter::RequestData(
   vtkMultiProcessController* group =
     jitter::parallel::DistributedGroup(this->Controller, internal.Piece, internal.Pieces);
   vtkGatheredRecording& recording = internal.Recording;
+  if (!group && vtkJointRecordingKeys::RefusedUpstream(inInfo))
+  {
+    internal.ForgetInput(); // upstream said why; it is pulled again once it gives data
+    output->Initialize();
+    return 1;
+  }
   bool stopped = false;
   if (recording.IsGathering())
   {
@@ -462,6 +504,7 @@ int vtkJitterCorrectionFilter::RequestData(
     speeds->ShallowCopy(internal.SpeedTable);
   }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requested);
+  refuse(false);
   return 1;
 }
 
@@ -471,15 +514,7 @@ bool vtkJitterCorrectionFilter::Correct()
   Internals& internal = *this->Internal;
   vtkGatheredRecording& recording = internal.Recording;
 
-  // The properties go to the core as they are: it alone validates them.
-  jitter::Parameters parameters;
-  parameters.VelocityThreshold = this->VelocityThreshold;
-  parameters.Window = this->Window;
-  parameters.Unit = static_cast<jitter::WindowUnit>(this->WindowUnit);
-  parameters.InterpolationMethod = static_cast<jitter::Method>(this->InterpolationMethod);
-  parameters.CorrectTwitches = this->CorrectTwitches != 0;
-  parameters.CorrectJumps = this->CorrectJumps != 0;
-  parameters.TreatZerosAsMissing = this->TreatZerosAsMissing != 0;
+  jitter::Parameters parameters = ParametersOf(this);
   internal.ResultError = jitter::ResolveLengthUnit(
     this->LengthUnit, recording.GetLengthUnit(), parameters.MetresPerUnit);
   if (internal.ResultError.empty())

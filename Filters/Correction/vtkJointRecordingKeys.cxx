@@ -3,6 +3,7 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
@@ -10,6 +11,7 @@
 #include "vtkInformationDoubleKey.h"
 #include "vtkInformationDoubleVectorKey.h"
 #include "vtkInformationExecutivePortKey.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkInformationIntegerVectorKey.h"
 #include "vtkInformationObjectBaseKey.h"
 #include "vtkInformationStringVectorKey.h"
@@ -50,6 +52,48 @@ vtkInformationStringVectorKey* vtkJointRecordingKeys::JOINT_NAMES()
   return key;
 }
 vtkInformationKeyRestrictedMacro(vtkJointRecordingKeys, JOINTS, IntegerVector, 3);
+vtkInformationKeyMacro(vtkJointRecordingKeys, REFUSED, Integer);
+
+void vtkJointRecordingKeys::SetRefused(vtkInformation* output, bool refused)
+{
+  if (!output)
+  {
+    return;
+  }
+  if (refused)
+  {
+    output->Set(REFUSED(), 1);
+  }
+  else
+  {
+    output->Remove(REFUSED());
+  }
+}
+
+bool vtkJointRecordingKeys::RefusedUpstream(vtkInformation* input)
+{
+  constexpr int MostFiltersLookedThrough = 8;
+  for (int depth = 0; input && depth <= MostFiltersLookedThrough; ++depth)
+  {
+    if (input->Has(REFUSED()))
+    {
+      return true;
+    }
+    // An empty output of a filter with one input, given an empty input: what it was given.
+    auto* data = vtkDataSet::SafeDownCast(input->Get(vtkDataObject::DATA_OBJECT()));
+    vtkExecutive* executive = nullptr;
+    int port = 0;
+    vtkExecutive::PRODUCER()->Get(input, executive, port);
+    vtkAlgorithm* algorithm = executive ? executive->GetAlgorithm() : nullptr;
+    if (!data || data->GetNumberOfPoints() > 0 || !algorithm ||
+        algorithm->GetNumberOfInputPorts() != 1 || algorithm->GetNumberOfInputConnections(0) != 1)
+    {
+      return false;
+    }
+    input = executive->GetInputInformation(0, 0);
+  }
+  return false;
+}
 
 void vtkJointRecordingKeys::Attach(
   vtkDataObject* data, vtkDoubleArray* positions, int first, int end, int total)

@@ -23,6 +23,10 @@
  * - JOINT_NAMES(), in the producer's output pipeline information (set in
  *   RequestInformation): the name of every joint of the recording, so that a consumer can
  *   list them before any data flows (the filter's joint selection in ParaView's panel).
+ *
+ * - REFUSED(), in the producer's output pipeline information: the producer refused its file
+ *   or its input and said why (or was stopped on request), and its output is empty. A
+ *   consumer then gives an empty output too, without a second message about it.
  */
 #ifndef vtkJointRecordingKeys_h
 #define vtkJointRecordingKeys_h
@@ -33,6 +37,7 @@ class vtkDataObject;
 class vtkDataArray;
 class vtkDoubleArray;
 class vtkInformation;
+class vtkInformationIntegerKey;
 class vtkInformationIntegerVectorKey;
 class vtkInformationObjectBaseKey;
 class vtkInformationStringVectorKey;
@@ -43,6 +48,14 @@ public:
   static vtkInformationObjectBaseKey* POSITIONS();
   static vtkInformationIntegerVectorKey* JOINTS();
   static vtkInformationStringVectorKey* JOINT_NAMES();
+  static vtkInformationIntegerKey* REFUSED();
+
+  // Marks (or clears) the output of pipeline information `output` as refused.
+  static void SetRefused(vtkInformation* output, bool refused);
+  // Whether the data of `input` (the pipeline information of an input connection) is the
+  // empty output of a producer that refused, directly or through filters in between that
+  // gave an empty output of their empty input.
+  static bool RefusedUpstream(vtkInformation* input);
 
   // Attaches the whole recording to `data`: joints [first, end) of `total`.
   static void Attach(vtkDataObject* data, vtkDoubleArray* positions, int first, int end, int total);

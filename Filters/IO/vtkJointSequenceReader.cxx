@@ -203,7 +203,13 @@ int vtkJointSequenceReader::RequestInformation(
   internal.Positions = nullptr;
   internal.TextFields.clear();
   internal.Piece = -1;
-  outputVector->GetInformationObject(0)->Remove(vtkJointRecordingKeys::JOINT_NAMES());
+  // Nothing of an earlier file is announced while this one is read, or if it is refused.
+  vtkInformation* announced = outputVector->GetInformationObject(0);
+  announced->Remove(vtkJointRecordingKeys::JOINT_NAMES());
+  announced->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  announced->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  // Consumers give an empty output without a message of their own until the file is read.
+  vtkJointRecordingKeys::SetRefused(announced, true);
   this->SetErrorCode(vtkErrorCode::NoError);
   // The abort flag is the executive's to clear before RequestData only: one left over from
   // a stopped read must not stop this one.
@@ -275,6 +281,7 @@ int vtkJointSequenceReader::RequestInformation(
   internal.Loaded = true;
 
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkJointRecordingKeys::SetRefused(outInfo, false);
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), table.Times.data(),
     static_cast<int>(table.Times.size()));
   const double range[2] = { table.Times.front(), table.Times.back() };

@@ -193,6 +193,16 @@ int vtkJointSequenceWriter::RequestData(
   unsigned long code = vtkErrorCode::UnknownError;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
+  if (step == 0 && points == 0 &&
+      vtkJointRecordingKeys::RefusedUpstream(inputVector[0]->GetInformationObject(0)))
+  {
+    // Upstream refused its file or input and said why (or was stopped): nothing is written,
+    // and nothing more is said.
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    internal.Reset();
+    return 1;
+  }
   std::vector<std::string> names;
   std::string unit;
   std::string timeUnit;

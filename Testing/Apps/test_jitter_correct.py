@@ -301,6 +301,31 @@ class Failures(unittest.TestCase):
             self.assertEqual(handle.read(), "keep me\n")
         self.assertEqual(sorted(os.listdir(self.folder)), ["out.tsv"])
 
+    def test_a_single_pose_is_warned_once_and_its_parameters_still_checked(self):
+        one = os.path.join(self.folder, "one.tsv")
+        with open(one, "w") as handle:
+            handle.write("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n")
+        result = run(one, self.output)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.stderr.count("single time step"), 1, result.stderr)
+        self.assertFailed(run(one, os.path.join(self.folder, "two.tsv"), "--threshold", "-1"), 1,
+                          "VelocityThreshold")
+
+    def test_the_warnings_before_an_error_are_shown_with_it(self):
+        # A Qualisys header that promises more frames than the file has, then a bad
+        # parameter: the count warning may explain what follows, so it is not lost.
+        qtm = os.path.join(self.folder, "short.tsv")
+        with open(qtm, "w") as handle:
+            handle.write("NO_OF_FRAMES\t5\nNO_OF_MARKERS\t1\nFREQUENCY\t100\nMARKER_NAMES\tA\n"
+                         "1\t0\t1\t2\t3\n2\t0.01\t1\t2\t3\n")
+        result = run(qtm, self.output, "--threshold", "-1")
+        self.assertEqual(result.returncode, 1, result.stderr)
+        lines = result.stderr.splitlines()
+        self.assertTrue(lines[0].startswith("warning: ") and "NO_OF_FRAMES" in lines[0], lines)
+        self.assertTrue(lines[-1].startswith("error: ") and "VelocityThreshold" in lines[-1], lines)
+        self.assertEqual(run(qtm, self.output, "--threshold", "-1", "--quiet").stderr.count(
+            "warning"), 0)
+
     def test_unwritable_output(self):
         target = os.path.join(self.folder, "missing", "out.tsv")
         self.assertFailed(run(self.input, target), 1, target + ": cannot create")

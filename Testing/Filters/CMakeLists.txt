@@ -6,6 +6,7 @@ add_executable(JitterFilterTests
   JointArraysTest.cxx
   JointChoicesPipelineTest.cxx
   JointSequenceIOTest.cxx
+  MessagesPipelineTest.cxx
   MetadataPipelineTest.cxx
   PiecesTest.cxx
   ProgressAndStopTest.cxx

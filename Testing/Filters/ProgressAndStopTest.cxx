@@ -3,8 +3,7 @@
 // with a text naming the stage, and stop when an observer of that progress asks them to
 // (as ParaView's abort does, through the abort flag): empty outputs, no message, no file
 // written or clobbered, nothing kept half done; the next update works as if nothing
-// happened. Also the before-and-after array (KeepInputPositions), and what the filter
-// says after a source that failed.
+// happened. Also the before-and-after array (KeepInputPositions).
 #include "FormatRegistry.h"
 #include "PipelineTestUtilities.h"
 #include "TemporaryFolder.h"
@@ -499,47 +498,6 @@ TEST(KeepInputPositions, GivesTheInputBesideTheCorrectionStepByStep)
   ExpectInputPositions(filter, table);
   filter->SetInterpolationMethod(vtkJitterCorrectionFilter::CUBIC);
   ExpectInputPositions(filter, table);
-}
-
-TEST(FilterMessages, NoWarningAfterASourceThatFailed)
-{
-  TemporaryFolder folder;
-  const std::string file = folder.File("bad.tsv");
-  {
-    std::ofstream(file) << "Timestamp\tHead_X\tHead_Y\tHead_Z\n0\t1\t2\tthree\n";
-  }
-  vtkNew<vtkJointSequenceReader> reader;
-  reader->SetFileName(file.c_str());
-  vtkNew<MessageObserver> readerMessages;
-  reader->AddObserver(vtkCommand::ErrorEvent, readerMessages);
-  vtkNew<vtkJitterCorrectionFilter> filter;
-  filter->SetInputConnection(reader->GetOutputPort());
-  vtkNew<MessageObserver> filterMessages;
-  filter->AddObserver(vtkCommand::ErrorEvent, filterMessages);
-  filter->AddObserver(vtkCommand::WarningEvent, filterMessages);
-  filter->Update();
-  ASSERT_EQ(readerMessages->Errors.size(), 1U);
-  EXPECT_NE(readerMessages->Errors[0].find("line 2"), std::string::npos)
-    << readerMessages->Errors[0];
-  EXPECT_TRUE(filterMessages->Errors.empty()) << filterMessages->AllErrors();
-  EXPECT_TRUE(filterMessages->Warnings.empty());
-  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-}
-
-TEST(FilterMessages, ASinglePoseStillSaysThereIsNoMotion)
-{
-  vtkNew<CountingJointSource> source;
-  source->Times = { 0.0 };
-  source->Positions = { 1.0, 2.0, 3.0 };
-  source->Joints = 1;
-  vtkNew<vtkJitterCorrectionFilter> filter;
-  filter->SetInputConnection(source->GetOutputPort());
-  vtkNew<MessageObserver> messages;
-  filter->AddObserver(vtkCommand::WarningEvent, messages);
-  filter->Update();
-  ASSERT_EQ(messages->Warnings.size(), 1U);
-  EXPECT_NE(messages->Warnings[0].find("single time step"), std::string::npos);
-  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 1);
 }
 
 } // namespace
