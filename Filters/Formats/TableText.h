@@ -136,9 +136,11 @@ double ParseCoordinate(const Place& text, std::string_view cell, Describe descri
     case NumberText::OutOfRange:
       text.Fail(text.LineNumber(), describe() + ": " + Quote(cell) + " is out of range");
     case NumberText::NotANumber:
-      text.Fail(text.LineNumber(), describe() + ": " +
-                                     (cell.empty() ? std::string("empty cell") : Quote(cell)) +
-                                     " is not a number");
+      text.Fail(text.LineNumber(),
+        describe() + ": " +
+          (cell.empty() ? std::string("empty cell is not a number (a missing sample "
+                                      "is written NaN)")
+                        : Quote(cell) + " is not a number"));
   }
   if (value - value != 0.0 && value == value) // infinite, not NaN
   {

@@ -71,7 +71,8 @@ private:
     }
     else
     {
-      this->Text.Fail(keyLine, "the header has no Units key");
+      this->Text.Fail(keyLine, "the header has no Units key: add Units to this line and the "
+                               "coordinates' unit (mm, cm or m) under it");
     }
     auto count = [&](const char* key) -> long long
     {
@@ -131,7 +132,13 @@ private:
     const std::vector<std::string_view> axes = Split(NextContentLine("the X1 Y1 Z1 row"), '\t');
     if (axes.size() < 3 || Lower(axes[2]).rfind('x', 0) != 0)
     {
-      this->Text.Fail(this->Text.LineNumber(), "expected the 'X1<TAB>Y1<TAB>Z1...' row");
+      this->Text.Fail(this->Text.LineNumber(),
+        "expected the row of axes under the marker names (two empty cells under Frame# and "
+        "Time, then X1, Y1, Z1, X2, ...), found " +
+          Quote(axes.size() > 2 ? axes[2]
+                : axes.empty()  ? std::string_view()
+                                : axes.back()) +
+          " as its " + (axes.size() > 2 ? "third cell" : "last cell"));
     }
   }
 

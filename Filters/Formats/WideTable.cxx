@@ -345,8 +345,10 @@ private:
         delimiter);
       if (column >= expected)
       {
-        place.Fail(place.LineNumber(), "expected " + std::to_string(expected) +
-                                         " cells (Timestamp and 3 per joint), found more");
+        place.Fail(place.LineNumber(),
+          "expected " + std::to_string(expected) +
+            " cells (Timestamp and 3 per joint), found more (a separator at the end of a "
+            "line starts one more)");
       }
       auto describe = [this, column] { return this->ColumnName(column); };
       if (column == 0)

@@ -210,7 +210,8 @@ int vtkJointSequenceWriter::RequestData(
   std::string source;
   if (!this->FileName || !*this->FileName)
   {
-    problem = "No FileName set: give the file (.tsv, .csv or .c3d) to write.";
+    problem = "No FileName set: give the file to write (.c3d for a C3D, .csv for a comma "
+              "separated table, any other name for a tab separated one).";
     code = vtkErrorCode::NoFileNameError;
   }
   else if (step == 0)

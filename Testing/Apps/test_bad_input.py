@@ -32,7 +32,8 @@ BAD_FILES = {
     "ragged.tsv": (HEADER + b"0\t1\t2\t3\n0.1\t1\t2\n",
                    "line 3: expected 4 cells (Timestamp and 3 per joint), found 3"),
     "too_wide.tsv": (HEADER + b"0\t1\t2\t3\t4\n",
-                     "line 2: expected 4 cells (Timestamp and 3 per joint), found more"),
+                     "line 2: expected 4 cells (Timestamp and 3 per joint), found more (a separator at "
+                     "the end of a line starts one more)"),
     "text_cell.tsv": (HEADER + b"0\t1\tleft\t3\n", "line 2: column 3 (A_Y): 'left' is not a number"),
     "inf_cell.tsv": (HEADER + b"0\t1\t2\t3\n0.1\tinf\t2\t3\n", "line 3: column 2 (A_X): 'inf' is infinite"),
     "same_time.tsv": (HEADER + b"0\t1\t2\t3\n0\t1\t2\t3\n",

@@ -89,11 +89,13 @@ TEST(JointTable, ErrorsNameTheFileAndTheLine)
   EXPECT_EQ(ErrorOf("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n1\t1\t2\n"),
     "take.tsv: line 3: expected 4 cells (Timestamp and 3 per joint), found 3");
   EXPECT_EQ(ErrorOf("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\t4\n"),
-    "take.tsv: line 2: expected 4 cells (Timestamp and 3 per joint), found more");
+    "take.tsv: line 2: expected 4 cells (Timestamp and 3 per joint), found more (a "
+    "separator at the end of a line starts one more)");
   EXPECT_EQ(ErrorOf("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\tabc\t3\n"),
     "take.tsv: line 2: column 3 (A_Y): 'abc' is not a number");
   EXPECT_EQ(ErrorOf("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t\t3\n"),
-    "take.tsv: line 2: column 3 (A_Y): empty cell is not a number");
+    "take.tsv: line 2: column 3 (A_Y): empty cell is not a number (a missing sample is "
+    "written NaN)");
   EXPECT_EQ(ErrorOf("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\tinf\t3\n"),
     "take.tsv: line 2: column 3 (A_Y): 'inf' is infinite");
   EXPECT_EQ(ErrorOf("Timestamp\tA_X\tA_Y\n0\t1\t2\n"),
