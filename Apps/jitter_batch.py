@@ -164,22 +164,33 @@ def output_name(name):
 
 
 class ErrorCollector:
-    """Keeps the error messages a VTK object reports, to show them in the summary."""
+    """Keeps the error messages a VTK object reports, to show them in the summary, and its
+    warnings, to show them under the file's line (each once) instead of VTK's raw log."""
 
     def __init__(self):
         self.messages = []
+        self.warnings = []
 
     def watch(self, proxy):
         from vtkmodules.util.misc import calldata_type
         from vtkmodules.util.vtkConstants import VTK_STRING
 
-        @calldata_type(VTK_STRING)
-        def on_error(_caller, _event, message):
+        def plain(message):
             # "ERROR: In <source file>, line <n>\n<class> (<address>): <message>"
             text = message.strip().split("\n", 1)[-1].strip()
-            self.messages.append(re.sub(r"^\w+ \(0x[0-9a-fA-F]+\): ", "", text))
+            return re.sub(r"^\w+ \(0x[0-9a-fA-F]+\): ", "", text)
+
+        @calldata_type(VTK_STRING)
+        def on_error(_caller, _event, message):
+            self.messages.append(plain(message))
+
+        @calldata_type(VTK_STRING)
+        def on_warning(_caller, _event, message):
+            if plain(message) not in self.warnings:
+                self.warnings.append(plain(message))
 
         proxy.GetClientSideObject().AddObserver("ErrorEvent", on_error)
+        proxy.GetClientSideObject().AddObserver("WarningEvent", on_warning)
 
 
 class StageReporter:
@@ -207,10 +218,10 @@ class StageReporter:
             sys.stdout.flush()
 
 
-def correct_file(simple, options, source, target, stages):
-    """Reader -> filter -> writer on one file; returns the figures of the result."""
+def correct_file(simple, options, source, target, stages, errors):
+    """Reader -> filter -> writer on one file; returns the figures of the result. What
+    goes wrong is in `errors` (an ErrorCollector), and raised."""
     from paraview import servermanager
-    errors = ErrorCollector()
     # Watched before it is given the file, so that a read error is caught too.
     reader = servermanager.sources.JointSequenceReader()
     errors.watch(reader)
@@ -345,7 +356,12 @@ def main(argv):
 
     plugin = options.plugin or (DEFAULT_PLUGIN if not DEFAULT_PLUGIN.startswith("@") else None)
     if plugin:
-        simple.LoadPlugin(plugin, ns=vars(simple))
+        try:
+            simple.LoadPlugin(plugin, ns=vars(simple))
+        except RuntimeError as error:
+            sys.stderr.write("jitter_batch: cannot load the plugin %s (%s); give the "
+                             "JitterCorrection plugin with --plugin PATH\n" % (plugin, error))
+            return 2
     if not hasattr(simple, "JitterCorrection"):
         sys.stderr.write("jitter_batch: the JitterCorrection plugin is not loaded; give "
                          "--plugin PATH or set PV_PLUGIN_PATH\n")
@@ -385,8 +401,9 @@ def main(argv):
             if processes > 1:
                 prefix = "process %d: %s" % (rank, prefix)
             stages = StageReporter("%s %s:" % (prefix, name), options.stages_after)
+            messages = ErrorCollector()
             try:
-                result.update(correct_file(simple, options, source, target, stages))
+                result.update(correct_file(simple, options, source, target, stages, messages))
                 result["ok"] = True
             except RuntimeError as error:
                 result.update(ok=False, error=str(error))
@@ -400,6 +417,8 @@ def main(argv):
                                            result["seconds"]))
             else:
                 print("%s %s: FAILED, skipped: %s" % (prefix, name, result["error"]))
+            for warning in messages.warnings:
+                print("%s %s:   warning: %s" % (prefix, name, warning))
             sys.stdout.flush()
     finally:
         vtkMultiProcessController.SetGlobalController(controller)

@@ -211,11 +211,28 @@ if all(shown):
         check(percents == sorted(set(percents)) and set(percents) <= {0, 25, 50, 75, 100} and
               percents[-1] == 100, "stages: %s went %s" % (stage, percents))
 
+# Warnings under the file's line, once, instead of VTK's raw log.
+single = os.path.join(WORK, "single")
+os.makedirs(single, exist_ok=True)
+with open(os.path.join(single, "one.tsv"), "w") as handle:
+    handle.write("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n")
+result = run([PVBATCH, SCRIPT, single, os.path.join(WORK, "single-out")])
+warned = [l for l in result.stdout.splitlines() if "warning:" in l]
+check(result.returncode == 0 and len(warned) == 1 and
+      warned[0].startswith("[1/1] one.tsv:   warning: The input has a single time step") and
+      "WARN" not in result.stdout + result.stderr,
+      "single pose: exit %d, warnings %s\n%s" % (result.returncode, warned, result.stderr))
+
 # Usage errors.
 result = run([PVBATCH, SCRIPT, inputs, inputs])
 check(result.returncode == 2 and "must not be INPUT_DIR" in result.stderr,
       "same folder: exit %d, %s" % (result.returncode, result.stderr))
 check(digest(inputs) == before, "same folder: the inputs were changed")
+result = run([PVBATCH, SCRIPT, inputs, os.path.join(WORK, "x"), "--plugin",
+              os.path.join(WORK, "no-such-plugin.so")])
+check(result.returncode == 2 and "cannot load the plugin" in result.stderr and
+      "Traceback" not in result.stderr, "bad plugin: exit %d, %s" % (result.returncode,
+                                                                   result.stderr))
 result = run([PVBATCH, SCRIPT, inputs, os.path.join(WORK, "x"), "--threshold", "-1"])
 check(result.returncode == 2 and "--threshold" in result.stderr,
       "bad threshold: exit %d, %s" % (result.returncode, result.stderr))
