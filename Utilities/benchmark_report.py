@@ -132,6 +132,15 @@ def main():
                    first["passes_s"]))
     rows.append("| ... of which the correction (timed as the same update after a property change) "
                 "| %.2f s |" % first["correction_s"])
+    for poses, joints, label in ((7200, 20, "1 minute, 20 joints"),
+                                 (72000, 20, "10 minutes, 20 joints"),
+                                 (72000, 64, "10 minutes, 64 joints"),
+                                 (432000, 64, "the hour, 64 joints")):
+        run = runs.get("EndToEnd/poses:%d/joints:%d/iterations:3/manual_time" % (poses, joints))
+        if run:
+            rows.append("| `jitter-correct` file to file (start-up included, output on tmpfs, "
+                        "2 threads), %s at 120 Hz (%.0f MB of text) | %.2f s, %.0f MB/s |"
+                        % (label, run["input_MB"], run["fastest_s"], run["MB_per_s"]))
     cost = runs.get("PipelineFirstUpdateProgressCost/iterations:1/real_time")
     if cost:
         rows.append("| progress reporting in that first update: %d reports of %.2f us (observer "

@@ -3,6 +3,7 @@
 find_package(benchmark REQUIRED)
 add_executable(jitter-benchmarks
   CoreBenchmarks.cxx
+  EndToEndBenchmarks.cxx
   IOBenchmarks.cxx
   PipelineBenchmarks.cxx
   SyntheticRecording.cxx)
@@ -10,6 +11,10 @@ target_link_libraries(jitter-benchmarks PRIVATE
   JitterCorrection::Filters JitterCorrection::IO JitterCorrectionFormats jitter_warnings
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   benchmark::benchmark benchmark::benchmark_main)
+# The end-to-end benchmark runs the tool itself, as users do.
+target_compile_definitions(jitter-benchmarks PRIVATE
+  JITTER_CORRECT_TOOL="$<TARGET_FILE:jitter-correct>")
+add_dependencies(jitter-benchmarks jitter-correct)
 add_custom_target(benchmarks DEPENDS jitter-benchmarks)
 
 # Writes the hour-long table the memory measurement reads.
