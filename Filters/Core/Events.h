@@ -24,8 +24,8 @@ struct Event
 // The events of disjoint blocks of joints, each block's in pose then joint order (as a
 // correction run lists them), merged into one list in pose then joint order. `runs` are
 // given in the order of their joints (threads' blocks sorted by first joint, processes'
-// in rank order): a stable merge by pose then keeps the joint order within a pose. Linear
-// in the events for the few runs there are, where sorting the concatenation would not be.
+// in rank order): a stable merge by pose then keeps the joint order within a pose. In
+// O(events x log runs), where sorting the concatenation would be O(events x log events).
 std::vector<Event> MergeEventRuns(const std::vector<std::vector<Event>>& runs);
 
 } // namespace jitter

@@ -980,21 +980,42 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
   {
     internal.Choices.ValuesFor(internal.Names[j], internal.Used, thresholds[j], windows[j]);
   }
-  for (vtkIdType r = 0; r < rows; ++r)
-  {
-    const jitter::Event& e = internal.Events[static_cast<std::size_t>(r)];
-    joint->SetValue(r, static_cast<vtkIdType>(e.Joint));
-    jointName->SetValue(r, e.Joint < internal.Names.size() ? internal.Names[e.Joint] : "");
-    type->SetValue(r, jitter::LabelName(e.Type));
-    firstPose->SetValue(r, static_cast<vtkIdType>(e.FirstPose));
-    lastPose->SetValue(r, static_cast<vtkIdType>(e.LastPose));
-    startTime->SetValue(r, internal.Times[e.FirstPose]);
-    endTime->SetValue(r, internal.Times[e.LastPose]);
-    peakSpeed->SetValue(r, e.PeakSpeed);
-    const bool known = e.Joint < internal.Names.size();
-    threshold->SetValue(r, known ? thresholds[e.Joint] : internal.Used.VelocityThreshold);
-    window->SetValue(r, known ? windows[e.Joint] : internal.Used.Window);
-  }
+  // A dirty hour has millions of rows: filled in blocks on the SMP threads, each row's
+  // values written in place (distinct rows, no array grows).
+  vtkIdType* joints = joint->GetPointer(0);
+  vtkStdString* names = jointName->GetPointer(0);
+  vtkStdString* types = type->GetPointer(0);
+  vtkIdType* firsts = firstPose->GetPointer(0);
+  vtkIdType* lasts = lastPose->GetPointer(0);
+  double* starts = startTime->GetPointer(0);
+  double* ends = endTime->GetPointer(0);
+  double* peaks = peakSpeed->GetPointer(0);
+  double* thresholdValues = threshold->GetPointer(0);
+  double* windowValues = window->GetPointer(0);
+  vtkSMPTools::For(0, rows, 1 << 14,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        const jitter::Event& e = internal.Events[static_cast<std::size_t>(r)];
+        const bool known = e.Joint < internal.Names.size();
+        joints[r] = static_cast<vtkIdType>(e.Joint);
+        if (known)
+        {
+          names[r] = internal.Names[e.Joint];
+        }
+        types[r] = jitter::LabelName(e.Type);
+        firsts[r] = static_cast<vtkIdType>(e.FirstPose);
+        lasts[r] = static_cast<vtkIdType>(e.LastPose);
+        starts[r] = internal.Times[e.FirstPose];
+        ends[r] = internal.Times[e.LastPose];
+        peaks[r] = e.PeakSpeed;
+        thresholdValues[r] = known ? thresholds[e.Joint] : internal.Used.VelocityThreshold;
+        windowValues[r] = known ? windows[e.Joint] : internal.Used.Window;
+      }
+    });
+  jointName->DataChanged();
+  type->DataChanged();
 }
 
 //------------------------------------------------------------------------------

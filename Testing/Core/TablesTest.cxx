@@ -9,6 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include <random>
+
 #include <set>
 #include <string>
 #include <vector>
@@ -172,6 +176,33 @@ TEST(MergeEventRuns, PoseThenJointOrderAcrossBlocks)
   EXPECT_EQ(PoseJoint(jitter::MergeEventRuns(withEmpty)), expected);
   EXPECT_TRUE(jitter::MergeEventRuns({}).empty());
   EXPECT_EQ(PoseJoint(jitter::MergeEventRuns({ runs[1] })), PoseJoint(runs[1]));
+}
+
+TEST(MergeEventRuns, ManyRunsAsAStableSortByPoseOfTheirConcatenation)
+{
+  // A run per joint (as a correction on many threads makes them), events at random poses,
+  // several per pose in some runs: the merge is the concatenation sorted stably by pose.
+  std::mt19937 random(7);
+  std::vector<std::vector<jitter::Event>> runs(64);
+  std::vector<jitter::Event> concatenated;
+  for (std::size_t r = 0; r < runs.size(); ++r)
+  {
+    std::size_t pose = random() % 5;
+    for (int k = static_cast<int>(random() % 300); k > 0; --k)
+    {
+      // Two joints per run from run 32 on: events of one pose, in joint order.
+      runs[r].push_back(At(pose, 2 * r));
+      if (r >= 32 && random() % 3 == 0)
+      {
+        runs[r].push_back(At(pose, 2 * r + 1));
+      }
+      pose += random() % 4;
+    }
+    concatenated.insert(concatenated.end(), runs[r].begin(), runs[r].end());
+  }
+  std::stable_sort(concatenated.begin(), concatenated.end(),
+    [](const jitter::Event& a, const jitter::Event& b) { return a.FirstPose < b.FirstPose; });
+  EXPECT_EQ(PoseJoint(jitter::MergeEventRuns(runs)), PoseJoint(concatenated));
 }
 
 TEST(Counts, AddUp)
