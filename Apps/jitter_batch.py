@@ -46,6 +46,14 @@ def positive(text):
     return value
 
 
+def not_negative(text):
+    # A window of 0 is valid, as jitter-correct takes it: every artifact is held.
+    value = float(text)
+    if not value >= 0:
+        raise argparse.ArgumentTypeError("must be a number >= 0, got %s" % text)
+    return value
+
+
 def parse_arguments(argv):
     parser = argparse.ArgumentParser(
         prog="pvbatch jitter_batch.py",
@@ -54,7 +62,7 @@ def parse_arguments(argv):
     parser.add_argument("output_dir", metavar="OUTPUT_DIR")
     parser.add_argument("--threshold", type=positive, default=1.0,
                         help="velocity threshold in m/s (default 1)")
-    parser.add_argument("--window", type=positive, default=5.0,
+    parser.add_argument("--window", type=not_negative, default=5.0,
                         help="window, in the window unit (default 5)")
     parser.add_argument("--window-unit", choices=sorted(WINDOW_UNITS), default="poses")
     parser.add_argument("--method", choices=sorted(METHODS), default="default")

@@ -27,6 +27,19 @@ std::string Extension(const std::string& path)
   return detail::Lower(std::string_view(path).substr(dot + 1));
 }
 
+// Whether the first line holds a byte no text export has: a NUL, or a control character
+// other than tab, carriage return and form feed.
+bool StartsWithBinary(std::string_view head)
+{
+  const std::string_view line = head.substr(0, head.find('\n'));
+  return std::any_of(line.begin(), line.end(),
+    [](char c)
+    {
+      const auto byte = static_cast<unsigned char>(c);
+      return (byte < 0x20 && c != '\t' && c != '\r' && c != '\f') || byte == 0x7f;
+    });
+}
+
 JointTable ReadAnyFormat(FormatInput& input)
 {
   if (input.Text().Empty())
@@ -36,6 +49,14 @@ JointTable ReadAnyFormat(FormatInput& input)
   // The format is told by the content, not by the file name: each export starts with its
   // own signature.
   const Format* format = FormatOfContent(input.Head());
+  if (!format && StartsWithBinary(input.Head()))
+  {
+    // Not a table with a typo in its header: say what the reader would have taken.
+    const std::string_view head = input.Head();
+    input.Text().Fail(0, "not a recording the reader knows (a table, a Qualisys TSV, a TRC or "
+                         "a C3D file): it starts with binary data, " +
+                           detail::Quote(head.substr(0, std::min<std::size_t>(head.size(), 16))));
+  }
   return (format ? *format : WideTableFormat()).Read(input);
 }
 

@@ -26,9 +26,9 @@ BAD_FILES = {
     "empty.tsv": (b"", "the file is empty"),
     "blank.tsv": (b"\n\n  \n", "the file is empty"),
     "header_only.tsv": (HEADER, "line 1: the header is not followed by any data row"),
-    "garbage.bin": (GARBAGE, "line 1: expected the header row 'Timestamp<TAB><Joint>_X<TAB><Joint>_Y"
-                              "<TAB><Joint>_Z...' (or 'key<TAB>value' metadata lines before it), found "
-                              "'\\x7fELF\\x02\\x01\\x01\\x00" + "\\xff" * 32 + "...'"),
+    "garbage.bin": (GARBAGE, "not a recording the reader knows (a table, a Qualisys TSV, a TRC "
+                              "or a C3D file): it starts with binary data, "
+                              "'\\x7fELF\\x02\\x01\\x01\\x00" + "\\xff" * 8 + "'"),
     "ragged.tsv": (HEADER + b"0\t1\t2\t3\n0.1\t1\t2\n",
                    "line 3: expected 4 cells (Timestamp and 3 per joint), found 3"),
     "too_wide.tsv": (HEADER + b"0\t1\t2\t3\t4\n",

@@ -117,11 +117,12 @@ TEST(JointTable, ErrorsNameTheFileAndTheLine)
     0u);
   EXPECT_EQ(
     ErrorOf("key\tvalue\n"), "take.tsv: line 1: no header row starting with 'Timestamp' was found");
+  // Binary content no format claims: said to be none of the formats, not a bad header.
   EXPECT_EQ(ErrorOf(std::string("\x7f"
                                 "ELF\x01\x02\x00\x00",
-                      8))
-              .rfind("take.tsv: line 1: expected the header row", 0),
-    0u);
+              8)),
+    "take.tsv: not a recording the reader knows (a table, a Qualisys TSV, a TRC or a C3D "
+    "file): it starts with binary data, '\\x7fELF\\x01\\x02\\x00\\x00'");
 }
 
 TEST(JointTable, WritingThenReadingGivesBackEveryBit)

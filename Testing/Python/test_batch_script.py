@@ -211,6 +211,15 @@ if all(shown):
         check(percents == sorted(set(percents)) and set(percents) <= {0, 25, 50, 75, 100} and
               percents[-1] == 100, "stages: %s went %s" % (stage, percents))
 
+# A window of 0 (every artifact held), as jitter-correct takes it.
+held = os.path.join(WORK, "held")
+result = run([PVBATCH, SCRIPT, joint_inputs, held, "--window", "0"])
+expected = os.path.join(WORK, "tool-held.tsv")
+run([TOOL, os.path.join(joint_inputs, "steady30.tsv"), expected, "--quiet", "--window", "0"])
+check(result.returncode == 0 and os.path.exists(expected) and
+      open(expected, "rb").read() == open(os.path.join(held, "steady30.tsv"), "rb").read(),
+      "--window 0: exit %d, %s" % (result.returncode, result.stderr))
+
 # Warnings under the file's line, once, instead of VTK's raw log.
 single = os.path.join(WORK, "single")
 os.makedirs(single, exist_ok=True)
