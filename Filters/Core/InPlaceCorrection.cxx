@@ -60,6 +60,9 @@ public:
   {
   }
 
+  // Told how far the block is, every few thousand poses; its Stopped goes through.
+  void SetProgress(const Progress* progress) { this->Reports = progress; }
+
   Counts Correct(std::size_t begin, std::size_t end)
   {
     // The loop is made twice: the recording's parameters for every joint (the reference's
@@ -99,8 +102,18 @@ private:
     const double* const squaredThresholds = this->Joint.SquaredThresholds;
     const std::size_t* const* const jointWindows = this->Joint.Windows;
     // The last pose never starts an artifact: nothing happens there.
+    // With a re-interpolation to follow, the detection is reported as half the block.
+    const double reported =
+      FindMethod(this->Params.InterpolationMethod)->Reinterpolates ? 0.5 : 1.0;
     for (std::size_t p = 1; p + 1 < poses; ++p)
     {
+      if (this->Reports && p % 4096 == 0)
+      {
+        this->Reports->Report(static_cast<double>(begin) + static_cast<double>(end - begin) *
+                                                             reported * static_cast<double>(p) /
+                                                             static_cast<double>(poses),
+          static_cast<double>(joints));
+      }
       const double dt = this->Times[p] - this->Times[p - 1];
       const std::size_t window = this->Windows[p];
       // Most steps are far slower than the threshold. A squared distance below
@@ -341,6 +354,7 @@ private:
   std::uint8_t* Missing;
   UndoLog* Log;
   std::vector<Event>* Events;
+  const Progress* Reports = nullptr;
   std::size_t Begin = 0;
   std::vector<double> LastChanged;          // per joint of the range: original of its last change
   std::vector<std::uint8_t> HasCorrections; // per joint of the range
@@ -408,7 +422,8 @@ InPlaceCorrection::InPlaceCorrection(const double* times, std::size_t poses, std
 }
 
 Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint8_t* missing,
-  std::size_t begin, std::size_t end, UndoLog* undo, std::vector<Event>* events) const
+  std::size_t begin, std::size_t end, UndoLog* undo, std::vector<Event>* events,
+  const Progress* progress) const
 {
   end = std::min(end, this->JointCount);
   JointRangeCorrector::PerJoint perJoint;
@@ -421,9 +436,10 @@ Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint
     }
     perJoint = { this->Thresholds.data(), this->SquaredThresholds.data(), windows.data() };
   }
-  return JointRangeCorrector(this->Times, this->PoseCount, this->JointCount, this->Params,
-    this->Windows, perJoint, positions, labels, missing, undo, events)
-    .Correct(begin, end);
+  JointRangeCorrector corrector(this->Times, this->PoseCount, this->JointCount, this->Params,
+    this->Windows, perJoint, positions, labels, missing, undo, events);
+  corrector.SetProgress(progress);
+  return corrector.Correct(begin, end);
 }
 
 } // namespace jitter

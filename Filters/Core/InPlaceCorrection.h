@@ -4,6 +4,7 @@
 
 #include "Events.h"
 #include "JitterTypes.h"
+#include "Progress.h"
 #include "UndoLog.h"
 
 #include <cstddef>
@@ -28,9 +29,13 @@ public:
   // Corrects joints [begin, end) of `positions` (pose-major, 3 per joint); fills their
   // `labels` and `missing` flags (one per sample, pose-major); adds the original of every
   // changed sample to `undo`, and every event to `events`, when they are given (events in
-  // pose order for each joint).
+  // pose order for each joint). `progress`, when given, is told how far the block is (in
+  // joints of the recording: joints before the block, and the part of the block done), and
+  // may stop it (Stopped, Progress.h): the block is then left part corrected, its changes
+  // in `undo` (or known by their labels) to be put back.
   Counts Run(double* positions, std::uint8_t* labels, std::uint8_t* missing, std::size_t begin,
-    std::size_t end, UndoLog* undo, std::vector<Event>* events = nullptr) const;
+    std::size_t end, UndoLog* undo, std::vector<Event>* events = nullptr,
+    const Progress* progress = nullptr) const;
 
   std::size_t Poses() const { return this->PoseCount; }
   std::size_t Joints() const { return this->JointCount; }

@@ -45,6 +45,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 vtkStandardNewMacro(vtkJitterCorrectionFilter);
@@ -560,73 +561,74 @@ bool vtkJitterCorrectionFilter::Correct()
     vtkSMPThreadLocal<jitter::Counts> counts;
     vtkSMPThreadLocal<std::vector<EventRun>> events;
     const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-    // Progress and stopping between blocks of about a twentieth of the joints, each shared
-    // out between the threads.
-    const vtkIdType perBlock = std::max<vtkIdType>(2 * threads, (joints + 19) / 20);
-    const vtkIdType grain = std::max<vtkIdType>(1, perBlock / (2 * threads));
+    // Wide blocks: a pose's row of the block's joints is read in one go, and narrow ones
+    // would read every row of the recording again for each (3 times slower on 64 joints).
+    const vtkIdType grain = std::max<vtkIdType>(1, joints / (2 * threads));
+    // Progress and stopping by poses, from the blocks the calling thread runs (all of them
+    // with the sequential backend, ParaView's default); VTK's progress events are the
+    // calling thread's to send.
     const jitter::Progress progress =
       internal.Execution.Stage("Correcting jitter", recording.StepsTaken() > 1 ? 0.25 : 0.0, 1.0);
-    for (vtkIdType block = 0; block < joints; block += perBlock)
-    {
-      progress.Report(static_cast<double>(block), static_cast<double>(joints));
-      vtkSMPTools::For(block, std::min(joints, block + perBlock), grain,
-        [&](vtkIdType begin, vtkIdType end)
+    progress.Report(0.0, 1.0);
+    const std::thread::id caller = std::this_thread::get_id();
+    vtkSMPTools::For(0, joints, grain,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        const bool reporting = std::this_thread::get_id() == caller;
+        // The speeds of the input, while the block is as it came.
+        if (!speedsKept)
         {
-          // The speeds of the input, while the block is as it came.
-          if (!speedsKept)
+          jitter::SummarizeSpeeds(internal.Times.data(), poses, static_cast<std::size_t>(joints),
+            positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+            parameters.MetresPerUnit, parameters.TreatZerosAsMissing,
+            internal.SpeedCache.data() + begin);
+        }
+        // Each joint's steps above its threshold: from the fastest speeds kept, or, for a
+        // threshold below them, counted through the block in one pass.
+        std::vector<double> throughBlock(
+          static_cast<std::size_t>(end - begin), std::numeric_limits<double>::quiet_NaN());
+        bool anyThrough = false;
+        for (vtkIdType j = begin; j < end; ++j)
+        {
+          const auto joint = static_cast<std::size_t>(j);
+          const double threshold =
+            joint < settings.size() && !std::isnan(settings[joint].VelocityThreshold)
+              ? settings[joint].VelocityThreshold
+              : parameters.VelocityThreshold;
+          const jitter::JointSpeeds& kept = internal.SpeedCache[joint];
+          jitter::SpeedSummary& summary = internal.Speeds[joint];
+          summary = kept.Summary;
+          if (kept.CountsAbove(threshold))
           {
-            jitter::SummarizeSpeeds(internal.Times.data(), poses, static_cast<std::size_t>(joints),
-              positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-              parameters.MetresPerUnit, parameters.TreatZerosAsMissing,
-              internal.SpeedCache.data() + begin);
+            summary.StepsAboveThreshold = kept.StepsAbove(threshold);
           }
-          // Each joint's steps above its threshold: from the fastest speeds kept, or, for a
-          // threshold below them, counted through the block in one pass.
-          std::vector<double> throughBlock(
-            static_cast<std::size_t>(end - begin), std::numeric_limits<double>::quiet_NaN());
-          bool anyThrough = false;
-          for (vtkIdType j = begin; j < end; ++j)
+          else
           {
-            const auto joint = static_cast<std::size_t>(j);
-            const double threshold =
-              joint < settings.size() && !std::isnan(settings[joint].VelocityThreshold)
-                ? settings[joint].VelocityThreshold
-                : parameters.VelocityThreshold;
-            const jitter::JointSpeeds& kept = internal.SpeedCache[joint];
-            jitter::SpeedSummary& summary = internal.Speeds[joint];
-            summary = kept.Summary;
-            if (kept.CountsAbove(threshold))
-            {
-              summary.StepsAboveThreshold = kept.StepsAbove(threshold);
-            }
-            else
-            {
-              throughBlock[static_cast<std::size_t>(j - begin)] = threshold;
-              anyThrough = true;
-            }
+            throughBlock[static_cast<std::size_t>(j - begin)] = threshold;
+            anyThrough = true;
           }
-          if (anyThrough)
+        }
+        if (anyThrough)
+        {
+          std::vector<std::size_t> above(throughBlock.size());
+          jitter::CountStepsAbove(internal.Times.data(), poses, static_cast<std::size_t>(joints),
+            positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+            parameters.MetresPerUnit, parameters.TreatZerosAsMissing, throughBlock.data(),
+            above.data());
+          for (std::size_t k = 0; k < above.size(); ++k)
           {
-            std::vector<std::size_t> above(throughBlock.size());
-            jitter::CountStepsAbove(internal.Times.data(), poses, static_cast<std::size_t>(joints),
-              positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-              parameters.MetresPerUnit, parameters.TreatZerosAsMissing, throughBlock.data(),
-              above.data());
-            for (std::size_t k = 0; k < above.size(); ++k)
+            if (!std::isnan(throughBlock[k]))
             {
-              if (!std::isnan(throughBlock[k]))
-              {
-                internal.Speeds[static_cast<std::size_t>(begin) + k].StepsAboveThreshold = above[k];
-              }
+              internal.Speeds[static_cast<std::size_t>(begin) + k].StepsAboveThreshold = above[k];
             }
           }
-          EventRun& run = events.Local().emplace_back();
-          run.FirstJoint = begin;
-          counts.Local() += correction.Run(positions, internal.Labels.data(),
-            internal.Missing.data(), static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-            logUndo ? &undo.Local() : nullptr, &run.Events);
-        });
-    }
+        }
+        EventRun& run = events.Local().emplace_back();
+        run.FirstJoint = begin;
+        counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
+          static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+          logUndo ? &undo.Local() : nullptr, &run.Events, reporting ? &progress : nullptr);
+      });
     progress.Report(1.0, 1.0);
     internal.Totals = jitter::Counts{};
     for (const jitter::Counts& c : counts)

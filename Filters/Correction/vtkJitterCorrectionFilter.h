@@ -30,7 +30,8 @@
  *
  * Progress is reported while the recording is taken in (step by step when upstream does
  * not hand it over whole; progress text "Taking the recording in") and while it is
- * corrected ("Correcting jitter", by blocks of joints). An observer of the progress events
+ * corrected ("Correcting jitter", by poses, from the blocks of joints the calling thread
+ * runs: all of them with the sequential SMP backend). An observer of the progress events
  * may stop the filter (SetAbortExecute(1)): its outputs are then empty, without an error,
  * nothing kept is left half corrected, and the filter is out of date, so that the next
  * request for output port 0 runs it again (the tables asked for in the same update, as

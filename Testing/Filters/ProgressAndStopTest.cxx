@@ -287,7 +287,7 @@ void ExpectSame(const Result& a, const Result& b)
   EXPECT_EQ(a.Pose, b.Pose);
 }
 
-TEST_F(ProgressAndStop, TheFilterReportsCorrectingByBlocksOfJoints)
+TEST_F(ProgressAndStop, TheFilterReportsCorrectingByPoses)
 {
   vtkNew<vtkJointSequenceReader> reader;
   reader->SetFileName(Recording.c_str());
