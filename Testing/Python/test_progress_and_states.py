@@ -73,10 +73,11 @@ class Progress(unittest.TestCase):
             (h.GetLastProgressText(), h.GetLastProgress())))
         try:
             self.corrector.UpdatePipeline(0.0)
+            # A short recording: its start and its end (the C++ tests see the poses between).
             correcting = [p for t, p in seen if t == "Correcting jitter"]
-            self.assertGreaterEqual(len(correcting), 3, seen)
+            self.assertGreaterEqual(len(correcting), 2, seen)
             self.assertEqual(correcting, sorted(correcting))
-            self.assertEqual(correcting[-1], 100)
+            self.assertEqual((correcting[0], correcting[-1]), (0, 100))
             del seen[:]
             writer = simple.JointSequenceWriter(Input=self.corrector,
                                                 FileName=os.path.join(self.folder, "saved.tsv"))
