@@ -571,6 +571,25 @@ bool vtkJitterCorrectionFilter::Correct()
       internal.Execution.Stage("Correcting jitter", recording.StepsTaken() > 1 ? 0.25 : 0.0, 1.0);
     progress.Report(0.0, 1.0);
     const std::thread::id caller = std::this_thread::get_id();
+    // A stop leaves a block by an exception only where nothing runs beside it (the
+    // sequential backend); with threads, the calling thread's block notes it, and the
+    // correction stops once every block has returned.
+    const bool sequential = std::string(vtkSMPTools::GetBackend()) == "Sequential";
+    bool stopNoted = false; // the calling thread's alone
+    const jitter::Progress noting(
+      [&progress, &stopNoted](double fraction)
+      {
+        try
+        {
+          progress.Report(fraction, 1.0);
+        }
+        catch (const jitter::Stopped&)
+        {
+          stopNoted = true;
+        }
+        return true;
+      });
+    const jitter::Progress& inBlocks = sequential ? progress : noting;
     vtkSMPTools::For(0, joints, grain,
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -627,8 +646,12 @@ bool vtkJitterCorrectionFilter::Correct()
         run.FirstJoint = begin;
         counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
           static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-          logUndo ? &undo.Local() : nullptr, &run.Events, reporting ? &progress : nullptr);
+          logUndo ? &undo.Local() : nullptr, &run.Events, reporting ? &inBlocks : nullptr);
       });
+    if (stopNoted)
+    {
+      throw jitter::Stopped();
+    }
     progress.Report(1.0, 1.0);
     internal.Totals = jitter::Counts{};
     for (const jitter::Counts& c : counts)
