@@ -23,6 +23,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 
@@ -287,8 +288,29 @@ void ExpectSame(const Result& a, const Result& b)
   EXPECT_EQ(a.Pose, b.Pose);
 }
 
+// The correction reports and stops by poses from the blocks the calling thread runs: all of
+// them with the sequential backend, which these tests use whatever the VTK build's default
+// (a build whose default runs blocks on other threads reports the start and the end, and
+// stops once the blocks return).
+class SequentialBackend
+{
+public:
+  SequentialBackend()
+    : Was(vtkSMPTools::GetBackend())
+  {
+    vtkSMPTools::SetBackend("Sequential");
+  }
+  ~SequentialBackend() { vtkSMPTools::SetBackend(this->Was.c_str()); }
+  SequentialBackend(const SequentialBackend&) = delete;
+  SequentialBackend& operator=(const SequentialBackend&) = delete;
+
+private:
+  std::string Was;
+};
+
 TEST_F(ProgressAndStop, TheFilterReportsCorrectingByPoses)
 {
+  const SequentialBackend sequential;
   vtkNew<vtkJointSequenceReader> reader;
   reader->SetFileName(Recording.c_str());
   vtkNew<vtkJitterCorrectionFilter> filter;
@@ -305,6 +327,7 @@ TEST_F(ProgressAndStop, TheFilterReportsCorrectingByPoses)
 
 TEST_F(ProgressAndStop, AStoppedCorrectionLeavesEmptyOutputsAndTheKeptInputWhole)
 {
+  const SequentialBackend sequential;
   const Result expected = Uninterrupted(Recording);
   vtkNew<vtkJointSequenceReader> reader;
   reader->SetFileName(Recording.c_str());
