@@ -28,11 +28,6 @@ ExecutionProgress::StagesScope::~StagesScope()
   this->Algorithm->SetProgressText(nullptr);
 }
 
-bool ExecutionProgress::StopRequested() const
-{
-  return this->Algorithm->GetAbortExecute() != 0;
-}
-
 void ExecutionProgress::MarkStopped()
 {
   this->Stopped = true;

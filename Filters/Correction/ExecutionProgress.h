@@ -28,8 +28,6 @@ public:
   // Reports of a stage called `text`: a fraction f of it is the fraction
   // from + f * (to - from) of the execution.
   Progress Stage(const std::string& text, double from, double to) const;
-  // Whether the algorithm was asked to stop (its abort flag).
-  bool StopRequested() const;
   // Until the returned object goes, the stages' texts stand; then none does, so that the
   // executive's own reports at the end of an execution (and at the start of the next) are
   // not taken for a stage's.

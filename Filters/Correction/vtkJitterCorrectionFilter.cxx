@@ -417,11 +417,6 @@ int vtkJitterCorrectionFilter::RequestData(
   {
     const bool more =
       recording.Take(inputVector[0]->GetInformationObject(0), internal.Times, group != nullptr);
-    // Step by step, taking the input in is most of the work: a quarter of the progress.
-    const double fraction =
-      recording.IsComplete() || !more
-        ? 1.0
-        : static_cast<double>(recording.StepsTaken()) / static_cast<double>(internal.Times.size());
     if (more)
     {
       if (recording.StepsTaken() == 1)
@@ -430,7 +425,9 @@ int vtkJitterCorrectionFilter::RequestData(
       }
       try
       {
-        internal.Taking.Report(fraction, 1.0);
+        // Step by step, taking the input in is most of the work: a quarter of the progress.
+        internal.Taking.Report(
+          static_cast<double>(recording.StepsTaken()), static_cast<double>(internal.Times.size()));
         request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
         return 1;
       }
