@@ -9,9 +9,11 @@
         Reads wide joint tables (a header row "Timestamp Joint_X Joint_Y Joint_Z ...", tab
         or comma separated, optionally preceded by "key TAB value" metadata lines; a
         "LengthUnit" line gives m, cm or mm), Qualisys Track Manager TSV exports (mm), TRC
-        files (empty cells are missing samples) and C3D files (any processor type, integer or
-        float storage; POINT:UNITS gives the unit; an invalid sample is missing), told apart
-        by their content. The output
+        files (empty cells are missing samples), C3D files (any processor type, integer or
+        float storage; POINT:UNITS gives the unit; an invalid sample is missing), the
+        reference toolbox's JSON, XLSX and MAT files, and Kinect frames (one JSON per pose,
+        UTF-16; a folder of them is one recording, with the point array TrackingState), told
+        apart by their content. The output
         is one point and one vertex per joint at every time step (and a line per bone for a
         known skeleton), with the point array JointName and the field data LengthUnit,
         TimeUnit and the file's metadata: every key, in order, in RecordingMetadataKeys, and
@@ -24,7 +26,7 @@
                             number_of_elements="1"
                             panel_visibility="never">
         <FileListDomain name="files"/>
-        <Documentation>The recording to read: a joint table, a Qualisys TSV, a TRC or a C3D file.</Documentation>
+        <Documentation>The recording to read: a joint table, a Qualisys TSV, a TRC, a C3D, the toolbox's JSON, an XLSX or a MAT file, or a folder of Kinect frames (one pose per file, named name_index.json).</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="ConnectSkeleton"
                          command="SetConnectSkeleton"
@@ -53,6 +55,16 @@
           Unit of the file's timestamps. Auto: seconds where the format states them (Qualisys, TRC), else from the step between the first two poses: 1000 or more is 100 ns ticks, 1 or more milliseconds, less seconds. Time steps are seconds whatever it is.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TreatNotTrackedAsMissing"
+                         label="Treat Not Tracked As Missing"
+                         command="SetTreatNotTrackedAsMissing"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          For Kinect frames, whose point array TrackingState says how sure the sensor was of each joint (2 Tracked, 1 Inferred, 0 NotTracked): when on, a NotTracked sample is missing and gets corrected across. Off by default, as the reference toolbox keeps such samples.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues"
                             information_only="1"
                             repeatable="1">
@@ -60,8 +72,8 @@
         <Documentation>The timestamps of the poses, in seconds.</Documentation>
       </DoubleVectorProperty>
       <Hints>
-        <ReaderFactory extensions="tsv csv txt trc c3d"
-                       file_description="Joint Sequence Files (tables, Qualisys TSV, TRC, C3D)"/>
+        <ReaderFactory extensions="tsv csv txt trc c3d json xlsx mat"
+                       file_description="Joint Sequence Files (tables, Qualisys TSV, TRC, C3D, JSON, Kinect frames, XLSX, MAT)"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

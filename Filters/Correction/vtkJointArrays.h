@@ -32,6 +32,9 @@ public:
   static constexpr const char* ArtifactType = "ArtifactType";
   static constexpr const char* Speed = "Speed";
   static constexpr const char* Missing = "Missing";
+  /// Kinect's tracking state of each joint (an unsigned char point array: 2 Tracked,
+  /// 1 Inferred, 0 NotTracked), for recordings read from Kinect frames.
+  static constexpr const char* TrackingState = "TrackingState";
   /// The input's coordinates, beside the corrected ones (KeepInputPositions).
   static constexpr const char* InputPosition = "InputPosition";
   ///@}

@@ -98,6 +98,9 @@ const Format& WideTableFormat();   // WideTable.cxx
 const Format& QualisysTsvFormat(); // QualisysTsv.cxx
 const Format& TrcFormat();         // Trc.cxx
 const Format& C3dFormat();         // C3d.cxx
+const Format& ToolboxJsonFormat(); // ToolboxJson.cxx
+const Format& XlsxFormat();        // Xlsx.cxx
+const Format& MatFormat();         // Mat.cxx
 
 namespace detail
 {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FormatRegistry.h"
 
+#include "FrameFolder.h"
 #include "JitterError.h"
 
 #include <algorithm>
@@ -53,8 +54,8 @@ JointTable ReadAnyFormat(FormatInput& input)
   {
     // Not a table with a typo in its header: say what the reader would have taken.
     const std::string_view head = input.Head();
-    input.Text().Fail(0, "not a recording the reader knows (a table, a Qualisys TSV, a TRC or "
-                         "a C3D file): it starts with binary data, " +
+    input.Text().Fail(0, "not a recording the reader knows (a table, a Qualisys TSV, a TRC, "
+                         "a C3D, a JSON, an XLSX or a MAT file): it starts with binary data, " +
                            detail::Quote(head.substr(0, std::min<std::size_t>(head.size(), 16))));
   }
   return (format ? *format : WideTableFormat()).Read(input);
@@ -146,8 +147,8 @@ const std::vector<const Format*>& Formats()
 {
   // The wide table claims last: its signature (a Timestamp header) may follow metadata
   // lines, while the exports' signatures open the file.
-  static const std::vector<const Format*> formats = { &C3dFormat(), &TrcFormat(),
-    &QualisysTsvFormat(), &WideTableFormat() };
+  static const std::vector<const Format*> formats = { &C3dFormat(), &XlsxFormat(), &MatFormat(),
+    &ToolboxJsonFormat(), &TrcFormat(), &QualisysTsvFormat(), &WideTableFormat() };
   return formats;
 }
 
@@ -185,6 +186,10 @@ JointTable ParseJointTable(std::string_view content, const std::string& source)
 
 JointTable ReadJointTableFile(const std::string& path, const Progress* progress)
 {
+  if (IsFrameFolderPath(path))
+  {
+    return ReadFrameFolder(path, progress);
+  }
   FormatInput input(path);
   input.SetProgress(progress);
   return ReadAnyFormat(input);
@@ -194,6 +199,11 @@ bool CanReadJointTableFile(const std::string& path)
 {
   try
   {
+    if (IsFrameFolderPath(path))
+    {
+      const std::vector<std::string> frames = FrameFiles(path);
+      return CanReadJointTableFile(frames.front());
+    }
     FormatInput input(path);
     return FormatOfContent(input.Head()) != nullptr;
   }
@@ -244,6 +254,10 @@ void ConvertTimes(JointTable& table, const std::string& choice, const std::strin
 std::unique_ptr<RecordingWriter> OpenRecordingWriter(
   const std::string& path, const JointTable& description)
 {
+  if (IsFrameFolderTarget(path))
+  {
+    return OpenFrameFolderWriter(path, description);
+  }
   return FormatForWriting(path).OpenWriter(path, description);
 }
 

@@ -12,6 +12,14 @@
 namespace jitter
 {
 
+// How sure a Kinect was of a joint in a pose, with Kinect's own values.
+enum class TrackingState : unsigned char
+{
+  NotTracked = 0,
+  Inferred = 1,
+  Tracked = 2
+};
+
 // A whole recording as a table: one row per pose, three columns per joint. This is what
 // every format reads into and writes from, independent of any pipeline.
 struct JointTable
@@ -24,10 +32,15 @@ struct JointTable
   bool TimeUnitStated = false;   // whether the format states it (Qualisys, TRC: seconds)
   std::vector<double> Positions; // pose-major: [(pose * joints + joint) * 3 + axis]
   std::string LengthUnit = "m";  // "m", "cm" or "mm"
+  // Kinect's tracking state of each sample, pose-major like Positions ([pose * joints +
+  // joint]); empty when the recording has none (only Kinect frames do).
+  std::vector<TrackingState> TrackingStates;
   // Metadata lines found before the header, in file order (the length unit among them).
   std::vector<std::pair<std::string, std::string>> Metadata;
   char Delimiter = '\t';
-  std::string Format = "table"; // what the file was: "table", "qtm" (Qualisys TSV), "trc", "c3d"
+  // What the file was: "table", "qtm" (Qualisys TSV), "trc", "c3d", "json" (the toolbox's
+  // JSON), "xlsx", "mat", or "frames" (a folder of one-pose files).
+  std::string Format = "table";
   // The C3D file the recording was read from, whose analog data, parameters and events a
   // C3D written from it carries over; empty for every other source.
   std::string SourceFile;

@@ -2,12 +2,14 @@
 #include "TableText.h"
 
 #include "JitterError.h"
+#include "Units.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -323,6 +325,34 @@ NumberText ParseDouble(std::string_view cell, double& value)
     return NumberText::OutOfRange;
   }
   return error == std::errc() ? NumberText::Valid : NumberText::NotANumber;
+}
+
+double PerSecondOfUnit(const std::string& name)
+{
+  const TimeUnitInfo* unit = FindTimeUnit(name);
+  return unit ? unit->PerSecond : 1.0;
+}
+
+double TimeInFileUnit(double seconds, double perSecond)
+{
+  if (perSecond == 1.0)
+  {
+    return seconds;
+  }
+  // The value in the unit rounded to 1, 2, ... significant digits: the first that reads
+  // back to these seconds (timestamps are read as text / per-second count).
+  const double inUnit = seconds * perSecond;
+  char buffer[40];
+  for (int digits = 1; digits <= 17; ++digits)
+  {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, inUnit);
+    const double rounded = std::strtod(buffer, nullptr);
+    if (rounded / perSecond == seconds)
+    {
+      return rounded;
+    }
+  }
+  return inUnit;
 }
 
 } // namespace detail

@@ -149,6 +149,14 @@ double ParseCoordinate(const Place& text, std::string_view cell, Describe descri
   return value;
 }
 
+// Per second of the time unit called `name` (Units.h), 1 for seconds or an unknown name.
+double PerSecondOfUnit(const std::string& name);
+
+// A timestamp in seconds back in a file's unit (`perSecond` of them a second): the value
+// with the fewest significant digits that reads back to the same seconds, so that a file
+// read in milliseconds is written with the values it had (33, not 33.000000000000007).
+double TimeInFileUnit(double seconds, double perSecond);
+
 // Why a timestamp cannot follow the one before it.
 std::string TimestampOrderProblem(double value, double previous);
 

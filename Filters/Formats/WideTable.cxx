@@ -640,35 +640,12 @@ void AppendHeader(
 // The file's own time unit: timestamps are written back as they were read.
 double PerSecondOf(const JointTable& table)
 {
-  const TimeUnitInfo* unit = FindTimeUnit(table.TimeUnit);
-  return unit ? unit->PerSecond : 1.0;
+  return detail::PerSecondOfUnit(table.TimeUnit);
 }
 
-// A timestamp in the file's unit: the shortest text that reads back to the same seconds
-// (timestamps are read as text / per-second count), so a file read in milliseconds is
-// written back with the values it had (33, not 33.000000000000007), and reads back the same.
 void AppendTime(std::string& out, double seconds, double perSecond)
 {
-  if (perSecond == 1.0)
-  {
-    AppendNumber(out, seconds);
-    return;
-  }
-  // The value in the unit rounded to 1, 2, ... significant digits: the first that reads
-  // back to these seconds, written as its own shortest text.
-  const double inUnit = seconds * perSecond;
-  char buffer[40];
-  for (int digits = 1; digits <= 17; ++digits)
-  {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, inUnit);
-    const double rounded = std::strtod(buffer, nullptr);
-    if (rounded / perSecond == seconds)
-    {
-      AppendNumber(out, rounded);
-      return;
-    }
-  }
-  AppendNumber(out, inUnit);
+  AppendNumber(out, detail::TimeInFileUnit(seconds, perSecond));
 }
 
 // The longest shortest-round-trip text of a double: "-2.2250738585072014e-308".

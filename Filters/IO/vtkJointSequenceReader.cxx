@@ -3,6 +3,7 @@
 
 #include "ExecutionProgress.h"
 #include "FormatRegistry.h"
+#include "FrameFolder.h"
 #include "JitterError.h"
 #include "ProcessGroup.h"
 #include "Skeleton.h"
@@ -23,6 +24,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -256,6 +258,10 @@ int vtkJointSequenceReader::RequestInformation(
     return 1;
   }
   jitter::JointTable& table = internal.Table;
+  if (this->TreatNotTrackedAsMissing)
+  {
+    jitter::TreatNotTrackedAsMissing(table);
+  }
   internal.Positions = PositionArray(table.Positions); // kept once, in the array
 
   internal.LengthUnit = vtkSmartPointer<vtkStringArray>::New();
@@ -338,6 +344,20 @@ int vtkJointSequenceReader::RequestData(
     output->SetLines(internal.PieceBones);
   }
   output->GetPointData()->AddArray(internal.PieceNames);
+  if (!table.TrackingStates.empty())
+  {
+    // Kinect's own values, so that ParaView colours by them with their meaning.
+    auto states = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    states->SetName(vtkJointArrays::TrackingState);
+    states->SetNumberOfTuples(joints);
+    const jitter::TrackingState* from =
+      table.TrackingStates.data() + step * table.Joints() + internal.FirstJoint;
+    for (vtkIdType j = 0; j < joints; ++j)
+    {
+      states->SetValue(j, static_cast<unsigned char>(from[j]));
+    }
+    output->GetPointData()->AddArray(states);
+  }
   output->GetFieldData()->AddArray(internal.LengthUnit);
   output->GetFieldData()->AddArray(internal.TimeUnit);
   for (vtkStringArray* array : internal.TextFields)
@@ -356,6 +376,7 @@ void vtkJointSequenceReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "ConnectSkeleton: " << this->ConnectSkeleton << "\n";
+  os << indent << "TreatNotTrackedAsMissing: " << this->TreatNotTrackedAsMissing << "\n";
   os << indent << "TimeUnit: " << this->TimeUnit << "\n";
   os << indent << "NumberOfPoses: " << this->GetNumberOfPoses() << "\n";
   os << indent << "NumberOfJoints: " << this->GetNumberOfJoints() << "\n";

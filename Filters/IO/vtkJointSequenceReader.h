@@ -54,6 +54,18 @@ public:
   vtkBooleanMacro(ConnectSkeleton, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * Kinect frames say how sure the sensor was of each joint (the point array
+   * TrackingState: 2 Tracked, 1 Inferred, 0 NotTracked). When on, a NotTracked sample is a
+   * missing one (NaN) and gets corrected across; off by default, as the reference toolbox
+   * keeps such samples. No effect on recordings without tracking states.
+   */
+  vtkSetMacro(TreatNotTrackedAsMissing, vtkTypeBool);
+  vtkGetMacro(TreatNotTrackedAsMissing, vtkTypeBool);
+  vtkBooleanMacro(TreatNotTrackedAsMissing, vtkTypeBool);
+  ///@}
+
   enum TimeUnits
   {
     AUTO = 0,
@@ -107,6 +119,7 @@ protected:
 
   char* FileName = nullptr;
   vtkTypeBool ConnectSkeleton = 1;
+  vtkTypeBool TreatNotTrackedAsMissing = 0;
   int TimeUnit = AUTO;
 
 private:

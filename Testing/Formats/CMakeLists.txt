@@ -4,7 +4,8 @@ add_executable(JitterFormatsTests
   FormatRegistryTest.cxx
   FormatsTest.cxx
   JointTableTest.cxx
-  MetadataTest.cxx)
+  MetadataTest.cxx
+  ToolboxJsonTest.cxx)
 target_link_libraries(JitterFormatsTests PRIVATE
   JitterCorrectionFormats JitterTestCommon jitter_warnings GTest::gtest_main)
 target_compile_definitions(JitterFormatsTests PRIVATE

@@ -38,7 +38,7 @@ TEST(FormatRegistry, EveryFormatKeepsTheInterface)
       EXPECT_EQ(extension.find('.'), std::string::npos) << format->Name;
     }
   }
-  EXPECT_EQ(names, (std::set<std::string>{ "table", "qtm", "trc", "c3d" }));
+  EXPECT_EQ(names, (std::set<std::string>{ "table", "qtm", "trc", "c3d", "json", "xlsx", "mat" }));
 }
 
 TEST(FormatRegistry, ContentTellsTheFormat)

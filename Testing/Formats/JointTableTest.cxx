@@ -121,8 +121,8 @@ TEST(JointTable, ErrorsNameTheFileAndTheLine)
   EXPECT_EQ(ErrorOf(std::string("\x7f"
                                 "ELF\x01\x02\x00\x00",
               8)),
-    "take.tsv: not a recording the reader knows (a table, a Qualisys TSV, a TRC or a C3D "
-    "file): it starts with binary data, '\\x7fELF\\x01\\x02\\x00\\x00'");
+    "take.tsv: not a recording the reader knows (a table, a Qualisys TSV, a TRC, a C3D, a "
+    "JSON, an XLSX or a MAT file): it starts with binary data, '\\x7fELF\\x01\\x02\\x00\\x00'");
 }
 
 TEST(JointTable, WritingThenReadingGivesBackEveryBit)
@@ -252,14 +252,18 @@ TEST_F(AtomicWrite, FilesAreReadInBlocksAcrossLineBoundaries)
 TEST(JointTableFile, UnreadablePathsAreErrors)
 {
   EXPECT_THROW(jitter::ReadJointTableFile("/nonexistent/take.tsv"), jitter::Error);
+  // A folder is a recording of one pose per file: one without such files says so.
+  const jitter_testing::TemporaryFolder empty;
+  const std::string folder = empty.File("");
   try
   {
-    jitter::ReadJointTableFile("/tmp");
-    ADD_FAILURE() << "a directory was read";
+    jitter::ReadJointTableFile(folder);
+    ADD_FAILURE() << "an empty folder was read";
   }
   catch (const jitter::Error& error)
   {
-    EXPECT_EQ(std::string(error.what()), "/tmp: is a directory, not a file");
+    EXPECT_EQ(std::string(error.what()), folder + ": no frames: no file named <name>_<index>.json "
+                                                  "(or csv, tsv, txt, xlsx, mat) in the folder");
   }
 }
 

@@ -20,6 +20,9 @@ target_include_directories(JitterCorrectionFuzzCore PUBLIC "${PROJECT_SOURCE_DIR
   "${PROJECT_SOURCE_DIR}/Filters/Formats")
 target_compile_options(JitterCorrectionFuzzCore PRIVATE
   -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
+include(JitterFormatLibraries)
+find_package(Threads REQUIRED)
+target_link_libraries(JitterCorrectionFuzzCore PUBLIC jitter_format_libraries Threads::Threads)
 
 # One target per format (its Format, Format.h), and one through the registry's detection.
 jitter_add_fuzzer(fuzz_wide_table FuzzJointTable.cxx)
@@ -30,6 +33,8 @@ jitter_add_fuzzer(fuzz_trc FuzzJointTable.cxx)
 target_compile_definitions(fuzz_trc PRIVATE JITTER_FUZZ_FORMAT=TrcFormat)
 jitter_add_fuzzer(fuzz_c3d FuzzJointTable.cxx)
 target_compile_definitions(fuzz_c3d PRIVATE JITTER_FUZZ_FORMAT=C3dFormat)
+jitter_add_fuzzer(fuzz_toolbox_json FuzzJointTable.cxx)
+target_compile_definitions(fuzz_toolbox_json PRIVATE JITTER_FUZZ_FORMAT=ToolboxJsonFormat)
 jitter_add_fuzzer(fuzz_any_table FuzzJointTable.cxx)
 jitter_add_fuzzer(fuzz_correction FuzzCorrection.cxx)
 jitter_add_fuzzer(fuzz_reinterpolation FuzzReinterpolation.cxx)

@@ -86,6 +86,18 @@ C3D = {
     "three_frames.c3d": small_c3d(3),
     "header_only.c3d": small_c3d(3)[:1024],
 }
+POSE = ('{"Bodies": [{"Joints": [{"JointType": "Head", "Position": {"X": 0.1, "Y": NaN, "Z": '
+        'null}}, {"JointType": "Neck", "TrackingState": "Inferred", "Position": {"X": 1, "Y": 2, '
+        '"Z": 3}}]}], "Timestamp": %s}')
+JSON = {
+    "toolbox.json": '{"name": "take", "processing_steps": [{"processing_type": "trim"}], '
+                    '"Poses": [' + ", ".join(POSE % t for t in ("0.0", "0.5", "1.0")) + "]}",
+    "frame_utf16.json": ('{"FrameID": 7, "Timestamp": 637641867152956553, "Bodies": [{"Joints": '
+                         '[{"JointType": "Head", "TrackingState": "Tracked", "Position": {"X": 1, '
+                         '"Y": 2, "Z": 3}}]}]}').encode("utf-16-le"),
+    "no_body.json": '{"Poses": [{"Bodies": [], "Timestamp": 0}, ' + POSE % "1" + "]}",
+    "cut.json": '{"Poses": [' + POSE % "0",
+}
 REINTERPOLATION = {
     f"{name}{'_uneven' if uneven else ''}": knots_and_queries(kind, 2, 40, uneven)
     for kind, name in enumerate(("linear", "cubic", "pchip", "akima"))
@@ -97,7 +109,8 @@ OPTIONS = {
 }
 
 for target, seeds in (("fuzz_wide_table", WIDE), ("fuzz_qualisys_tsv", QTM), ("fuzz_trc", TRC),
-                      ("fuzz_c3d", C3D), ("fuzz_any_table", {**WIDE, **QTM, **TRC, **C3D}),
+                      ("fuzz_c3d", C3D), ("fuzz_toolbox_json", JSON),
+                      ("fuzz_any_table", {**WIDE, **QTM, **TRC, **C3D, **JSON}),
                       ("fuzz_correction", CORRECTION), ("fuzz_reinterpolation", REINTERPOLATION),
                       ("fuzz_options", OPTIONS)):
     folder = os.path.join(HERE, "corpus", target)
