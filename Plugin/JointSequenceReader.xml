@@ -20,9 +20,15 @@
         each key's value in a string array named by the key. For a C3D, the field array
         SourceFile names the file, which a C3D written from the recording carries over.
       </Documentation>
+      <!-- Repeatable, so that a numbered series opened as one in the file dialog
+           (frame_0.json ... frame_11.json) comes whole: its files are the frames of one
+           recording. -->
       <StringVectorProperty name="FileName"
                             animateable="0"
-                            command="SetFileName"
+                            command="AddFileName"
+                            clean_command="RemoveAllFileNames"
+                            repeat_command="1"
+                            number_of_elements_per_command="1"
                             number_of_elements="1"
                             panel_visibility="never">
         <FileListDomain name="files"/>

@@ -128,17 +128,18 @@ public:
     // frame's in turn, later values replacing earlier ones, as a dictionary update does.
     if (firstFrame || frame.Format != "json")
     {
-      for (auto& [key, value] : frame.Metadata)
+      for (auto& field : frame.Metadata)
       {
+        const std::string& key = field.first;
         auto known = std::find_if(this->Table.Metadata.begin(), this->Table.Metadata.end(),
           [&key](const auto& entry) { return entry.first == key; });
         if (known == this->Table.Metadata.end())
         {
-          this->Table.Metadata.emplace_back(key, std::move(value));
+          this->Table.Metadata.push_back(std::move(field));
         }
         else
         {
-          known->second = std::move(value);
+          known->second = std::move(field.second);
         }
       }
     }
@@ -254,6 +255,81 @@ private:
   }
 };
 
+// The frames among `names` (in `folder`), in index order, as full paths; `label` names
+// them in messages. Names without an index are skipped, or refused when `everyOne`.
+std::vector<std::string> OrderFrames(const std::string& label, const std::string& folder,
+  const std::vector<std::string>& names, bool everyOne, const std::string& none)
+{
+  std::map<long long, std::string> byIndex;
+  std::string extension;
+  std::string extensionFile;
+  for (const std::string& name : names)
+  {
+    const std::string ext = ExtensionOf(name);
+    const long long index = TrailingIndex(name);
+    if (index < 0)
+    {
+      if (everyOne)
+      {
+        throw Error(Join(folder, name) + ": not a frame of a numbered series: its name has no "
+                                         "_<index> before the extension");
+      }
+      continue; // no `_<index>`: not a frame
+    }
+    if (extensionFile.empty())
+    {
+      extension = ext;
+      extensionFile = name;
+    }
+    else if (ext != extension)
+    {
+      throw Error(label + ": frames with different extensions, " + extensionFile + " and " + name +
+                  ": a folder holds the frames of one recording, in one format");
+    }
+    const auto placed = byIndex.emplace(index, name);
+    if (!placed.second)
+    {
+      const std::string first = std::min(placed.first->second, name);
+      const std::string second = std::max(placed.first->second, name);
+      throw Error(label + ": " + first + " and " + second + " have the same index (" +
+                  std::to_string(index) + ")");
+    }
+  }
+  if (byIndex.empty())
+  {
+    throw Error(label + ": no frames: no file named <name>_<index>." + none);
+  }
+  std::vector<std::string> files;
+  long long previous = -1;
+  for (const auto& [index, name] : byIndex)
+  {
+    if (previous >= 0 && index != previous + 1)
+    {
+      throw Error(label + ": the frame of index " + std::to_string(previous + 1) +
+                  " is missing (after " + files.back().substr(files.back().find_last_of('/') + 1) +
+                  ")");
+    }
+    files.push_back(Join(folder, name));
+    previous = index;
+  }
+  return files;
+}
+
+JointTable JoinFrames(
+  const std::string& label, const std::vector<std::string>& ordered, const Progress* progress)
+{
+  Joiner joined(label);
+  for (std::size_t i = 0; i < ordered.size(); ++i)
+  {
+    joined.Add(ReadJointTableFile(ordered[i]), ordered[i], i == 0);
+    if (progress)
+    {
+      progress->Report(static_cast<double>(i + 1), static_cast<double>(ordered.size()));
+    }
+  }
+  return joined.Finish();
+}
+
 } // namespace
 
 bool IsFrameFolderPath(const std::string& path)
@@ -302,81 +378,51 @@ std::vector<std::string> FrameFiles(const std::string& path)
     }
     ::closedir(directory);
   }
-  std::map<long long, std::string> byIndex;
-  std::string extension;
-  std::string extensionFile;
+  std::vector<std::string> kept;
   for (const std::string& name : names)
   {
     if (name == "." || name == ".." || !IsRegularFile(Join(folder, name)))
     {
       continue;
     }
-    const std::string ext = ExtensionOf(name);
     if (!pattern && std::find(FolderExtensions().begin(), FolderExtensions().end(),
-                      detail::Lower(ext)) == FolderExtensions().end())
+                      detail::Lower(ExtensionOf(name))) == FolderExtensions().end())
     {
       continue;
     }
-    const long long index = TrailingIndex(name);
-    if (index < 0)
-    {
-      continue; // no `_<index>`: not a frame
-    }
-    if (extension.empty() && extensionFile.empty())
-    {
-      extension = ext;
-      extensionFile = name;
-    }
-    else if (ext != extension)
-    {
-      throw Error(path + ": frames with different extensions, " + extensionFile + " and " + name +
-                  ": a folder holds the frames of one recording, in one format");
-    }
-    const auto placed = byIndex.emplace(index, name);
-    if (!placed.second)
-    {
-      const auto& first = std::min(placed.first->second, name);
-      const auto& second = std::max(placed.first->second, name);
-      throw Error(path + ": " + first + " and " + second + " have the same index (" +
-                  std::to_string(index) + ")");
-    }
+    kept.push_back(name);
   }
-  if (byIndex.empty())
+  return OrderFrames(path, folder, kept, false,
+    pattern ? std::string("<ext> matches the pattern")
+            : std::string("json (or csv, tsv, txt, xlsx, mat) in the folder"));
+}
+
+JointTable ReadFrameFiles(const std::vector<std::string>& files, const Progress* progress)
+{
+  if (files.size() == 1)
   {
-    throw Error(
-      path + ": no frames: no file named <name>_<index>." +
-      (pattern ? std::string("<ext>") : std::string("json (or csv, tsv, txt, xlsx, mat)")) +
-      (pattern ? " matches the pattern" : " in the folder"));
+    return ReadJointTableFile(files.front(), progress);
   }
-  std::vector<std::string> files;
-  long long previous = -1;
-  for (const auto& [index, name] : byIndex)
+  std::vector<std::string> names;
+  std::string folder;
+  for (const std::string& file : files)
   {
-    if (previous >= 0 && index != previous + 1)
+    const auto [parent, name] = SplitPath(file);
+    if (!folder.empty() && parent != folder)
     {
-      throw Error(path + ": the frame of index " + std::to_string(previous + 1) +
-                  " is missing (after " + files.back().substr(files.back().find_last_of('/') + 1) +
-                  ")");
+      throw Error(file + ": the frames of a recording are in one folder, but " + files.front() +
+                  " is in another");
     }
-    files.push_back(Join(folder, name));
-    previous = index;
+    folder = parent;
+    names.push_back(name);
   }
-  return files;
+  return JoinFrames(
+    folder, OrderFrames(folder, folder, names, true, "<ext> among the files"), progress);
 }
 
 JointTable ReadFrameFolder(const std::string& path, const Progress* progress)
 {
-  const std::vector<std::string> files = FrameFiles(path);
-  Joiner joined(path);
-  for (std::size_t i = 0; i < files.size(); ++i)
-  {
-    joined.Add(ReadJointTableFile(files[i]), files[i], i == 0);
-    if (progress)
-    {
-      progress->Report(static_cast<double>(i + 1), static_cast<double>(files.size()));
-    }
-  }
-  return joined.Finish();
+  return JoinFrames(path, FrameFiles(path), progress);
 }
 
 bool IsFrameFolderTarget(const std::string& path)

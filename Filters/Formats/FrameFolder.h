@@ -34,6 +34,12 @@ std::vector<std::string> FrameFiles(const std::string& path);
 // (NaN), with a warning. Errors name the frame's file.
 JointTable ReadFrameFolder(const std::string& path, const Progress* progress = nullptr);
 
+// Reads and joins the frames `files` (full paths in one folder, in any order; each named
+// `<name>_<index>.<ext>`), as ReadFrameFolder() does: what ParaView gives a reader when a
+// numbered series of files is opened as one. A single file is read as it is.
+JointTable ReadFrameFiles(
+  const std::vector<std::string>& files, const Progress* progress = nullptr);
+
 // Whether writing to `path` means writing a frame folder: an existing directory, a path
 // ending in '/', or a pattern with one '*' in its file part.
 bool IsFrameFolderTarget(const std::string& path);

@@ -594,6 +594,12 @@ private:
 
   void ReadJoint(od::object joint)
   {
+    // Problems of the joint as a whole are placed at its first key.
+    const char* start = nullptr;
+    if (this->Document->current_location().get(start))
+    {
+      start = nullptr;
+    }
     std::string_view name;
     bool hasName = false;
     double xyz[3] = { Missing, Missing, Missing };
@@ -665,17 +671,17 @@ private:
     }
     if (!hasName)
     {
-      this->Fail(nullptr, "a joint has no \"JointType\"");
+      this->Fail(start, "a joint has no \"JointType\"");
     }
     if (!hasPosition)
     {
-      this->Fail(nullptr, "the joint " + detail::Quote(name) + " has no \"Position\"");
+      this->Fail(start, "the joint " + detail::Quote(name) + " has no \"Position\"");
     }
     const std::size_t slot = this->JointSlot(name);
     if (this->Seen[slot])
     {
-      this->Fail(nullptr, "the joint " + detail::Quote(name) + " appears twice in pose " +
-                            std::to_string(this->Table.Times.size()));
+      this->Fail(start, "the joint " + detail::Quote(name) + " appears twice in pose " +
+                          std::to_string(this->Table.Times.size()));
     }
     this->Seen[slot] = 1;
     std::copy_n(xyz, 3, this->Row.data() + 3 * slot);
@@ -685,8 +691,8 @@ private:
       this->States[slot] = ParseTrackingState(state, known);
       if (!known)
       {
-        this->Fail(nullptr, "the joint " + detail::Quote(name) + " has the TrackingState " +
-                              detail::Quote(state) + " (expected Tracked, Inferred or NotTracked)");
+        this->Fail(start, "the joint " + detail::Quote(name) + " has the TrackingState " +
+                            detail::Quote(state) + " (expected Tracked, Inferred or NotTracked)");
       }
       if (!this->AnyState)
       {

@@ -24,14 +24,15 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cstring>
 
 vtkStandardNewMacro(vtkJointSequenceReader);
 
@@ -81,6 +82,7 @@ struct vtkJointSequenceReader::Internals
   {
   }
   jitter::ExecutionProgress Execution;
+  std::vector<std::string> MoreFiles; // the frames after FileName, when several are given
   bool Loaded = false;
   jitter::JointTable Table; // its positions moved to Positions
   // Every time step, also given whole to the consumers that need them all at once
@@ -162,6 +164,54 @@ vtkJointSequenceReader::~vtkJointSequenceReader()
 }
 
 //------------------------------------------------------------------------------
+void vtkJointSequenceReader::SetFileName(const char* name)
+{
+  const bool same = (name && this->FileName && std::strcmp(name, this->FileName) == 0) ||
+                    (!name && !this->FileName);
+  if (same && this->Internal->MoreFiles.empty())
+  {
+    return;
+  }
+  delete[] this->FileName;
+  this->FileName = nullptr;
+  if (name)
+  {
+    this->FileName = new char[std::strlen(name) + 1];
+    std::strcpy(this->FileName, name);
+  }
+  this->Internal->MoreFiles.clear();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkJointSequenceReader::AddFileName(const char* name)
+{
+  if (!name)
+  {
+    return;
+  }
+  if (!this->FileName)
+  {
+    this->SetFileName(name);
+    return;
+  }
+  this->Internal->MoreFiles.emplace_back(name);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkJointSequenceReader::RemoveAllFileNames()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkJointSequenceReader::GetNumberOfFileNames() const
+{
+  return (this->FileName ? 1 : 0) + static_cast<int>(this->Internal->MoreFiles.size());
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkJointSequenceReader::GetNumberOfPoses() const
 {
   return this->Internal->Loaded ? static_cast<vtkIdType>(this->Internal->Table.Poses()) : 0;
@@ -223,7 +273,8 @@ int vtkJointSequenceReader::RequestInformation(
   // report). ErrorCode tells programs what happened.
   if (!this->FileName || !*this->FileName)
   {
-    vtkErrorMacro("No FileName set: give the recording (.tsv, .csv, .txt, .trc or .c3d) to read.");
+    vtkErrorMacro("No FileName set: give the recording (.tsv, .csv, .txt, .trc, .c3d, .json, "
+                  ".xlsx, .mat, or a folder of frames) to read.");
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return 1;
   }
@@ -232,7 +283,16 @@ int vtkJointSequenceReader::RequestInformation(
     const std::string file = this->FileName;
     const jitter::Progress progress =
       internal.Execution.Stage("Reading " + file.substr(file.find_last_of("/\\") + 1), 0.0, 1.0);
-    internal.Table = jitter::ReadJointTableFile(file, &progress);
+    if (internal.MoreFiles.empty())
+    {
+      internal.Table = jitter::ReadJointTableFile(file, &progress);
+    }
+    else
+    {
+      std::vector<std::string> files{ file };
+      files.insert(files.end(), internal.MoreFiles.begin(), internal.MoreFiles.end());
+      internal.Table = jitter::ReadFrameFiles(files, &progress);
+    }
     progress.Report(1.0, 1.0);
     // The property's values: auto, then the core's table of units in order.
     jitter::ConvertTimes(internal.Table,
@@ -375,6 +435,7 @@ void vtkJointSequenceReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "NumberOfFileNames: " << this->GetNumberOfFileNames() << "\n";
   os << indent << "ConnectSkeleton: " << this->ConnectSkeleton << "\n";
   os << indent << "TreatNotTrackedAsMissing: " << this->TreatNotTrackedAsMissing << "\n";
   os << indent << "TimeUnit: " << this->TimeUnit << "\n";

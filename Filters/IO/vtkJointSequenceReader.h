@@ -37,10 +37,22 @@ public:
 
   ///@{
   /**
-   * The file to read.
+   * The file to read, or a folder of Kinect frames (or a pattern such as `take/frame_*`).
+   * Setting it forgets any file added with AddFileName().
    */
-  vtkSetStringMacro(FileName);
+  void SetFileName(const char* name);
   vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * Several files read as the frames of one recording, one pose each, in the order of the
+   * index in their names (`frame_<index>.json`): what ParaView passes when a numbered series
+   * is opened as one. The first file added is FileName.
+   */
+  void AddFileName(const char* name);
+  void RemoveAllFileNames();
+  int GetNumberOfFileNames() const;
   ///@}
 
   ///@{

@@ -26,8 +26,8 @@ BAD_FILES = {
     "empty.tsv": (b"", "the file is empty"),
     "blank.tsv": (b"\n\n  \n", "the file is empty"),
     "header_only.tsv": (HEADER, "line 1: the header is not followed by any data row"),
-    "garbage.bin": (GARBAGE, "not a recording the reader knows (a table, a Qualisys TSV, a TRC "
-                              "or a C3D file): it starts with binary data, "
+    "garbage.bin": (GARBAGE, "not a recording the reader knows (a table, a Qualisys TSV, a TRC, "
+                              "a C3D, a JSON, an XLSX or a MAT file): it starts with binary data, "
                               "'\\x7fELF\\x02\\x01\\x01\\x00" + "\\xff" * 8 + "'"),
     "ragged.tsv": (HEADER + b"0\t1\t2\t3\n0.1\t1\t2\n",
                    "line 3: expected 4 cells (Timestamp and 3 per joint), found 3"),
@@ -56,6 +56,17 @@ BAD_FILES = {
                    "line 2: DATA_INCLUDED is '6D'; only 3D marker data can be read"),
     "trc_units.trc": (b"PathFileType\t4\nDataRate\tUnits\n100\tinch\n",
                       "line 3: unknown Units 'inch' (expected m, cm or mm)"),
+    "cut.json": (b'{"Poses": [\n{"Bodies": []', "line 2, column 14: the file ends inside an object or "
+                                               "an array: it is cut short"),
+    "string_x.json": (b'{"Poses": [{"Bodies": [{"Joints": [{"JointType": "A", "Position": {"X": "1", '
+                      b'"Y": 2, "Z": 3}}]}], "Timestamp": 0}]}',
+                      "line 1, column 73: the position's X is not a number or null"),
+    "no_poses.json": (b'{"name": "take"}', 'no "Poses" key: not a recording in the toolbox\'s JSON '
+                                          'layout (nor a Kinect frame, which has "Bodies")'),
+    "twice.json": (b'{"Poses": [{"Bodies": [{"Joints": [{"JointType": "A", "Position": {"X": 1, "Y": 2, '
+                   b'"Z": 3}}, {"JointType": "A", "Position": {"X": 1, "Y": 2, "Z": 3}}]}], '
+                   b'"Timestamp": 0}]}',
+                   "line 1, column 95: the joint 'A' appears twice in pose 0"),
     "cut.c3d": (b"\x02\x50" + b"\x00" * 100, "the header block (bytes 0 to 512) is past the end of "
                                             "the file (102 bytes): the file is truncated"),
     "key.c3d": (b"\x02\x51".ljust(512, b"\x00") + b"\x00\x00\x01\x54".ljust(512, b"\x00"),
@@ -108,7 +119,10 @@ class BadInput(unittest.TestCase):
         self.assertEqual(os.listdir(self.folder), [])
 
     def test_paths_that_are_not_files(self):
-        self.assertRefused(run(self.folder, self.output), self.folder + ": is a directory, not a file")
+        # A folder is a recording of one pose per file, here none.
+        self.assertRefused(run(self.folder, self.output),
+                           self.folder + ": no frames: no file named <name>_<index>.json (or csv, "
+                                         "tsv, txt, xlsx, mat) in the folder")
         self.assertRefused(run("/etc/hostname/take.tsv", self.output),
                            "/etc/hostname/take.tsv: cannot open: Not a directory")
         self.assertRefused(run(os.path.join(self.folder, "none.tsv"), self.output),

@@ -10,6 +10,7 @@
 #include "vtkJointSequenceReader.h"
 #include "vtkJointSequenceWriter.h"
 
+#include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -22,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -121,10 +123,64 @@ TEST(JointSequenceReader, MissingFileNameAndDirectoryAreErrors)
   ASSERT_FALSE(messages->Errors.empty());
   EXPECT_NE(messages->Errors[0].find("No FileName set"), std::string::npos);
   messages->Errors.clear();
-  reader->SetFileName("/tmp");
+  // A folder is read as frames, one pose per file: one without any says so.
+  const TemporaryFolder empty;
+  reader->SetFileName(empty.File("").c_str());
   reader->Update();
   ASSERT_FALSE(messages->Errors.empty());
-  EXPECT_NE(messages->Errors[0].find("/tmp: is a directory"), std::string::npos);
+  EXPECT_NE(messages->Errors[0].find(empty.File("") + ": no frames"), std::string::npos)
+    << messages->Errors[0];
+}
+
+// Three frames as Kinect's exporter leaves them, one pose per file.
+void WriteFrames(const TemporaryFolder& folder)
+{
+  const char* states[3][2] = { { "Tracked", "Inferred" }, { "Tracked", "NotTracked" },
+    { "Inferred", "Tracked" } };
+  for (int i = 0; i < 3; ++i)
+  {
+    std::ofstream(folder.File("frame_" + std::to_string(i) + ".json"))
+      << "{\"FrameID\": " << i << ", \"Bodies\": [{\"Joints\": [{\"JointType\": \"Head\", "
+      << "\"TrackingState\": \"" << states[i][0] << "\", \"Position\": {\"X\": " << i
+      << ", \"Y\": 1, \"Z\": 2}}, {\"JointType\": \"Neck\", \"TrackingState\": \"" << states[i][1]
+      << "\", \"Position\": {\"X\": 5, \"Y\": 6, \"Z\": 7}}]}], "
+      << "\"Timestamp\": " << 0.5 * i << "}";
+  }
+}
+
+TEST(JointSequenceReader, ANumberedSeriesOfFramesIsOneRecordingWithItsTrackingStates)
+{
+  const TemporaryFolder folder;
+  WriteFrames(folder);
+  vtkNew<vtkJointSequenceReader> reader;
+  // As ParaView gives a series opened as one: every file, in the dialog's order.
+  for (const char* name : { "frame_2.json", "frame_0.json", "frame_1.json" })
+  {
+    reader->AddFileName(folder.File(name).c_str());
+  }
+  EXPECT_EQ(reader->GetNumberOfFileNames(), 3);
+  reader->UpdateInformation();
+  EXPECT_EQ(reader->GetNumberOfPoses(), 3);
+  reader->UpdateTimeStep(0.5);
+  vtkPolyData* output = reader->GetOutput();
+  ASSERT_EQ(output->GetNumberOfPoints(), 2);
+  vtkDataArray* states = output->GetPointData()->GetArray("TrackingState");
+  ASSERT_NE(states, nullptr);
+  EXPECT_EQ(states->GetTuple1(0), 2.0); // Tracked
+  EXPECT_EQ(states->GetTuple1(1), 0.0); // NotTracked
+  EXPECT_EQ(output->GetPoint(1)[0], 5.0);
+  // Asked for, a NotTracked sample is a missing one.
+  reader->TreatNotTrackedAsMissingOn();
+  reader->UpdateTimeStep(0.5);
+  EXPECT_TRUE(std::isnan(reader->GetOutput()->GetPoint(1)[0]));
+  EXPECT_EQ(reader->GetOutput()->GetPoint(0)[0], 1.0);
+  // The folder itself gives the same recording; setting a file name forgets the others.
+  reader->SetFileName(folder.File("").c_str());
+  EXPECT_EQ(reader->GetNumberOfFileNames(), 1);
+  reader->TreatNotTrackedAsMissingOff();
+  reader->UpdateTimeStep(1.0);
+  EXPECT_EQ(reader->GetNumberOfPoses(), 3);
+  EXPECT_EQ(reader->GetOutput()->GetPointData()->GetArray("TrackingState")->GetTuple1(0), 1.0);
 }
 
 std::string SampleFile(const std::string& name)
