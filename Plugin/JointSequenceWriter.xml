@@ -15,7 +15,9 @@
         exactly (the shortest text that reads back to the same number). A .c3d is written over
         the C3D the recording was read from (every byte kept but the samples that changed,
         marked as processed), or new (float storage, one frame rate) for a recording read
-        from another format. The file is replaced only once it is completely written.
+        from another format. A .json is the reference toolbox's JSON; a folder, or a pattern
+        with one '*' (out/frame_*.json), gets one JSON frame per pose. The file is replaced
+        only once it is completely written.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type">
@@ -27,11 +29,11 @@
                             command="SetFileName"
                             number_of_elements="1"
                             panel_visibility="never">
-        <Documentation>The file to write (.tsv, .csv or .c3d).</Documentation>
+        <Documentation>The file to write (.tsv, .csv, .c3d, .json; a folder, or a pattern such as out/frame_*.json, for one JSON frame per pose).</Documentation>
       </StringVectorProperty>
       <Hints>
-        <WriterFactory extensions="tsv csv c3d"
-                       file_description="Joint Sequence Files (tables, C3D)"/>
+        <WriterFactory extensions="tsv csv c3d json"
+                       file_description="Joint Sequence Files (tables, C3D, JSON)"/>
       </Hints>
     </WriterProxy>
   </ProxyGroup>

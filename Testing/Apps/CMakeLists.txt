@@ -18,3 +18,10 @@ if (NOT JITTER_WITH_PARAVIEW)
       "${CMAKE_CURRENT_BINARY_DIR}/consumer")
   set_tests_properties(cmake.find_package_consumer PROPERTIES TIMEOUT 900)
 endif ()
+
+# The reference toolbox's formats both ways: files laid out as it writes them, and ours read
+# as its loaders read them (json, openpyxl, scipy, which install-dependencies.sh installs).
+add_test(NAME cli.toolbox_files
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_toolbox_files.py"
+    "$<TARGET_FILE:jitter-correct>")
+set_tests_properties(cli.toolbox_files PROPERTIES TIMEOUT 600)

@@ -3,6 +3,7 @@ add_executable(JitterFilterTests
   FilterPipelineTest.cxx
   FilterGoldenTest.cxx
   FiltersInBetweenTest.cxx
+  FormatsGoldenTest.cxx
   JointArraysTest.cxx
   JointChoicesPipelineTest.cxx
   JointSequenceIOTest.cxx

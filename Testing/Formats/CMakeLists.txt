@@ -5,7 +5,8 @@ add_executable(JitterFormatsTests
   FormatsTest.cxx
   JointTableTest.cxx
   MetadataTest.cxx
-  ToolboxJsonTest.cxx)
+  ToolboxJsonTest.cxx
+  XlsxTest.cxx)
 target_link_libraries(JitterFormatsTests PRIVATE
   JitterCorrectionFormats JitterTestCommon jitter_warnings GTest::gtest_main)
 target_compile_definitions(JitterFormatsTests PRIVATE

@@ -98,6 +98,51 @@ JSON = {
     "no_body.json": '{"Poses": [{"Bodies": [], "Timestamp": 0}, ' + POSE % "1" + "]}",
     "cut.json": '{"Poses": [' + POSE % "0",
 }
+
+
+def small_xlsx(rows, cut=False):
+    """A workbook laid out as openpyxl writes one: the table in sheet 1, metadata in sheet 2."""
+    import io
+    import zipfile
+    def sheet(cells):
+        body = "".join(
+            "<row r=\"%d\">%s</row>" % (r + 1, "".join(
+                '<c r="%s%d" t="inlineStr"><is><t>%s</t></is></c>' % (chr(65 + c), r + 1, v)
+                if isinstance(v, str) else '<c r="%s%d"><v>%r</v></c>' % (chr(65 + c), r + 1, v)
+                for c, v in enumerate(row)))
+            for r, row in enumerate(cells))
+        return ('<worksheet xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main">'
+                "<sheetData>%s</sheetData></worksheet>" % body)
+    main = "http://schemas.openxmlformats.org/officeDocument/2006/relationships"
+    parts = {
+        "[Content_Types].xml": '<Types xmlns="http://schemas.openxmlformats.org/package/2006/'
+                               'content-types"/>',
+        "xl/workbook.xml": '<workbook xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/'
+                           'main" xmlns:r="%s"><sheets><sheet name="Sheet" sheetId="1" r:id="rId1"/>'
+                           '<sheet name="Metadata" sheetId="2" r:id="rId2"/></sheets></workbook>'
+                           % main,
+        "xl/_rels/workbook.xml.rels":
+            '<Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships">'
+            '<Relationship Id="rId1" Type="%s/worksheet" Target="worksheets/sheet1.xml"/>'
+            '<Relationship Id="rId2" Type="%s/worksheet" Target="worksheets/sheet2.xml"/>'
+            "</Relationships>" % (main, main),
+        "xl/worksheets/sheet1.xml": sheet([["Timestamp", "A_X", "A_Y", "A_Z"]] + rows),
+        "xl/worksheets/sheet2.xml": sheet([["name", "take"], ["processing_steps", "[]"]]),
+    }
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as archive:
+        for name, text in parts.items():
+            # A fixed date: the seeds are the same bytes whenever they are made.
+            entry = zipfile.ZipInfo(name, date_time=(2020, 1, 1, 0, 0, 0))
+            archive.writestr(entry, text, compress_type=zipfile.ZIP_DEFLATED)
+    data = out.getvalue()
+    return data[:len(data) // 2] if cut else data
+
+
+XLSX = {
+    "three_rows.xlsx": small_xlsx([[0.0, 1.5, 2.0, 3.0], [0.5, 1.0, "nan", 3.0], [1.0, 4, 5, 6]]),
+    "cut.xlsx": small_xlsx([[0.0, 1.5, 2.0, 3.0]], cut=True),
+}
 REINTERPOLATION = {
     f"{name}{'_uneven' if uneven else ''}": knots_and_queries(kind, 2, 40, uneven)
     for kind, name in enumerate(("linear", "cubic", "pchip", "akima"))
@@ -109,8 +154,8 @@ OPTIONS = {
 }
 
 for target, seeds in (("fuzz_wide_table", WIDE), ("fuzz_qualisys_tsv", QTM), ("fuzz_trc", TRC),
-                      ("fuzz_c3d", C3D), ("fuzz_toolbox_json", JSON),
-                      ("fuzz_any_table", {**WIDE, **QTM, **TRC, **C3D, **JSON}),
+                      ("fuzz_c3d", C3D), ("fuzz_toolbox_json", JSON), ("fuzz_xlsx", XLSX),
+                      ("fuzz_any_table", {**WIDE, **QTM, **TRC, **C3D, **JSON, **XLSX}),
                       ("fuzz_correction", CORRECTION), ("fuzz_reinterpolation", REINTERPOLATION),
                       ("fuzz_options", OPTIONS)):
     folder = os.path.join(HERE, "corpus", target)
