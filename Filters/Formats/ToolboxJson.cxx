@@ -185,20 +185,28 @@ TrackingState ParseTrackingState(std::string_view text, bool& known)
 class JsonReader
 {
 public:
-  JsonReader(std::string text, const std::string& source, const Progress* progress)
-    : Text(std::move(text))
-    , Source(source)
+  JsonReader(simdjson::padded_string text, const std::string& source, const Progress* progress)
+    : Source(source)
     , Reports(progress)
+    , Padded(std::move(text))
   {
   }
 
   JointTable Run()
   {
     this->Table.Format = "json";
-    this->Rewritten = RewriteNaN(this->Text, this->Rewrite);
-    this->Padded = simdjson::padded_string(this->Text);
-    this->Text.clear();
-    this->Text.shrink_to_fit();
+    // Only a file with another encoding, or with Python's NaN, is copied on its way in.
+    const std::string_view raw(this->Padded.data(), this->Padded.size());
+    const bool utf8 = detail::DetectEncoding(raw.substr(0, 1 << 16)) == detail::Encoding::Utf8 &&
+                      raw.substr(0, 3) != "\xEF\xBB\xBF";
+    const bool nan = raw.find("NaN") != std::string_view::npos;
+    if (!utf8 || nan)
+    {
+      std::string text(raw);
+      detail::MakeUtf8(text, this->Source);
+      this->Rewritten = RewriteNaN(text, this->Rewrite);
+      this->Padded = simdjson::padded_string(text);
+    }
     od::document document;
     this->Check(this->Parser.iterate(this->Padded).get(document), nullptr);
     this->Document = &document;
@@ -264,7 +272,6 @@ public:
   }
 
 private:
-  std::string Text;
   const std::string& Source;
   const Progress* Reports;
   JointTable Table;
@@ -673,6 +680,10 @@ private:
     {
       this->Fail(start, "a joint has no \"JointType\"");
     }
+    if (name.empty())
+    {
+      this->Fail(start, "a joint's \"JointType\" is empty: every joint needs a name");
+    }
     if (!hasPosition)
     {
       this->Fail(start, "the joint " + detail::Quote(name) + " has no \"Position\"");
@@ -841,34 +852,18 @@ private:
   }
 };
 
-std::string ReadWhole(FormatInput& input)
+// The whole file, read once into the padded buffer simdjson parses in place.
+simdjson::padded_string ReadWhole(FormatInput& input)
 {
   if (input.Path().empty())
   {
-    return std::string(input.Head());
+    return simdjson::padded_string(input.Head());
   }
-  std::FILE* file = std::fopen(input.Path().c_str(), "rb");
-  if (!file)
+  simdjson::padded_string bytes;
+  if (simdjson::padded_string::load(input.Path()).get(bytes))
   {
-    throw Error(input.Name() + ": cannot open: " + std::strerror(errno));
+    throw Error(input.Name() + ": cannot read: " + std::strerror(errno ? errno : EIO));
   }
-  std::string bytes;
-  std::fseek(file, 0, SEEK_END);
-  const long size = std::ftell(file);
-  std::fseek(file, 0, SEEK_SET);
-  if (size > 0)
-  {
-    bytes.resize(static_cast<std::size_t>(size));
-    const std::size_t read = std::fread(bytes.data(), 1, bytes.size(), file);
-    bytes.resize(read);
-  }
-  const bool failed = std::ferror(file) != 0;
-  std::fclose(file);
-  if (failed)
-  {
-    throw Error(input.Name() + ": cannot read: " + std::strerror(errno));
-  }
-  // Head() dropped a UTF-8 byte-order mark; the whole read keeps it, MakeUtf8 drops it.
   return bytes;
 }
 
@@ -890,9 +885,7 @@ bool ClaimsJson(std::string_view head)
 
 JointTable ReadJson(FormatInput& input)
 {
-  std::string bytes = ReadWhole(input);
-  detail::MakeUtf8(bytes, input.Name());
-  return JsonReader(std::move(bytes), input.Name(), input.GetProgress()).Run();
+  return JsonReader(ReadWhole(input), input.Name(), input.GetProgress()).Run();
 }
 
 // Python's repr of a float, which json.dumps writes: the shortest round-trip digits, with

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Reading and writing recordings: MB/s and samples/s on one hour at 120 Hz of 64 joints
-// (432,000 poses, 27.6 million samples), made by the benchmark: as a table, and as a C3D.
+// (432,000 poses, 27.6 million samples), made by the benchmark: as a table, as a C3D, as the
+// toolbox's JSON, XLSX and MAT; and a minute of it as a folder of JSON frames.
 #include "AtomicFile.h"
 #include "FormatRegistry.h"
 #include "SyntheticRecording.h"
 
 #include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <map>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -149,5 +152,202 @@ void WriteHourOverSourceC3d(benchmark::State& state)
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
 }
 BENCHMARK(WriteHourOverSourceC3d)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+} // namespace
+
+namespace
+{
+
+std::size_t FileBytes(const std::string& path)
+{
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0 ? static_cast<std::size_t>(info.st_size) : 0;
+}
+
+// The hour in another format, written once by the project's writer; its path and size.
+const std::string& HourAs(const std::string& extension, std::size_t& bytes)
+{
+  static std::map<std::string, std::pair<std::string, std::size_t>> made;
+  auto& entry = made[extension];
+  if (entry.first.empty())
+  {
+    entry.first = "/tmp/jitter-benchmark-hour." + extension;
+    jitter::WriteJointTableFile(
+      entry.first, jitter_benchmarks::CachedRecording(HourPoses, Joints, 120.0, true));
+    entry.second = FileBytes(entry.first);
+  }
+  bytes = entry.second;
+  return entry.first;
+}
+
+void ReadHourAs(benchmark::State& state, const std::string& extension)
+{
+  std::size_t bytes = 0;
+  const std::string& path = HourAs(extension, bytes);
+  for (auto _ : state)
+  {
+    const jitter::JointTable table = jitter::ReadJointTableFile(path);
+    benchmark::DoNotOptimize(table.Positions.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
+  state.counters["MB"] = static_cast<double>(bytes) / 1e6;
+}
+
+void WriteHourAs(benchmark::State& state, const std::string& extension)
+{
+  std::size_t bytes = 0;
+  HourAs(extension, bytes);
+  const jitter::JointTable& table =
+    jitter_benchmarks::CachedRecording(HourPoses, Joints, 120.0, true);
+  const std::string path = "/tmp/jitter-benchmark-written." + extension;
+  for (auto _ : state)
+  {
+    jitter::WriteJointTableFile(path, table);
+  }
+  std::remove(path.c_str());
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
+}
+
+void ReadHourJson(benchmark::State& state)
+{
+  ReadHourAs(state, "json");
+}
+BENCHMARK(ReadHourJson)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+void WriteHourJson(benchmark::State& state)
+{
+  WriteHourAs(state, "json");
+}
+BENCHMARK(WriteHourJson)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+void ReadHourXlsx(benchmark::State& state)
+{
+  ReadHourAs(state, "xlsx");
+}
+BENCHMARK(ReadHourXlsx)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+void WriteHourXlsx(benchmark::State& state)
+{
+  WriteHourAs(state, "xlsx");
+}
+BENCHMARK(WriteHourXlsx)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// A folder of JSON frames, one file per pose: one minute of 64 joints (7,200 files), as a
+// frame folder of an hour would be 432,000 files.
+constexpr std::size_t MinutePoses = 7200;
+
+void ReadMinuteFrames(benchmark::State& state)
+{
+  const std::string folder = "/tmp/jitter-benchmark-frames/";
+  ::mkdir(folder.c_str(), 0777);
+  jitter::WriteJointTableFile(
+    folder, jitter_benchmarks::CachedRecording(MinutePoses, Joints, 120.0, true));
+  std::size_t bytes = 0;
+  for (std::size_t i = 0; i < MinutePoses; ++i)
+  {
+    bytes += FileBytes(folder + "pose_" + std::to_string(i) + ".json");
+  }
+  for (auto _ : state)
+  {
+    const jitter::JointTable table = jitter::ReadJointTableFile(folder);
+    benchmark::DoNotOptimize(table.Positions.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * MinutePoses * Joints));
+}
+BENCHMARK(ReadMinuteFrames)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+void WriteMinuteFrames(benchmark::State& state)
+{
+  const std::string folder = "/tmp/jitter-benchmark-frames-written/";
+  const jitter::JointTable& table =
+    jitter_benchmarks::CachedRecording(MinutePoses, Joints, 120.0, true);
+  std::size_t bytes = 0;
+  for (auto _ : state)
+  {
+    jitter::WriteJointTableFile(folder, table);
+  }
+  for (std::size_t i = 0; i < MinutePoses; ++i)
+  {
+    const std::string file = folder + "pose_" + std::to_string(i) + ".json";
+    bytes += FileBytes(file);
+    std::remove(file.c_str());
+  }
+  ::rmdir(folder.c_str());
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * MinutePoses * Joints));
+}
+BENCHMARK(WriteMinuteFrames)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// The JSON library, chosen by measure: the hour's JSON text parsed by simdjson On-Demand
+// into the recording (the project's reader, in memory) against nlohmann::json's SAX
+// parser doing no more than counting its numbers, the least any reader on it would do.
+const std::string& HourJsonText()
+{
+  static std::string text;
+  if (text.empty())
+  {
+    std::size_t bytes = 0;
+    const std::string& path = HourAs("json", bytes);
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    text.resize(bytes);
+    if (file)
+    {
+      text.resize(std::fread(text.data(), 1, bytes, file));
+      std::fclose(file);
+    }
+  }
+  return text;
+}
+
+void ParseHourJsonSimdjson(benchmark::State& state)
+{
+  const std::string& text = HourJsonText();
+  for (auto _ : state)
+  {
+    const jitter::JointTable table = jitter::ParseJointTable(text, "hour.json");
+    benchmark::DoNotOptimize(table.Positions.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
+}
+BENCHMARK(ParseHourJsonSimdjson)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+struct CountNumbers : nlohmann::json_sax<nlohmann::json>
+{
+  std::size_t Numbers = 0;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return ++this->Numbers, true; }
+  bool number_unsigned(number_unsigned_t) override { return ++this->Numbers, true; }
+  bool number_float(number_float_t, const string_t&) override { return ++this->Numbers, true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override
+  {
+    return false;
+  }
+};
+
+void ParseHourJsonNlohmannSax(benchmark::State& state)
+{
+  const std::string& text = HourJsonText();
+  for (auto _ : state)
+  {
+    CountNumbers counter;
+    nlohmann::json::sax_parse(text, &counter);
+    benchmark::DoNotOptimize(counter.Numbers);
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
+}
+BENCHMARK(ParseHourJsonNlohmannSax)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 } // namespace

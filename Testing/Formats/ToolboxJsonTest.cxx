@@ -407,6 +407,12 @@ TEST(ToolboxJson, MalformedFilesAreRefusedWithTheLineAndColumn)
       R"({"Bodies": [{"Joints": [{"JointType": "A", "Position": {"X": 1, "Y": 2, "Z": 3}}, {"JointType": "A", "Position": {"X": 1, "Y": 2, "Z": 3}}]}], "Timestamp": 0}]})")
       .find("the joint 'A' appears twice in pose 0"),
     std::string::npos);
+  EXPECT_NE(
+    ErrorOf(
+      head +
+      R"({"Bodies": [{"Joints": [{"JointType": "", "Position": {"X": 1, "Y": 2, "Z": 3}}]}], "Timestamp": 0}]})")
+      .find("line 2, column 26: a joint's \"JointType\" is empty"),
+    std::string::npos);
   EXPECT_NE(ErrorOf(head + R"({"Bodies": [], "Timestamp": "zero"}]})")
               .find("\"Timestamp\" is not a number"),
     std::string::npos);
