@@ -4,9 +4,12 @@
     pvbatch jitter_batch.py INPUT_DIR OUTPUT_DIR [options]
     mpirun -np N pvbatch --symmetric jitter_batch.py INPUT_DIR OUTPUT_DIR [options]
 
-Every .tsv, .csv, .txt, .trc and .c3d file of INPUT_DIR is read, corrected and written to
-OUTPUT_DIR under the same name (.csv stays comma separated; a .c3d stays a C3D, with only
-the corrected samples changed; the other formats become tab separated .tsv tables). One
+Every .tsv, .csv, .txt, .trc, .c3d, .json, .xlsx and .mat file of INPUT_DIR, and every
+folder in it holding frames (one pose per file, named <name>_<index>.<ext>, as Kinect
+leaves them), is read, corrected and written to OUTPUT_DIR under the same name (.csv stays
+comma separated; a .c3d stays a C3D, with only the corrected samples changed; .json, .xlsx
+and .mat stay themselves; a folder of frames becomes a folder of frames of the same names;
+the other formats become tab separated .tsv tables). One
 progress line per file, then a summary table; a file that takes long also gets a line when it
 enters each stage (reading, correcting, writing) and at each quarter of it. A file that cannot be read, corrected or
 written is reported and skipped; the others are still written. The exit status is 0 when every file was corrected, 1 otherwise, 2 on bad usage.
@@ -23,7 +26,10 @@ import re
 import sys
 import time
 
-RECORDING_EXTENSIONS = (".tsv", ".csv", ".txt", ".trc", ".c3d")
+RECORDING_EXTENSIONS = (".tsv", ".csv", ".txt", ".trc", ".c3d", ".json", ".xlsx", ".mat")
+# What a folder of frames may hold, as the reference toolbox takes them.
+FRAME_EXTENSIONS = (".json", ".csv", ".tsv", ".txt", ".xlsx", ".mat")
+FRAME_NAME = re.compile(r"^(.*_)(\d+)(\.[^.]+)$")
 WINDOW_UNITS = {"poses": "Poses", "s": "Seconds", "ms": "Milliseconds"}
 METHODS = {"default": "Default", "linear": "Linear", "cubic": "Cubic", "pchip": "PCHIP",
            "akima": "Akima", "nearest": "Nearest", "nearest-up": "Nearest Up",
@@ -164,9 +170,27 @@ def read_joint_parameters(path):
     return rows
 
 
-def output_name(name):
+def frame_pattern(folder):
+    """The frames' name with '*' for the index ("frame_*.json"), or None when `folder` holds
+    no frame."""
+    frames = []
+    for name in os.listdir(folder):
+        match = FRAME_NAME.match(name)
+        if match and match.group(3).lower() in FRAME_EXTENSIONS and os.path.isfile(
+                os.path.join(folder, name)):
+            frames.append((int(match.group(2)), match.group(1), match.group(3)))
+    if not frames:
+        return None
+    _, stem, extension = min(frames)
+    return stem + "*" + extension
+
+
+def output_name(name, input_dir):
+    folder = os.path.join(input_dir, name)
+    if os.path.isdir(folder):
+        return os.path.join(name, frame_pattern(folder))
     stem, extension = os.path.splitext(name)
-    if extension.lower() in (".csv", ".c3d"):
+    if extension.lower() in (".csv", ".c3d", ".json", ".xlsx", ".mat"):
         return stem + extension
     return stem + ".tsv"
 
@@ -375,10 +399,14 @@ def main(argv):
                          "--plugin PATH or set PV_PLUGIN_PATH\n")
         return 2
     os.makedirs(options.output_dir, exist_ok=True)
-    names = sorted(n for n in os.listdir(options.input_dir)
-                   if n.lower().endswith(RECORDING_EXTENSIONS)
-                   and os.path.isfile(os.path.join(options.input_dir, n)))
-    targets = [output_name(n) for n in names]
+    def is_recording(name):
+        path = os.path.join(options.input_dir, name)
+        if os.path.isdir(path):
+            return frame_pattern(path) is not None
+        return name.lower().endswith(RECORDING_EXTENSIONS) and os.path.isfile(path)
+
+    names = sorted(n for n in os.listdir(options.input_dir) if is_recording(n))
+    targets = [output_name(n, options.input_dir) for n in names]
     clashes = sorted({t for t in targets if targets.count(t) > 1})
     if clashes:
         sys.stderr.write("jitter_batch: several inputs would be written as %s; rename them\n"

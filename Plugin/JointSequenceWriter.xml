@@ -15,7 +15,7 @@
         exactly (the shortest text that reads back to the same number). A .c3d is written over
         the C3D the recording was read from (every byte kept but the samples that changed,
         marked as processed), or new (float storage, one frame rate) for a recording read
-        from another format. A .json is the reference toolbox's JSON; a folder, or a pattern
+        from another format. A .json, .xlsx or .mat is the reference toolbox's layout; a folder, or a pattern
         with one '*' (out/frame_*.json), gets one JSON frame per pose. The file is replaced
         only once it is completely written.
       </Documentation>
@@ -29,11 +29,11 @@
                             command="SetFileName"
                             number_of_elements="1"
                             panel_visibility="never">
-        <Documentation>The file to write (.tsv, .csv, .c3d, .json; a folder, or a pattern such as out/frame_*.json, for one JSON frame per pose).</Documentation>
+        <Documentation>The file to write (.tsv, .csv, .c3d, .json, .xlsx, .mat; a folder, or a pattern such as out/frame_*.json, for one JSON frame per pose).</Documentation>
       </StringVectorProperty>
       <Hints>
-        <WriterFactory extensions="tsv csv c3d json"
-                       file_description="Joint Sequence Files (tables, C3D, JSON)"/>
+        <WriterFactory extensions="tsv csv c3d json xlsx mat"
+                       file_description="Joint Sequence Files (tables, C3D, JSON, XLSX, MAT)"/>
       </Hints>
     </WriterProxy>
   </ProxyGroup>

@@ -31,6 +31,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <limits>
 #include <set>
@@ -2138,6 +2139,13 @@ private:
     // Level 1: a sheet of numbers comes out an eighth larger than at zlib's default level
     // (openpyxl's), written in less than half the time.
     zip_set_file_compression(archive, static_cast<zip_uint64_t>(index), ZIP_CM_DEFLATE, 1);
+    // A fixed date on every part (2000-01-01, local time, as zip keeps it), so that the
+    // same recording always gives the same bytes: libzip stamps the time of writing.
+    std::tm date{};
+    date.tm_year = 100;
+    date.tm_mday = 1;
+    date.tm_isdst = -1;
+    zip_file_set_mtime(archive, static_cast<zip_uint64_t>(index), std::mktime(&date), 0);
   }
 
   void AddParts(zip_t* archive, SheetSource& sheet)

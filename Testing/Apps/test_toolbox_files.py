@@ -172,7 +172,49 @@ class ToolboxFiles(unittest.TestCase):
         self.assertTrue(metadata["processing_steps"].startswith(
             "[{'processing_type': 'trim', 'start': 0.5}, {'processing_type': 'correct_jitter'"))
 
+    def test_toolbox_mat_reads_with_its_values(self):
+        self.assertIsNotNone(scipy, "python3-scipy is missing")
+        joints, times, values = recording()
+        # save_mat(): to_json()'s metadata, Poses replaced by to_dict()'s columns, None as NaN.
+        poses = {"Timestamp": times}
+        for j, joint in enumerate(joints):
+            for a, axis in enumerate("XYZ"):
+                poses[f"{joint}_{axis}"] = [math.nan if pose[j][a] is None else pose[j][a]
+                                            for pose in values]
+        data = {"name": "take 6", "Subject": 30, "processing_steps": [
+            {"processing_type": "trim", "start": 0.5, "end": math.nan}], "Poses": poses}
+        scipy.io.savemat(self.path("take.mat"), {"data": data})
+        run(self.path("take.mat"), self.path("out.tsv"), *NO_CORRECTION)
+        metadata, read_joints, rows = read_tsv(self.path("out.tsv"))
+        self.assertEqual(read_joints, joints)
+        self.assertRowsAre(rows, joints, times, values)
+        self.assertEqual(metadata["name"], "take 6")
+        self.assertEqual(metadata["Subject"], "30")
+        # NaN in a processing step is None, as the toolbox's loader makes it.
+        self.assertTrue(metadata["processing_steps"].startswith(
+            "[{'processing_type': 'trim', 'start': 0.5, 'end': None}, "))
+
     # --- files written here, read as the toolbox reads them -----------------------------
+
+    def test_our_mat_reads_in_the_toolbox_as_written(self):
+        self.assertIsNotNone(scipy, "python3-scipy is missing")
+        joints, times, values = self.source()
+        run(self.path("in.tsv"), self.path("out.mat"), *NO_CORRECTION)
+        data = scipy.io.loadmat(self.path("out.mat"), simplify_cells=True)["data"]
+        columns = data["Poses"]
+        self.assertEqual(list(columns)[0], "Timestamp")
+        poses = []
+        for p in range(len(columns["Timestamp"])):
+            poses.append((float(columns["Timestamp"][p]), {
+                h[:-2]: tuple(float(columns[h[:-2] + a][p]) for a in ("_X", "_Y", "_Z"))
+                for h in columns if h.endswith("_X")}))
+        self.assertToolboxPoses(poses, joints, times, values)
+        self.assertEqual(data["name"], "take 5")
+        self.assertEqual(data["Subject"], "30")
+        steps = data["processing_steps"]
+        steps = [steps] if isinstance(steps, dict) else list(steps)  # loadmat squeezes one
+        self.assertEqual(steps[0]["processing_type"], "correct_jitter")
+        self.assertEqual(steps[0]["velocity_threshold"], 1e9)
 
     def source(self, missing=True):
         joints, times, values = recording(missing=missing)

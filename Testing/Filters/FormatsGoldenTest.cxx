@@ -70,7 +70,8 @@ bool SameBits(const std::vector<double>& a, const std::vector<double>& b)
 }
 
 // Where a format's copy of the recording goes: a file name, a folder or a pattern.
-const char* const Targets[] = { "case.json", "case.xlsx", "frames/", "tables/pose_*.tsv" };
+const char* const Targets[] = { "case.json", "case.xlsx", "case.mat", "frames/",
+  "tables/pose_*.tsv" };
 
 class FormatsGolden : public ::testing::TestWithParam<GoldenCase>
 {

@@ -4,6 +4,7 @@ add_executable(JitterFormatsTests
   FormatRegistryTest.cxx
   FormatsTest.cxx
   JointTableTest.cxx
+  MatTest.cxx
   MetadataTest.cxx
   ToolboxJsonTest.cxx
   XlsxTest.cxx)

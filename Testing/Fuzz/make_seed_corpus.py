@@ -143,6 +143,30 @@ XLSX = {
     "three_rows.xlsx": small_xlsx([[0.0, 1.5, 2.0, 3.0], [0.5, 1.0, "nan", 3.0], [1.0, 4, 5, 6]]),
     "cut.xlsx": small_xlsx([[0.0, 1.5, 2.0, 3.0]], cut=True),
 }
+
+
+def small_mat(rows, cut=False):
+    """The layout the toolbox's save_mat writes through scipy: a struct `data` of metadata
+    fields and Poses, a struct of row vectors. Made by scipy when it is there (it is one of
+    the dependencies), so the seeds are savemat's own bytes."""
+    import io
+    import scipy.io
+    poses = {"Timestamp": [r[0] for r in rows], "A_X": [r[1] for r in rows],
+             "A_Y": [r[2] for r in rows], "A_Z": [r[3] for r in rows]}
+    out = io.BytesIO()
+    scipy.io.savemat(out, {"data": {"name": "take", "processing_steps": [
+        {"processing_type": "trim", "start": 0.5}], "Poses": poses}})
+    data = bytearray(out.getvalue())
+    data[20:116] = b" " * 96  # the header's creation date: the same bytes every time
+    data = bytes(data)
+    return data[:len(data) // 2] if cut else data
+
+
+MAT = {
+    "three_rows.mat": small_mat([[0.0, 1.5, 2.0, 3.0], [0.5, 1.0, float("nan"), 3.0],
+                                 [1.0, 4, 5, 6]]),
+    "cut.mat": small_mat([[0.0, 1.5, 2.0, 3.0]], cut=True),
+}
 REINTERPOLATION = {
     f"{name}{'_uneven' if uneven else ''}": knots_and_queries(kind, 2, 40, uneven)
     for kind, name in enumerate(("linear", "cubic", "pchip", "akima"))
@@ -155,7 +179,8 @@ OPTIONS = {
 
 for target, seeds in (("fuzz_wide_table", WIDE), ("fuzz_qualisys_tsv", QTM), ("fuzz_trc", TRC),
                       ("fuzz_c3d", C3D), ("fuzz_toolbox_json", JSON), ("fuzz_xlsx", XLSX),
-                      ("fuzz_any_table", {**WIDE, **QTM, **TRC, **C3D, **JSON, **XLSX}),
+                      ("fuzz_mat", MAT),
+                      ("fuzz_any_table", {**WIDE, **QTM, **TRC, **C3D, **JSON, **XLSX, **MAT}),
                       ("fuzz_correction", CORRECTION), ("fuzz_reinterpolation", REINTERPOLATION),
                       ("fuzz_options", OPTIONS)):
     folder = os.path.join(HERE, "corpus", target)

@@ -114,6 +114,42 @@ try:
     corrector.CorrectJumps = 0
     simple.SaveData(os.environ["JITTER_SAVED"], proxy=corrector)
     simple.SaveState(os.environ["JITTER_STATE"])
+
+    # Kinect frames: the file dialog lists a numbered series as one entry, and opening it
+    # passes every file of it to the reader, which reads them as one recording.
+    import tempfile
+    from paraview.modules.vtkRemotingCore import vtkPVFileInformation, vtkPVFileInformationHelper
+    frames = tempfile.mkdtemp(prefix="jitter-gui-frames-")
+    for i in range(12):
+        frame = {"FrameID": i, "Timestamp": 637641867152956553 + 333333 * i, "Bodies": [
+            {"Joints": [{"JointType": "Head", "TrackingState": "Inferred" if i == 3 else "Tracked",
+                         "Position": {"X": 0.1 * i, "Y": 0.5, "Z": 2.0}}]}]}
+        with open(os.path.join(frames, "frame_%d.json" % i), "wb") as handle:
+            handle.write(json.dumps(frame).encode("utf-16-le"))
+    helper = vtkPVFileInformationHelper()
+    helper.SetPath(frames)
+    helper.SetDirectoryListing(1)
+    helper.SetGroupFileSequences(1)
+    listing = vtkPVFileInformation()
+    listing.CopyFromObject(helper)
+    entries = [listing.GetContents().GetItemAsObject(i)
+               for i in range(listing.GetContents().GetNumberOfItems())]
+    result["dialog_entries"] = [(e.GetName(), e.GetType() == vtkPVFileInformation.FILE_GROUP)
+                                for e in entries]
+    group = [e.GetContents().GetItemAsObject(i).GetFullPath()
+             for e in entries for i in range(e.GetContents().GetNumberOfItems())]
+    series = simple.OpenDataFile(group)
+    series_runs = []
+    series.GetClientSideObject().AddObserver("StartEvent", lambda *_: series_runs.append(1))
+    series.UpdatePipeline(series.TimestepValues[3])
+    result["series_reader"] = series.GetXMLName()
+    result["series_poses"] = len(series.TimestepValues)
+    states = series.PointData["TrackingState"]
+    result["series_tracking"] = list(states.GetRange()) if states else None
+    result["series_executions"] = len(series_runs)
+    import shutil
+    simple.Delete(series)
+    shutil.rmtree(frames)
 except BaseException as error:  # reported to the test, which fails on it
     result["errors"].append(repr(error))
 finally:

@@ -34,8 +34,14 @@ def check(condition, message):
 
 
 def digest(folder):
-    return {name: hashlib.sha256(open(os.path.join(folder, name), "rb").read()).hexdigest()
-            for name in sorted(os.listdir(folder))}
+    """Every file's hash, by its path under `folder` (folders of frames included)."""
+    hashes = {}
+    for top, _, files in os.walk(folder):
+        for name in files:
+            path = os.path.join(top, name)
+            hashes[os.path.relpath(path, folder)] = hashlib.sha256(
+                open(path, "rb").read()).hexdigest()
+    return hashes
 
 
 def run(command):
@@ -54,13 +60,21 @@ with open(os.path.join(DATA, "sample_recording.tsv")) as tabs, \
 shutil.copy(os.path.join(DATA, "sample_recording.trc"), os.path.join(inputs, "walk.trc"))
 shutil.copy(os.path.join(DATA, "sample_recording_qtm.tsv"), os.path.join(inputs, "walk_qtm.tsv"))
 shutil.copy(os.path.join(DATA, "sample_recording.c3d"), os.path.join(inputs, "walk.c3d"))
+# The toolbox's own formats and a folder of frames, made from the sample by jitter-correct
+# with a threshold nothing reaches.
+for made in ("walk.json", "walk.xlsx", "walk.mat", "walk_frames/frame_*.json"):
+    if "/" in made:
+        os.makedirs(os.path.join(inputs, os.path.dirname(made)))
+    result = run([TOOL, os.path.join(DATA, "sample_recording.tsv"), os.path.join(inputs, made),
+                  "--quiet", "--threshold", "1e9"])
+    check(result.returncode == 0, "jitter-correct could not make %s: %s" % (made, result.stderr))
 with open(os.path.join(inputs, "broken.tsv"), "w") as handle:
     handle.write("Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\t3\n0.1\t1\t2\n")
 with open(os.path.join(inputs, "notes.md"), "w") as handle:
     handle.write("not a recording\n")
 before = digest(inputs)
 good = ["steady30.tsv", "variable15.tsv", "walk.c3d", "walk.tsv", "walk_comma.csv",
-        "walk_qtm.tsv"]
+        "walk_qtm.tsv", "walk.json", "walk.xlsx", "walk.mat", "walk_frames"]
 options = ["--zeros-missing"]  # the Qualisys export marks untracked markers with zeros
 
 runs = {
@@ -84,8 +98,11 @@ for label, command in runs.items():
         check(sum(1 for line in text.splitlines() if "] %s -> " % name.replace(
             "walk.tsv", "walk.trc") in line) == 1, "%s: no single progress line for %s" % (
                 label, name))
-    check(re.search(r"^all files +6 of 7 +2000 ", text, re.M),
-          "%s: summary does not count 6 of 7:\n%s" % (label, text))
+    check(sorted(os.listdir(os.path.join(out, "walk_frames"))) ==
+          sorted("frame_%d.json" % i for i in range(300)),
+          "%s: the frames are not written as frames of the same names" % label)
+    check(re.search(r"^all files +10 of 11 +3200 ", text, re.M),
+          "%s: summary does not count 10 of 11:\n%s" % (label, text))
     check("notes.md" not in text, "%s: a file that is not a table was taken" % label)
     check(not re.search(r"^\S.*:   (Reading|Correcting|Writing) ", text, re.M),
           "%s: stage lines for files that took no time:\n%s" % (label, text))
@@ -106,9 +123,18 @@ check(len(rows) == len(want) and worst <= 1e-9, "steady30: differs from the refe
       % worst)
 # Other formats: the same as jitter-correct on the same file with the same options.
 for source, name in (("walk.trc", "walk.tsv"), ("walk_qtm.tsv", "walk_qtm.tsv"),
-                     ("walk_comma.csv", "walk_comma.csv"), ("walk.c3d", "walk.c3d")):
+                     ("walk_comma.csv", "walk_comma.csv"), ("walk.c3d", "walk.c3d"),
+                     ("walk.json", "walk.json"), ("walk.xlsx", "walk.xlsx"),
+                     ("walk.mat", "walk.mat"),
+                     ("walk_frames", "walk_frames/frame_100.json")):
     expected = os.path.join(WORK, "tool-" + name)
-    result = run([TOOL, os.path.join(inputs, source), expected, "--quiet"] + options)
+    if "/" in name:  # a folder of frames: compared by one of them
+        os.makedirs(os.path.dirname(expected), exist_ok=True)
+        result = run([TOOL, os.path.join(inputs, source),
+                      os.path.join(os.path.dirname(expected), "frame_*.json"), "--quiet"]
+                     + options)
+    else:
+        result = run([TOOL, os.path.join(inputs, source), expected, "--quiet"] + options)
     check(result.returncode == 0, "jitter-correct failed on %s: %s" % (source, result.stderr))
     check(open(expected, "rb").read() == open(os.path.join(out, name), "rb").read(),
           "%s: batch output differs from jitter-correct's" % name)

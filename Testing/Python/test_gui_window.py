@@ -105,6 +105,12 @@ class GuiWindow(unittest.TestCase):
         self.assertEqual(result["points_after_stop"], 6)
         self.assertEqual(result["counts_after_stop"], [6, 4, 29])
         self.assertEqual(result["input_positions"], result["read_positions"])
+        # A numbered series of Kinect frames: one entry in the file dialog, one recording.
+        self.assertEqual(result["dialog_entries"], [["frame_..json", True]])
+        self.assertEqual(result["series_reader"], "JointSequenceReader")
+        self.assertEqual(result["series_poses"], 12)
+        self.assertEqual(result["series_tracking"], [1.0, 1.0])  # Inferred at pose 3
+        self.assertEqual(result["series_executions"], 1)
         self.assertEqual(len(result["input_positions"]), 6)
         width, height, colours = png_pixels(SCREENSHOT)
         self.assertEqual((width, height), (900, 600))
