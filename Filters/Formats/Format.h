@@ -73,6 +73,13 @@ public:
       this->WriteRow(times[i], coordinates + i * stride, count);
     }
   }
+  // Kinect's tracking states of the next row, one per joint, before WriteRow gives it; the
+  // formats that can hold them (JSON, frame folders) keep them, the others need not.
+  virtual void AddTrackingStates(const TrackingState* states, std::size_t joints)
+  {
+    (void)states;
+    (void)joints;
+  }
   virtual void Commit() = 0;
 };
 

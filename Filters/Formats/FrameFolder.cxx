@@ -159,13 +159,15 @@ public:
       this->Widen(before, joints);
     }
     const bool states = !frame.TrackingStates.empty();
-    if (states && this->Table.TrackingStates.empty())
+    if (states && !this->HasStates)
     {
+      // Frames before without states were tracked as far as anyone knows.
+      this->HasStates = true;
       this->Table.TrackingStates.assign(this->Table.Poses() * joints, TrackingState::Tracked);
     }
     const std::size_t row = this->Table.Positions.size();
     this->Table.Positions.resize(row + 3 * joints, Missing);
-    if (!this->Table.TrackingStates.empty())
+    if (this->HasStates)
     {
       this->Table.TrackingStates.resize(
         this->Table.Poses() * joints + joints, TrackingState::NotTracked);
@@ -174,7 +176,7 @@ public:
     {
       std::copy_n(
         frame.Positions.data() + 3 * j, 3, this->Table.Positions.data() + row + 3 * slots[j]);
-      if (!this->Table.TrackingStates.empty())
+      if (this->HasStates)
       {
         this->Table.TrackingStates[this->Table.Poses() * joints + slots[j]] =
           states ? frame.TrackingStates[j] : TrackingState::Tracked;
@@ -204,6 +206,7 @@ private:
   std::string Folder;
   JointTable Table;
   std::string FrameFormat;
+  bool HasStates = false;
   std::unordered_map<std::string, std::size_t> Index;
   std::size_t Lacking = 0;
   std::string FirstLacking;
@@ -528,6 +531,12 @@ public:
     }
     this->Names.push_back(name);
     ++this->Rows;
+  }
+
+  void AddTrackingStates(const TrackingState* states, std::size_t joints) override
+  {
+    auto& kept = this->Description.TrackingStates;
+    kept.insert(kept.end(), states, states + joints);
   }
 
   void Commit() override

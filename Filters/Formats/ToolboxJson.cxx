@@ -1074,6 +1074,11 @@ public:
     }
   }
 
+  void AddTrackingStates(const TrackingState* states, std::size_t joints) override
+  {
+    this->States.insert(this->States.end(), states, states + joints);
+  }
+
   void Commit() override
   {
     this->File.Pending() += "]}";

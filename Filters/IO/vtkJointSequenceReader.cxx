@@ -425,8 +425,14 @@ int vtkJointSequenceReader::RequestData(
     output->GetFieldData()->AddArray(array);
   }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), table.Times[step]);
-  vtkJointRecordingKeys::Attach(output, internal.Positions, static_cast<int>(internal.FirstJoint),
-    static_cast<int>(internal.EndJoint), static_cast<int>(table.Joints()));
+  // The whole recording goes along only when every step is the same but for its points
+  // (the keys' promise): tracking states differ from step to step, so a recording with
+  // them is taken step by step.
+  if (table.TrackingStates.empty())
+  {
+    vtkJointRecordingKeys::Attach(output, internal.Positions, static_cast<int>(internal.FirstJoint),
+      static_cast<int>(internal.EndJoint), static_cast<int>(table.Joints()));
+  }
   return 1;
 }
 

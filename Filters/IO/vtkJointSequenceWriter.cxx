@@ -90,6 +90,8 @@ struct vtkJointSequenceWriter::Internals
   jitter::JointTable Description; // names and unit, for the header
   std::unique_ptr<jitter::RecordingWriter> File;
   std::vector<double> Row;
+  // The step's TrackingState point array (Kinect frames), for the formats that keep it.
+  std::vector<jitter::TrackingState> States;
 
   void Reset()
   {
@@ -239,6 +241,21 @@ int vtkJointSequenceWriter::RequestData(
       coordinates->GetTuple(p, internal.Sent.data() + 1 + 3 * p);
     }
   }
+  // Tracking states are kept in one process: a distributed recording is written without.
+  internal.States.clear();
+  vtkDataArray* states =
+    input && !group ? input->GetPointData()->GetArray(vtkJointArrays::TrackingState) : nullptr;
+  if (states && problem.empty() && states->GetNumberOfTuples() == points &&
+      states->GetNumberOfComponents() == 1)
+  {
+    for (vtkIdType p = 0; p < points; ++p)
+    {
+      const double value = states->GetTuple1(p);
+      internal.States.push_back(value >= 2.0   ? jitter::TrackingState::Tracked
+                                : value >= 1.0 ? jitter::TrackingState::Inferred
+                                               : jitter::TrackingState::NotTracked);
+    }
+  }
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
@@ -299,7 +316,8 @@ int vtkJointSequenceWriter::RequestData(
   // In one process, a recording that comes whole with its first step is written at once.
   int first = 0;
   int total = 0;
-  vtkDoubleArray* whole = !group && step == 0 && problem.empty()
+  // The whole recording at once holds positions only: with tracking states, step by step.
+  vtkDoubleArray* whole = !group && step == 0 && problem.empty() && internal.States.empty()
                             ? vtkJointRecordingKeys::Find(inputVector[0]->GetInformationObject(0),
                                 static_cast<long long>(steps), points, first, total)
                             : nullptr;
@@ -406,6 +424,10 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteRows(std::size_
         return FAILED;
       }
       internal.File = jitter::OpenRecordingWriter(file, internal.Description);
+    }
+    if (rows == 1 && !internal.States.empty())
+    {
+      internal.File->AddTrackingStates(internal.States.data(), internal.States.size());
     }
     if (internal.Times.empty())
     {

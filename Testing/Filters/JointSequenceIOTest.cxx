@@ -3,6 +3,7 @@
 // reports a bad file, and that a write then read gives back the same recording bit for bit
 // without ever leaving a half-written file.
 #include "FileContents.h"
+#include "FormatRegistry.h"
 #include "GoldenCases.h"
 #include "PipelineTestUtilities.h"
 #include "TemporaryFolder.h"
@@ -181,6 +182,34 @@ TEST(JointSequenceReader, ANumberedSeriesOfFramesIsOneRecordingWithItsTrackingSt
   reader->UpdateTimeStep(1.0);
   EXPECT_EQ(reader->GetNumberOfPoses(), 3);
   EXPECT_EQ(reader->GetOutput()->GetPointData()->GetArray("TrackingState")->GetTuple1(0), 1.0);
+
+  // Through the filter, each step keeps its own states (the recording is then taken step by
+  // step: the states differ from step to step).
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  for (const double t : { 0.0, 0.5, 1.0 })
+  {
+    filter->UpdateTimeStep(t);
+    vtkDataArray* passed = filter->GetOutput()->GetPointData()->GetArray("TrackingState");
+    ASSERT_NE(passed, nullptr);
+    EXPECT_EQ(passed->GetTuple1(1), t == 0.0 ? 1.0 : (t == 0.5 ? 0.0 : 2.0)) << t;
+  }
+
+  // Written as JSON or as frames through the pipeline, the states come along.
+  for (const std::string& target : { folder.File("out.json"), folder.File("out/") })
+  {
+    vtkNew<vtkJointSequenceWriter> writer;
+    writer->SetInputConnection(reader->GetOutputPort());
+    writer->SetFileName(target.c_str());
+    writer->Write();
+    const jitter::JointTable back = jitter::ReadJointTableFile(target);
+    EXPECT_EQ(
+      back.TrackingStates, (std::vector<jitter::TrackingState>{ jitter::TrackingState::Tracked,
+                             jitter::TrackingState::Inferred, jitter::TrackingState::Tracked,
+                             jitter::TrackingState::NotTracked, jitter::TrackingState::Inferred,
+                             jitter::TrackingState::Tracked }))
+      << target;
+  }
 }
 
 std::string SampleFile(const std::string& name)
