@@ -122,6 +122,26 @@ def main():
         rows.append("| %s (%.0f MB) | %.0f MB/s, %.1f M samples/s |"
                     % (label, b["bytes_per_second"] * b["real_time"] / 1e3 / 1e6,
                        b["bytes_per_second"] / 1e6, b["items_per_second"] / 1e6))
+    # The toolbox's formats: the hour, and a minute of it as a folder of one file per pose.
+    for name, label in (("ReadHourJson", "read the hour as the toolbox's JSON"),
+                        ("WriteHourJson", "write the hour as the toolbox's JSON"),
+                        ("ReadHourXlsx", "read the hour as an XLSX workbook"),
+                        ("WriteHourXlsx", "write the hour as an XLSX workbook"),
+                        ("ReadHourMat", "read the hour as a MAT file"),
+                        ("WriteHourMat", "write the hour as a MAT file"),
+                        ("ReadMinuteFrames", "read a minute of it as 7,200 JSON frames"),
+                        ("WriteMinuteFrames", "write a minute of it as 7,200 JSON frames"),
+                        ("ParseHourJsonSimdjson", "the JSON library: the hour's JSON text into "
+                                                  "the recording with simdjson On-Demand"),
+                        ("ParseHourJsonNlohmannSax", "... nlohmann::json's SAX parser only "
+                                                     "counting the numbers")):
+        found = [key for key in runs if key.startswith(name + "/")]
+        if not found:
+            continue
+        b = runs[found[0]]
+        mb = b["bytes_per_second"] * b["real_time"] / 1e3 / 1e6
+        rows.append("| %s (%.0f MB) | %.0f MB/s, %.1f M samples/s |"
+                    % (label, mb, b["bytes_per_second"] / 1e6, b["items_per_second"] / 1e6))
     first = runs["PipelineFirstUpdate/iterations:1/real_time"]
     rows.append("| pipeline, first full update of the hour, reader included | %.2f s |"
                 % first["first_update_s"])

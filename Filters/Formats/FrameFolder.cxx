@@ -233,23 +233,7 @@ private:
     {
       return;
     }
-    std::vector<double> positions(poses * 3 * joints, Missing);
-    for (std::size_t p = 0; p < poses; ++p)
-    {
-      std::copy_n(this->Table.Positions.data() + p * 3 * before, 3 * before,
-        positions.data() + p * 3 * joints);
-    }
-    this->Table.Positions = std::move(positions);
-    if (!this->Table.TrackingStates.empty())
-    {
-      std::vector<TrackingState> states(poses * joints, TrackingState::NotTracked);
-      for (std::size_t p = 0; p < poses; ++p)
-      {
-        std::copy_n(
-          this->Table.TrackingStates.data() + p * before, before, states.data() + p * joints);
-      }
-      this->Table.TrackingStates = std::move(states);
-    }
+    AddMissingJoints(this->Table, before, joints);
     if (this->Lacking == 0)
     {
       this->FirstLacking = "the first frame";
@@ -606,6 +590,27 @@ void TreatNotTrackedAsMissing(JointTable& table)
     {
       std::fill_n(table.Positions.data() + 3 * i, 3, Missing);
     }
+  }
+}
+
+void AddMissingJoints(JointTable& table, std::size_t before, std::size_t joints)
+{
+  const std::size_t poses = table.Poses();
+  std::vector<double> positions(poses * 3 * joints, Missing);
+  for (std::size_t p = 0; p < poses; ++p)
+  {
+    std::copy_n(
+      table.Positions.data() + p * 3 * before, 3 * before, positions.data() + p * 3 * joints);
+  }
+  table.Positions = std::move(positions);
+  if (!table.TrackingStates.empty())
+  {
+    std::vector<TrackingState> states(poses * joints, TrackingState::NotTracked);
+    for (std::size_t p = 0; p < poses; ++p)
+    {
+      std::copy_n(table.TrackingStates.data() + p * before, before, states.data() + p * joints);
+    }
+    table.TrackingStates = std::move(states);
   }
 }
 

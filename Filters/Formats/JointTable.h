@@ -52,6 +52,11 @@ struct JointTable
   std::size_t Joints() const { return JointNames.size(); }
 };
 
+// Widens the poses already in `table` from `before` joints to `joints`, the new ones missing
+// (NaN; NotTracked where there are tracking states): for the formats whose poses each name
+// their joints, when a joint first appears after the first pose. (FrameFolder.cxx)
+void AddMissingJoints(JointTable& table, std::size_t before, std::size_t joints);
+
 } // namespace jitter
 
 #endif

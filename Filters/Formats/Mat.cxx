@@ -39,6 +39,7 @@
 #include "Format.h"
 #include "JitterError.h"
 #include "MetadataValue.h"
+#include "TextEncoding.h"
 
 #include <matio.h>
 #include <zlib.h>
@@ -1113,28 +1114,7 @@ std::uint64_t ElementsOf(const matvar_t* var)
 
 void AppendUtf8(std::string& out, char32_t c)
 {
-  if (c < 0x80)
-  {
-    out += static_cast<char>(c);
-  }
-  else if (c < 0x800)
-  {
-    out += static_cast<char>(0xC0 | (c >> 6));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  }
-  else if (c < 0x10000)
-  {
-    out += static_cast<char>(0xE0 | (c >> 12));
-    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  }
-  else
-  {
-    out += static_cast<char>(0xF0 | (c >> 18));
-    out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  }
+  detail::AppendUtf8(out, static_cast<std::uint32_t>(c));
 }
 
 // UTF-8 to code points; a byte that starts no valid sequence stands for U+FFFD.
@@ -2142,34 +2122,6 @@ Var ArrayOf(const MetadataValue& value, const std::string& where, std::uint64_t&
   return cell;
 }
 
-// A time in the file's unit that reads back to the same seconds: the value in the unit
-// rounded to the fewest significant digits that still divides back to them, so that a
-// recording read in milliseconds keeps 33 rather than 33.000000000000007.
-double TimeInUnit(double seconds, double perSecond)
-{
-  if (perSecond == 1.0)
-  {
-    return seconds;
-  }
-  const double inUnit = seconds * perSecond;
-  const double whole = std::nearbyint(inUnit);
-  if (whole / perSecond == seconds)
-  {
-    return whole;
-  }
-  char text[40];
-  for (int digits = 1; digits <= 17; ++digits)
-  {
-    std::snprintf(text, sizeof(text), "%.*g", digits, inUnit);
-    const double rounded = std::strtod(text, nullptr);
-    if (rounded / perSecond == seconds)
-    {
-      return rounded;
-    }
-  }
-  return inUnit;
-}
-
 // The rows, held as columns until Commit(): a MAT-file stores each coordinate's vector
 // whole, so nothing can be written before the last row.
 class MatWriter final : public RecordingWriter
@@ -2180,8 +2132,7 @@ public:
     , File(path)
     , Joints(description.JointNames)
   {
-    const TimeUnitInfo* unit = FindTimeUnit(description.TimeUnit);
-    this->PerSecond = unit ? unit->PerSecond : 1.0;
+    this->PerSecond = detail::PerSecondOfUnit(description.TimeUnit);
     this->PrepareMetadata(description);
     this->PrepareJoints();
     // data, Poses and its vectors, with the metadata's arrays: what the reader accepts.
@@ -2242,7 +2193,7 @@ public:
     }
     for (double& time : this->Columns[0])
     {
-      time = TimeInUnit(time, this->PerSecond);
+      time = detail::TimeInFileUnit(time, this->PerSecond);
     }
     QuietMatio();
     const PrivateFile scratch(this->Target);

@@ -3,6 +3,7 @@
 
 #include "JitterError.h"
 #include "ProcessingSteps.h" // PythonFloat
+#include "TextEncoding.h"
 
 #include <simdjson.h>
 
@@ -434,32 +435,6 @@ private:
     return true;
   }
 
-  static void AppendUtf8(std::string& out, std::uint32_t code)
-  {
-    if (code < 0x80)
-    {
-      out += static_cast<char>(code);
-    }
-    else if (code < 0x800)
-    {
-      out += static_cast<char>(0xC0 | (code >> 6));
-      out += static_cast<char>(0x80 | (code & 0x3F));
-    }
-    else if (code < 0x10000)
-    {
-      out += static_cast<char>(0xE0 | (code >> 12));
-      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (code & 0x3F));
-    }
-    else
-    {
-      out += static_cast<char>(0xF0 | (code >> 18));
-      out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
-      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (code & 0x3F));
-    }
-  }
-
   bool HexEscape(std::string& out, std::size_t digits)
   {
     std::uint32_t code = 0;
@@ -480,7 +455,7 @@ private:
     {
       return false;
     }
-    AppendUtf8(out, code);
+    detail::AppendUtf8(out, code);
     return true;
   }
 
@@ -589,7 +564,7 @@ private:
               code = code * 8 + static_cast<std::uint32_t>(this->Peek() - '0');
               ++this->At;
             }
-            AppendUtf8(out, code);
+            detail::AppendUtf8(out, code);
           }
           else
           {
@@ -764,49 +739,6 @@ std::string FloatRepr(double value)
   return PythonFloat(value);
 }
 
-void AppendRepr(std::string& out, const MetadataValue& value)
-{
-  using Kind = MetadataValue::Kind;
-  switch (value.Type)
-  {
-    case Kind::None:
-      out += "None";
-      break;
-    case Kind::Bool:
-      out += value.Boolean ? "True" : "False";
-      break;
-    case Kind::Int:
-      out += value.Integer;
-      break;
-    case Kind::Float:
-      out += FloatRepr(value.Number);
-      break;
-    case Kind::String:
-      AppendPythonString(out, value.Text);
-      break;
-    case Kind::List:
-      out += '[';
-      for (std::size_t i = 0; i < value.Items.size(); ++i)
-      {
-        out += i ? ", " : "";
-        AppendRepr(out, value.Items[i]);
-      }
-      out += ']';
-      break;
-    case Kind::Dict:
-      out += '{';
-      for (std::size_t i = 0; i < value.Fields.size(); ++i)
-      {
-        out += i ? ", " : "";
-        AppendPythonString(out, value.Fields[i].first);
-        out += ": ";
-        AppendRepr(out, value.Fields[i].second);
-      }
-      out += '}';
-      break;
-  }
-}
-
 void AppendJsonString(std::string& out, std::string_view text)
 {
   static const char* hex = "0123456789abcdef";
@@ -885,43 +817,57 @@ void AppendJsonString(std::string& out, std::string_view text)
   out += '"';
 }
 
-void AppendJson(std::string& out, const MetadataValue& value)
+std::string FloatJson(double value)
+{
+  if (std::isnan(value))
+  {
+    return "NaN";
+  }
+  if (std::isinf(value))
+  {
+    return value > 0 ? "Infinity" : "-Infinity";
+  }
+  return PythonFloat(value);
+}
+
+// How a value is spelt: as Python's repr, or as json.dumps writes it.
+struct Spelling
+{
+  const char* True;
+  const char* False;
+  const char* None;
+  void (*String)(std::string& out, std::string_view text);
+  std::string (*Float)(double value);
+};
+const Spelling Python = { "True", "False", "None", &AppendPythonString, &FloatRepr };
+const Spelling Json = { "true", "false", "null", &AppendJsonString, &FloatJson };
+
+void AppendValue(std::string& out, const MetadataValue& value, const Spelling& spelling)
 {
   using Kind = MetadataValue::Kind;
   switch (value.Type)
   {
     case Kind::None:
-      out += "null";
+      out += spelling.None;
       break;
     case Kind::Bool:
-      out += value.Boolean ? "true" : "false";
+      out += value.Boolean ? spelling.True : spelling.False;
       break;
     case Kind::Int:
       out += value.Integer;
       break;
     case Kind::Float:
-      if (std::isnan(value.Number))
-      {
-        out += "NaN";
-      }
-      else if (std::isinf(value.Number))
-      {
-        out += value.Number > 0 ? "Infinity" : "-Infinity";
-      }
-      else
-      {
-        out += PythonFloat(value.Number);
-      }
+      out += spelling.Float(value.Number);
       break;
     case Kind::String:
-      AppendJsonString(out, value.Text);
+      spelling.String(out, value.Text);
       break;
     case Kind::List:
       out += '[';
       for (std::size_t i = 0; i < value.Items.size(); ++i)
       {
         out += i ? ", " : "";
-        AppendJson(out, value.Items[i]);
+        AppendValue(out, value.Items[i], spelling);
       }
       out += ']';
       break;
@@ -930,9 +876,9 @@ void AppendJson(std::string& out, const MetadataValue& value)
       for (std::size_t i = 0; i < value.Fields.size(); ++i)
       {
         out += i ? ", " : "";
-        AppendJsonString(out, value.Fields[i].first);
+        spelling.String(out, value.Fields[i].first);
         out += ": ";
-        AppendJson(out, value.Fields[i].second);
+        AppendValue(out, value.Fields[i].second, spelling);
       }
       out += '}';
       break;
@@ -1043,14 +989,14 @@ std::string MetadataText(const MetadataValue& value)
 std::string PythonRepr(const MetadataValue& value)
 {
   std::string out;
-  AppendRepr(out, value);
+  AppendValue(out, value, Python);
   return out;
 }
 
 std::string JsonText(const MetadataValue& value)
 {
   std::string out;
-  AppendJson(out, value);
+  AppendValue(out, value, Json);
   return out;
 }
 

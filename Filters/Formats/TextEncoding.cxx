@@ -52,32 +52,6 @@ bool ValidUtf8(std::string_view text)
   return true;
 }
 
-void AppendUtf8(std::string& out, std::uint32_t code)
-{
-  if (code < 0x80)
-  {
-    out += static_cast<char>(code);
-  }
-  else if (code < 0x800)
-  {
-    out += static_cast<char>(0xC0 | (code >> 6));
-    out += static_cast<char>(0x80 | (code & 0x3F));
-  }
-  else if (code < 0x10000)
-  {
-    out += static_cast<char>(0xE0 | (code >> 12));
-    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (code & 0x3F));
-  }
-  else
-  {
-    out += static_cast<char>(0xF0 | (code >> 18));
-    out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (code & 0x3F));
-  }
-}
-
 // Windows-1252's characters 0x80-0x9F; the rest of its upper half is Latin-1.
 const std::uint16_t Windows1252High[32] = { 0x20AC, 0xFFFD, 0x201A, 0x0192, 0x201E, 0x2026, 0x2020,
   0x2021, 0x02C6, 0x2030, 0x0160, 0x2039, 0x0152, 0xFFFD, 0x017D, 0xFFFD, 0xFFFD, 0x2018, 0x2019,
@@ -124,6 +98,32 @@ std::string FromUtf16(std::string_view bytes, bool little, const std::string& so
 }
 
 } // namespace
+
+void AppendUtf8(std::string& out, std::uint32_t code)
+{
+  if (code < 0x80)
+  {
+    out += static_cast<char>(code);
+  }
+  else if (code < 0x800)
+  {
+    out += static_cast<char>(0xC0 | (code >> 6));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  }
+  else if (code < 0x10000)
+  {
+    out += static_cast<char>(0xE0 | (code >> 12));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  }
+  else
+  {
+    out += static_cast<char>(0xF0 | (code >> 18));
+    out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  }
+}
 
 Encoding DetectEncoding(std::string_view head)
 {

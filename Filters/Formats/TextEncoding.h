@@ -5,6 +5,7 @@
 #ifndef JitterTextEncoding_h
 #define JitterTextEncoding_h
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -32,6 +33,9 @@ std::string ToUtf8(std::string_view bytes, const std::string& source);
 
 // The same in place, without a copy when the text is UTF-8 already.
 void MakeUtf8(std::string& bytes, const std::string& source);
+
+// Appends the UTF-8 form of the character `code` (at most U+10FFFF).
+void AppendUtf8(std::string& out, std::uint32_t code);
 
 } // namespace detail
 } // namespace jitter

@@ -579,24 +579,7 @@ private:
     {
       return;
     }
-    const std::size_t before = joints - 1;
-    std::vector<double> positions(poses * 3 * joints, Missing);
-    for (std::size_t p = 0; p < poses; ++p)
-    {
-      std::copy_n(this->Table.Positions.data() + p * 3 * before, 3 * before,
-        positions.data() + p * 3 * joints);
-    }
-    this->Table.Positions = std::move(positions);
-    if (!this->Table.TrackingStates.empty())
-    {
-      std::vector<TrackingState> states(poses * joints, TrackingState::NotTracked);
-      for (std::size_t p = 0; p < poses; ++p)
-      {
-        std::copy_n(
-          this->Table.TrackingStates.data() + p * before, before, states.data() + p * joints);
-      }
-      this->Table.TrackingStates = std::move(states);
-    }
+    AddMissingJoints(this->Table, joints - 1, joints);
   }
 
   void ReadJoint(od::object joint)

@@ -1677,29 +1677,6 @@ std::string MetadataSheetXml(const JointTable& description, const std::string& p
          "</sheetData></worksheet>";
 }
 
-// A timestamp in the file's own unit: the value with the fewest significant digits that
-// reads back to these seconds, so that a recording read in milliseconds is written back
-// with the values it had (33, not 33.000000000000007).
-double FileTime(double seconds, double perSecond)
-{
-  if (perSecond == 1.0)
-  {
-    return seconds;
-  }
-  const double inUnit = seconds * perSecond;
-  char buffer[40];
-  for (int digits = 1; digits <= 17; ++digits)
-  {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, inUnit);
-    const double rounded = std::strtod(buffer, nullptr);
-    if (rounded / perSecond == seconds)
-    {
-      return rounded;
-    }
-  }
-  return inUnit;
-}
-
 // The bytes of the zip archive go to the AtomicFile as libzip writes them: appended, except
 // each entry's local header, which libzip writes again once it knows the entry's size.
 class ZipTarget
@@ -1828,8 +1805,7 @@ public:
                   " joints need more columns than a sheet has (at most " +
                   std::to_string((MaxColumns - 1) / 3) + " joints)");
     }
-    const TimeUnitInfo* unit = FindTimeUnit(description.TimeUnit);
-    this->PerSecond = unit ? unit->PerSecond : 1.0;
+    this->PerSecond = detail::PerSecondOfUnit(description.TimeUnit);
     this->HeaderXml = this->HeaderRowXml(description.JointNames);
     this->MetadataXml = MetadataSheetXml(description, path);
     this->Letters.reserve(1 + 3 * this->Joints);
@@ -1865,7 +1841,7 @@ public:
                     this->Names[i] + " is infinite");
       }
     }
-    this->Times.push_back(FileTime(time, this->PerSecond));
+    this->Times.push_back(detail::TimeInFileUnit(time, this->PerSecond));
     this->Coordinates.insert(this->Coordinates.end(), coordinates, coordinates + count);
   }
 

@@ -234,6 +234,18 @@ void WriteHourXlsx(benchmark::State& state)
 }
 BENCHMARK(WriteHourXlsx)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
+void ReadHourMat(benchmark::State& state)
+{
+  ReadHourAs(state, "mat");
+}
+BENCHMARK(ReadHourMat)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+void WriteHourMat(benchmark::State& state)
+{
+  WriteHourAs(state, "mat");
+}
+BENCHMARK(WriteHourMat)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
 // A folder of JSON frames, one file per pose: one minute of 64 joints (7,200 files), as a
 // frame folder of an hour would be 432,000 files.
 constexpr std::size_t MinutePoses = 7200;

@@ -34,42 +34,12 @@ std::string SampleFile(const char* name)
   return std::string(JITTER_DATA_DIR) + "/" + name;
 }
 
-// Every step's corrected coordinates, pose-major, and the totals.
-struct Corrected
-{
-  std::vector<double> Positions;
-  vtkIdType Jumps = -1;
-  vtkIdType Twitches = -1;
-  vtkIdType Points = -1;
-};
+using Corrected = jitter_testing::CorrectedFile;
 
 Corrected Correct(const std::string& path, const GoldenCase& c, std::size_t poses)
 {
-  vtkNew<vtkJointSequenceReader> reader;
-  reader->SetFileName(path.c_str());
-  vtkNew<vtkJitterCorrectionFilter> filter;
-  filter->SetInputConnection(reader->GetOutputPort());
-  EXPECT_TRUE(jitter_testing::ConfigureForCase(filter, c));
-  Corrected result;
-  reader->UpdateInformation();
-  const std::vector<double> times = vtkJointArrays::TimeSteps(reader->GetOutputInformation(0));
-  EXPECT_EQ(times.size(), poses) << path;
-  for (const double t : times)
-  {
-    EXPECT_TRUE(filter->UpdateTimeStep(t));
-    vtkPolyData* output = filter->GetOutput();
-    for (vtkIdType j = 0; j < output->GetNumberOfPoints(); ++j)
-    {
-      double xyz[3];
-      output->GetPoint(j, xyz);
-      result.Positions.insert(result.Positions.end(), xyz, xyz + 3);
-    }
-    vtkFieldData* fd = output->GetFieldData();
-    result.Jumps = vtkIdTypeArray::SafeDownCast(fd->GetArray("NumberOfJumps"))->GetValue(0);
-    result.Twitches = vtkIdTypeArray::SafeDownCast(fd->GetArray("NumberOfTwitches"))->GetValue(0);
-    result.Points =
-      vtkIdTypeArray::SafeDownCast(fd->GetArray("NumberOfCorrectedPoints"))->GetValue(0);
-  }
+  Corrected result = jitter_testing::CorrectFile(path, c);
+  EXPECT_EQ(result.Times.size(), poses) << path;
   return result;
 }
 

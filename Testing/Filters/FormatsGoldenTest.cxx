@@ -7,14 +7,6 @@
 #include "GoldenCases.h"
 #include "PipelineTestUtilities.h"
 #include "TemporaryFolder.h"
-#include "vtkJitterCorrectionFilter.h"
-#include "vtkJointArrays.h"
-#include "vtkJointSequenceReader.h"
-
-#include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
-#include "vtkNew.h"
-#include "vtkPolyData.h"
 
 #include <gtest/gtest.h>
 
@@ -26,42 +18,11 @@ namespace
 
 using jitter_testing::GoldenCase;
 
-struct Corrected
-{
-  std::vector<double> Positions;
-  std::vector<double> Times;
-  vtkIdType Jumps = -1;
-  vtkIdType Twitches = -1;
-  vtkIdType Points = -1;
-};
+using Corrected = jitter_testing::CorrectedFile;
 
 Corrected Correct(const std::string& path, const GoldenCase& c)
 {
-  vtkNew<vtkJointSequenceReader> reader;
-  reader->SetFileName(path.c_str());
-  vtkNew<vtkJitterCorrectionFilter> filter;
-  filter->SetInputConnection(reader->GetOutputPort());
-  EXPECT_TRUE(jitter_testing::ConfigureForCase(filter, c));
-  Corrected result;
-  reader->UpdateInformation();
-  result.Times = vtkJointArrays::TimeSteps(reader->GetOutputInformation(0));
-  for (const double t : result.Times)
-  {
-    EXPECT_TRUE(filter->UpdateTimeStep(t));
-    vtkPolyData* output = filter->GetOutput();
-    for (vtkIdType j = 0; j < output->GetNumberOfPoints(); ++j)
-    {
-      double xyz[3];
-      output->GetPoint(j, xyz);
-      result.Positions.insert(result.Positions.end(), xyz, xyz + 3);
-    }
-    vtkFieldData* fd = output->GetFieldData();
-    result.Jumps = vtkIdTypeArray::SafeDownCast(fd->GetArray("NumberOfJumps"))->GetValue(0);
-    result.Twitches = vtkIdTypeArray::SafeDownCast(fd->GetArray("NumberOfTwitches"))->GetValue(0);
-    result.Points =
-      vtkIdTypeArray::SafeDownCast(fd->GetArray("NumberOfCorrectedPoints"))->GetValue(0);
-  }
-  return result;
+  return jitter_testing::CorrectFile(path, c);
 }
 
 bool SameBits(const std::vector<double>& a, const std::vector<double>& b)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PipelineTestUtilities.h"
 #include "vtkJitterCorrectionFilter.h"
+#include "vtkJointArrays.h"
+#include "vtkJointSequenceReader.h"
 
 #include "TimeSteps.h"
 
@@ -8,8 +10,10 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -89,6 +93,42 @@ int CountingJointSource::RequestData(
     output->GetFieldData()->AddArray(unit);
   }
   return 1;
+}
+
+CorrectedFile CorrectFile(const std::string& path, const GoldenCase& c)
+{
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  CorrectedFile result;
+  if (!ConfigureForCase(filter, c))
+  {
+    return result;
+  }
+  reader->UpdateInformation();
+  result.Times = vtkJointArrays::TimeSteps(reader->GetOutputInformation(0));
+  for (const double t : result.Times)
+  {
+    filter->UpdateTimeStep(t);
+    vtkPolyData* output = filter->GetOutput();
+    for (vtkIdType j = 0; j < output->GetNumberOfPoints(); ++j)
+    {
+      double xyz[3];
+      output->GetPoint(j, xyz);
+      result.Positions.insert(result.Positions.end(), xyz, xyz + 3);
+    }
+    vtkFieldData* fd = output->GetFieldData();
+    auto count = [fd](const char* name) -> vtkIdType
+    {
+      auto* array = vtkIdTypeArray::SafeDownCast(fd->GetArray(name));
+      return array ? array->GetValue(0) : -1;
+    };
+    result.Jumps = count("NumberOfJumps");
+    result.Twitches = count("NumberOfTwitches");
+    result.Points = count("NumberOfCorrectedPoints");
+  }
+  return result;
 }
 
 bool ConfigureForCase(vtkAlgorithm* algorithm, const GoldenCase& c)

@@ -43,6 +43,19 @@ protected:
 // and interp1d_cubic are the linear and cubic methods.
 bool ConfigureForCase(vtkAlgorithm* jitterCorrectionFilter, const GoldenCase& c);
 
+// A file read by vtkJointSequenceReader and corrected by the filter with a golden case's
+// parameters, every time step in turn: the corrected coordinates, pose-major, the time
+// steps, and the totals of the last step (-1 when none came).
+struct CorrectedFile
+{
+  std::vector<double> Positions;
+  std::vector<double> Times;
+  vtkIdType Jumps = -1;
+  vtkIdType Twitches = -1;
+  vtkIdType Points = -1;
+};
+CorrectedFile CorrectFile(const std::string& path, const GoldenCase& c);
+
 // Counts the events it observes: an algorithm's StartEvent, its executions.
 class ExecutionCounter : public vtkCommand
 {
