@@ -21,6 +21,44 @@ HEADER = b"Timestamp\tA_X\tA_Y\tA_Z\n"
 GARBAGE = b"\x7fELF\x02\x01\x01\x00" + b"\xff" * 60
 HUGE = b"1" * 10_000_000
 
+
+
+def workbook(sheet):
+    """An xlsx whose first sheet is `sheet` (bytes of its XML), laid out as openpyxl does."""
+    import io
+    import zipfile
+    main = "http://schemas.openxmlformats.org/officeDocument/2006/relationships"
+    parts = {
+        "[Content_Types].xml": '<Types xmlns="http://schemas.openxmlformats.org/package/2006/'
+                               'content-types"/>',
+        "xl/workbook.xml": '<workbook xmlns="http://schemas.openxmlformats.org/spreadsheetml/'
+                           '2006/main" xmlns:r="%s"><sheets><sheet name="Sheet" sheetId="1" '
+                           'r:id="rId1"/></sheets></workbook>' % main,
+        "xl/_rels/workbook.xml.rels": '<Relationships xmlns="http://schemas.openxmlformats.org/'
+                                      'package/2006/relationships"><Relationship Id="rId1" '
+                                      'Type="%s/worksheet" Target="worksheets/sheet1.xml"/>'
+                                      '</Relationships>' % main,
+        "xl/worksheets/sheet1.xml": sheet,
+    }
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w") as archive:
+        for name, text in parts.items():
+            entry = zipfile.ZipInfo(name, date_time=(2020, 1, 1, 0, 0, 0))
+            archive.writestr(entry, text, compress_type=zipfile.ZIP_DEFLATED)
+    return out.getvalue()
+
+
+SHEET = (b'<worksheet xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main"><sheetData>'
+         b'<row r="1"><c r="A1" t="inlineStr"><is><t>Timestamp</t></is></c><c r="B1" t="inlineStr">'
+         b'<is><t>A_X</t></is></c><c r="C1" t="inlineStr"><is><t>A_Y</t></is></c><c r="D1" '
+         b't="inlineStr"><is><t>A_Z</t></is></c></row><row r="2"><c r="A2"><v>0</v></c><c r="B2">'
+         b'<v>1</v></c><c r="C2"><f>B2*2</f></c><c r="D2"><v>3</v></c></row></sheetData></worksheet>')
+# A MAT file whose `data` claims 2^40 doubles and holds 2.
+HUGE_MAT = (b"MATLAB 5.0 MAT-file".ljust(116, b" ") + b"\0" * 8 + b"\x00\x01IM" +
+            b"\x0e\0\0\0\x48\0\0\0" + b"\x06\0\0\0\x08\0\0\0\x06\0\0\0\0\0\0\0" +
+            b"\x05\0\0\0\x08\0\0\0\0\0\x10\0\0\0\x10\0" + b"\x01\0\0\0\x04\0\0\0data\0\0\0\0" +
+            b"\x09\0\0\0\x10\0\0\0" + b"\0" * 16)
+
 # name: (content, expected error after "<path>: ")
 BAD_FILES = {
     "empty.tsv": (b"", "the file is empty"),
@@ -67,6 +105,17 @@ BAD_FILES = {
                    b'"Z": 3}}, {"JointType": "A", "Position": {"X": 1, "Y": 2, "Z": 3}}]}], '
                    b'"Timestamp": 0}]}',
                    "line 1, column 95: the joint 'A' appears twice in pose 0"),
+    "cut.xlsx": (workbook(SHEET)[:300], "the zip archive is truncated or damaged: the directory "
+                                        "that ends it is missing"),
+    "formula.xlsx": (workbook(SHEET), "sheet 1, cell C2: a formula without a saved value "
+                                      "(=B2*2): open and save the file in Excel or LibreOffice, "
+                                      "which compute and save it, or replace the formula by its "
+                                      "value"),
+    "bomb.xlsx": (workbook(b" " * (300 << 20)),
+                  "xl/worksheets/sheet1.xml: declares 314572800 bytes inflated from 305762 "
+                  "(1028 times), far more than XML deflates: refused as a decompression bomb"),
+    "huge.mat": (HUGE_MAT, "variable data: a 1048576x1048576 double array of 1099511627776 "
+                           "values, but its data holds 2"),
     "cut.c3d": (b"\x02\x50" + b"\x00" * 100, "the header block (bytes 0 to 512) is past the end of "
                                             "the file (102 bytes): the file is truncated"),
     "key.c3d": (b"\x02\x51".ljust(512, b"\x00") + b"\x00\x00\x01\x54".ljust(512, b"\x00"),
@@ -128,6 +177,28 @@ class BadInput(unittest.TestCase):
         self.assertRefused(run(os.path.join(self.folder, "none.tsv"), self.output),
                            os.path.join(self.folder, "none.tsv") + ": cannot open: No such file or directory")
         self.assertFalse(os.path.exists(self.output))
+
+    def test_folders_of_frames_that_are_not_one_recording(self):
+        frames = os.path.join(self.folder, "frames")
+        os.mkdir(frames)
+        pose = (b'{"Bodies": [{"Joints": [{"JointType": "A", "Position": {"X": 1, "Y": 2, '
+                b'"Z": 3}}]}], "Timestamp": %d}')
+        for name, content in (("pose_0.json", pose % 0), ("pose_2.json", pose % 2)):
+            with open(os.path.join(frames, name), "wb") as handle:
+                handle.write(content)
+        self.assertRefused(run(frames, self.output),
+                           frames + ": the frame of index 1 is missing (after pose_0.json)")
+        with open(os.path.join(frames, "pose_1.tsv"), "wb") as handle:
+            handle.write(HEADER + b"1\t1\t2\t3\n")
+        error = run(frames, self.output).stderr.decode()
+        self.assertIn(": frames with different extensions, ", error)
+        os.remove(os.path.join(frames, "pose_1.tsv"))
+        with open(os.path.join(frames, "take_2.json"), "wb") as handle:
+            handle.write(pose % 3)
+        self.assertRefused(run(frames, self.output),
+                           frames + ": pose_2.json and take_2.json have the same index (2)")
+        self.assertFalse(os.path.exists(self.output))
+        shutil.rmtree(frames)
 
     def take(self, content, name="take.tsv"):
         path = os.path.join(self.folder, name)
