@@ -86,7 +86,9 @@ runs = {
 written = {}
 for label, command in runs.items():
     out = os.path.join(WORK, label.replace(" ", "_"))
-    result = run(command + [inputs, out] + options)
+    # Stage lines only past a minute: a file of a sanitized or loaded build may take the
+    # default's two seconds; the stages themselves are checked with --stages-after 0 below.
+    result = run(command + [inputs, out] + options + ["--stages-after", "60"])
     text = result.stdout
     check(result.returncode == 1, "%s: exit status %d, expected 1 (one file failed)\n%s%s"
           % (label, result.returncode, text, result.stderr))
@@ -105,7 +107,7 @@ for label, command in runs.items():
           "%s: summary does not count 10 of 11:\n%s" % (label, text))
     check("notes.md" not in text, "%s: a file that is not a table was taken" % label)
     check(not re.search(r"^\S.*:   (Reading|Correcting|Writing) ", text, re.M),
-          "%s: stage lines for files that took no time:\n%s" % (label, text))
+          "%s: stage lines before --stages-after:\n%s" % (label, text))
     written[label] = digest(out)
     check(digest(inputs) == before, "%s: the input folder was changed" % label)
 
