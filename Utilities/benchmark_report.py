@@ -133,8 +133,10 @@ def main():
                         ("WriteMinuteFrames", "write a minute of it as 7,200 JSON frames"),
                         ("ParseHourJsonSimdjson", "the JSON library: the hour's JSON text into "
                                                   "the recording with simdjson On-Demand"),
-                        ("ParseHourJsonNlohmannSax", "... nlohmann::json's SAX parser only "
-                                                     "counting the numbers")):
+                        ("ParseHourJsonSimdjsonCount", "... simdjson On-Demand doing nothing but "
+                                                       "walk the document and count the numbers"),
+                        ("ParseHourJsonNlohmannSax", "... nlohmann::json's SAX parser doing the "
+                                                     "same")):
         found = [key for key in runs if key.startswith(name + "/")]
         if not found:
             continue

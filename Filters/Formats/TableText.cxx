@@ -146,14 +146,17 @@ bool TableText::NextLines(std::string_view& lines, std::size_t atLeast)
 std::string_view TableText::PeekContentLine()
 {
   std::size_t start = this->Position;
+  std::size_t searched = start; // a long line is searched once, not again at each refill
   while (true)
   {
-    const std::size_t end = this->Text.find('\n', start);
+    const std::size_t end = this->Text.find('\n', searched);
     if (end == std::string_view::npos && !this->FileDone)
     {
       const std::size_t offset = start - this->Position;
+      const std::size_t done = this->Text.size() - this->Position;
       this->Refill(BlockSize); // moves the unconsumed text to the front of the buffer
       start = this->Position + offset;
+      searched = this->Position + done;
       continue;
     }
     std::string_view line =
@@ -167,6 +170,7 @@ std::string_view TableText::PeekContentLine()
       return IsBlankLine(line) ? std::string_view() : line;
     }
     start = end + 1;
+    searched = start;
   }
 }
 
@@ -182,7 +186,27 @@ std::size_t TableText::BytesLeft() const
 
 bool TableText::Empty()
 {
-  return this->PeekContentLine().empty();
+  // Only whether anything but blanks comes: a file of one long line (a JSON) is not read
+  // whole for it.
+  std::size_t at = this->Position;
+  while (true)
+  {
+    for (; at < this->Text.size(); ++at)
+    {
+      const char c = this->Text[at];
+      if (c != ' ' && c != '\t' && c != '\r' && c != '\n')
+      {
+        return false;
+      }
+    }
+    if (this->FileDone)
+    {
+      return true;
+    }
+    const std::size_t offset = at - this->Position;
+    this->Refill(BlockSize);
+    at = this->Position + offset;
+  }
 }
 
 void TableText::Fail(std::size_t line, const std::string& what) const

@@ -12,7 +12,7 @@ add_executable(jitter-benchmarks
 target_link_libraries(jitter-benchmarks PRIVATE
   JitterCorrection::Filters JitterCorrection::IO JitterCorrectionFormats jitter_warnings
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  benchmark::benchmark benchmark::benchmark_main nlohmann_json::nlohmann_json)
+  benchmark::benchmark benchmark::benchmark_main nlohmann_json::nlohmann_json jitter_format_libraries)
 # The end-to-end benchmark runs the tool itself, as users do.
 target_compile_definitions(jitter-benchmarks PRIVATE
   JITTER_CORRECT_TOOL="$<TARGET_FILE:jitter-correct>")

@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
+#include <simdjson.h>
 
 #include <cstdio>
 #include <map>
@@ -326,6 +327,49 @@ void ParseHourJsonSimdjson(benchmark::State& state)
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
 }
 BENCHMARK(ParseHourJsonSimdjson)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+// simdjson doing the same as nlohmann's SAX below: walking the document, counting numbers.
+std::size_t CountJsonNumbers(simdjson::ondemand::value value)
+{
+  std::size_t numbers = 0;
+  switch (value.type().value())
+  {
+    case simdjson::ondemand::json_type::array:
+      for (auto item : value.get_array())
+      {
+        numbers += CountJsonNumbers(item.value());
+      }
+      break;
+    case simdjson::ondemand::json_type::object:
+      for (auto field : value.get_object())
+      {
+        numbers += CountJsonNumbers(field.value());
+      }
+      break;
+    case simdjson::ondemand::json_type::number:
+      benchmark::DoNotOptimize(value.get_double().value());
+      numbers = 1;
+      break;
+    default:
+      break;
+  }
+  return numbers;
+}
+
+void ParseHourJsonSimdjsonCount(benchmark::State& state)
+{
+  const simdjson::padded_string text(HourJsonText());
+  simdjson::ondemand::parser parser;
+  for (auto _ : state)
+  {
+    simdjson::ondemand::document document = parser.iterate(text);
+    simdjson::ondemand::value root = document.get_value();
+    benchmark::DoNotOptimize(CountJsonNumbers(root));
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
+}
+BENCHMARK(ParseHourJsonSimdjsonCount)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 struct CountNumbers : nlohmann::json_sax<nlohmann::json>
 {
