@@ -40,7 +40,8 @@ if (JITTER_SANITIZE)
     "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1" "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
 endif ()
 
-foreach (name IN ITEMS golden_cases writer_round_trip plugin_proxies metadata joint_choices)
+foreach (name IN ITEMS golden_cases writer_round_trip plugin_proxies metadata joint_choices
+    toolbox_formats)
   add_test(NAME pvpython.${name}
     COMMAND "${JITTER_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py"
       "${plugin}" "${JITTER_GOLDEN_DIR}")
