@@ -21,7 +21,13 @@ endif ()
 
 # The reference toolbox's formats both ways: files laid out as it writes them, and ours read
 # as its loaders read them (json, openpyxl, scipy, which install-dependencies.sh installs).
+# Debian's own interpreter, for which python3-openpyxl and python3-scipy are installed (a
+# python3 earlier on the PATH, from pyenv say, does not see them).
+find_program(JITTER_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if (NOT JITTER_DEBIAN_PYTHON)
+  set(JITTER_DEBIAN_PYTHON "${Python3_EXECUTABLE}")
+endif ()
 add_test(NAME cli.toolbox_files
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_toolbox_files.py"
+  COMMAND "${JITTER_DEBIAN_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_toolbox_files.py"
     "$<TARGET_FILE:jitter-correct>")
 set_tests_properties(cli.toolbox_files PROPERTIES TIMEOUT 600)
