@@ -39,7 +39,10 @@ elseif (NOT JITTER_SANITIZE)
   add_test(NAME memcheck.formats COMMAND ${memcheck} $<TARGET_FILE:JitterFormatsTests>)
   set_tests_properties(memcheck.formats PROPERTIES TIMEOUT 1200 LABELS memcheck)
   if (JITTER_WITH_VTK)
-    add_test(NAME memcheck.filters COMMAND ${memcheck} $<TARGET_FILE:JitterFilterTests>)
+    # Without the golden cases saved in every format (thousands of files, minutes under
+    # valgrind): the formats' own code is checked by memcheck.formats, those runs by ASan.
+    add_test(NAME memcheck.filters COMMAND ${memcheck} $<TARGET_FILE:JitterFilterTests>
+      --gtest_filter=-EveryCase/FormatsGolden.*)
     set_tests_properties(memcheck.filters PROPERTIES TIMEOUT 1800 LABELS memcheck)
     add_test(NAME memcheck.tool
       COMMAND ${memcheck} $<TARGET_FILE:jitter-correct>
