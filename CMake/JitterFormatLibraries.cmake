@@ -1,7 +1,9 @@
 # The Debian libraries the structured formats are read and written with, gathered in one
 # interface target, jitter_format_libraries, that the formats library (and its fuzzing
-# copy) links: simdjson (JSON), libzip and expat (reading XLSX), libxlsxwriter (writing
-# XLSX) and matio (MATLAB level 5 files). install-dependencies.sh installs them.
+# copy) links: simdjson (JSON), libzip (XLSX's zip, both ways), expat (XLSX's XML, read)
+# and matio (MATLAB level 5 files). install-dependencies.sh installs them. XLSX is not
+# written with libxlsxwriter: it prints numbers with 16 significant digits, which do not
+# always read back to the same double (Xlsx.cxx).
 if (TARGET jitter_format_libraries)
   return()
 endif ()
@@ -10,8 +12,7 @@ find_package(EXPAT REQUIRED)
 find_package(PkgConfig REQUIRED)
 # libzip through pkg-config: Debian's CMake package of it wants its command-line tools.
 pkg_check_modules(jitter_zip REQUIRED IMPORTED_TARGET libzip)
-pkg_check_modules(jitter_xlsxwriter REQUIRED IMPORTED_TARGET xlsxwriter)
 pkg_check_modules(jitter_matio REQUIRED IMPORTED_TARGET matio)
 add_library(jitter_format_libraries INTERFACE)
 target_link_libraries(jitter_format_libraries INTERFACE
-  simdjson::simdjson PkgConfig::jitter_zip EXPAT::EXPAT PkgConfig::jitter_xlsxwriter PkgConfig::jitter_matio)
+  simdjson::simdjson PkgConfig::jitter_zip EXPAT::EXPAT PkgConfig::jitter_matio)

@@ -9,6 +9,7 @@ add_library(JitterCorrectionFormats STATIC
   Blocks.cxx
   FormatRegistry.cxx
   FrameFolder.cxx
+  JointTable.cxx
   MetadataValue.cxx
   Skeleton.cxx
   TableText.cxx
@@ -28,7 +29,7 @@ set_target_properties(JitterCorrectionFormats PROPERTIES POSITION_INDEPENDENT_CO
 # A thread makes the pages of a large recording present while it is read (C3d.cxx).
 find_package(Threads REQUIRED)
 # Debian's libraries for the structured formats: JSON (simdjson, chosen by a benchmark,
-# Documentation/Performance.md), XLSX (libzip and expat to read, libxlsxwriter to write)
+# Documentation/Performance.md), XLSX (libzip both ways, expat to read its XML)
 # and MATLAB files (matio).
 include(JitterFormatLibraries)
 target_link_libraries(JitterCorrectionFormats

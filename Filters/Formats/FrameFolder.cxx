@@ -128,19 +128,9 @@ public:
     // frame's in turn, later values replacing earlier ones, as a dictionary update does.
     if (firstFrame || frame.Format != "json")
     {
-      for (auto& field : frame.Metadata)
+      for (auto& [key, text] : frame.Metadata)
       {
-        const std::string& key = field.first;
-        auto known = std::find_if(this->Table.Metadata.begin(), this->Table.Metadata.end(),
-          [&key](const auto& entry) { return entry.first == key; });
-        if (known == this->Table.Metadata.end())
-        {
-          this->Table.Metadata.push_back(std::move(field));
-        }
-        else
-        {
-          known->second = std::move(field.second);
-        }
+        SetMetadata(this->Table, key, std::move(text));
       }
     }
     for (std::string& warning : frame.Warnings)
@@ -590,27 +580,6 @@ void TreatNotTrackedAsMissing(JointTable& table)
     {
       std::fill_n(table.Positions.data() + 3 * i, 3, Missing);
     }
-  }
-}
-
-void AddMissingJoints(JointTable& table, std::size_t before, std::size_t joints)
-{
-  const std::size_t poses = table.Poses();
-  std::vector<double> positions(poses * 3 * joints, Missing);
-  for (std::size_t p = 0; p < poses; ++p)
-  {
-    std::copy_n(
-      table.Positions.data() + p * 3 * before, 3 * before, positions.data() + p * 3 * joints);
-  }
-  table.Positions = std::move(positions);
-  if (!table.TrackingStates.empty())
-  {
-    std::vector<TrackingState> states(poses * joints, TrackingState::NotTracked);
-    for (std::size_t p = 0; p < poses; ++p)
-    {
-      std::copy_n(table.TrackingStates.data() + p * before, before, states.data() + p * joints);
-    }
-    table.TrackingStates = std::move(states);
   }
 }
 

@@ -54,8 +54,13 @@ struct JointTable
 
 // Widens the poses already in `table` from `before` joints to `joints`, the new ones missing
 // (NaN; NotTracked where there are tracking states): for the formats whose poses each name
-// their joints, when a joint first appears after the first pose. (FrameFolder.cxx)
+// their joints, when a joint first appears after the first pose.
 void AddMissingJoints(JointTable& table, std::size_t before, std::size_t joints);
+
+// Gives the metadata key `key` the value `text`. A key met again keeps its first place and
+// takes the later value, as the toolbox's dictionary of metadata does, so that no table
+// holds a key twice; returns false then, for the format to say where in a warning.
+bool SetMetadata(JointTable& table, const std::string& key, std::string text);
 
 } // namespace jitter
 

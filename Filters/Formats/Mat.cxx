@@ -1351,16 +1351,11 @@ private:
       }
       this->Table.LengthUnit = unit;
     }
-    auto known = std::find_if(this->Table.Metadata.begin(), this->Table.Metadata.end(),
-      [&key](const auto& entry) { return entry.first == key; });
-    if (known != this->Table.Metadata.end())
+    if (!SetMetadata(this->Table, key, std::move(text)))
     {
       this->Table.Warnings.push_back(this->Name + ": variable data." + key +
                                      ": the field appears twice; its later value is kept");
-      known->second = std::move(text);
-      return;
     }
-    this->Table.Metadata.emplace_back(key, std::move(text));
   }
 
   // The toolbox's processing steps are a list of dicts, whose NaN parameters its loader

@@ -217,8 +217,16 @@ public:
     MetadataValue frameStamp;
     for (auto field : root)
     {
+      od::raw_json_string rawKey;
+      this->Check(field.key().get(rawKey), nullptr);
+      const char* const keyStart = rawKey.raw() - 1; // at its opening quote
       std::string_view key;
       this->Check(field.unescaped_key().get(key), nullptr);
+      if ((key == "Poses" && sawPoses) || (key == "Bodies" && sawBodies))
+      {
+        this->Fail(keyStart,
+          "a second \"" + std::string(key) + "\" key: the file would hold two recordings");
+      }
       if (key == "Poses")
       {
         sawPoses = true;
@@ -240,13 +248,16 @@ public:
       }
       else
       {
+        const std::string place = this->Place(keyStart);
         MetadataValue value = this->ReadValue(field.value());
         if (key == "Timestamp")
         {
           frameStamp = value;
           this->FrameTime = this->TimeOf(value);
         }
-        this->AddMetadata(std::string(key), std::move(value));
+        this->DateGivenLast =
+          key == "Date recording" || (this->DateGivenLast && key != "Timestamp");
+        this->AddMetadata(std::string(key), std::move(value), place);
       }
     }
     if (sawBodies)
@@ -287,6 +298,9 @@ private:
   bool AnyState = false;
   bool PoseOpen = false;
   double FrameTime = Missing;
+  // Whether "Date recording" came after the last "Timestamp" of a frame: both set the
+  // toolbox's date, and the later one stays.
+  bool DateGivenLast = false;
   const char* PoseStart = nullptr;    // where the pose being read starts
   bool BodySeen = false;              // whether the pose being read has a body
   std::vector<char> HadBody;          // per pose
@@ -297,6 +311,13 @@ private:
   std::string EarlyLackingJoint;
 
   [[noreturn]] void Fail(const char* at, const std::string& what)
+  {
+    throw Error(this->Source + ": " + this->Place(at) + what);
+  }
+
+  // "line L, column C: " of `at` in the file's own text, or of where the parser is when
+  // `at` is null; empty when neither is known.
+  std::string Place(const char* at)
   {
     const char* location = at;
     if (!location && this->Document)
@@ -310,7 +331,7 @@ private:
     const char* const begin = this->Padded.data();
     if (!location || location < begin || location > begin + this->Padded.size())
     {
-      throw Error(this->Source + ": " + what);
+      return {};
     }
     const std::string_view text(begin, this->Padded.size());
     const auto offset = static_cast<std::size_t>(location - begin);
@@ -328,8 +349,7 @@ private:
     // Each null put in for a NaN on the line is one character longer than it.
     column -= (offset - this->Rewrite.OriginalOffset(offset)) -
               (start - this->Rewrite.OriginalOffset(start));
-    throw Error(this->Source + ": line " + std::to_string(line) + ", column " +
-                std::to_string(column) + ": " + what);
+    return "line " + std::to_string(line) + ", column " + std::to_string(column) + ": ";
   }
 
   void Check(simdjson::error_code error, const char* what)
@@ -435,7 +455,7 @@ private:
     this->Fail(nullptr, "the \"Timestamp\" is not a number");
   }
 
-  void AddMetadata(std::string key, MetadataValue value)
+  void AddMetadata(const std::string& key, MetadataValue value, const std::string& place)
   {
     std::string text = MetadataText(value);
     if (IsLengthUnitKey(key))
@@ -449,7 +469,12 @@ private:
       }
       this->Table.LengthUnit = unit;
     }
-    this->Table.Metadata.emplace_back(std::move(key), std::move(text));
+    if (!SetMetadata(this->Table, key, std::move(text)))
+    {
+      this->Table.Warnings.push_back(this->Source + ": " + place + "the metadata key " +
+                                     detail::Quote(key) +
+                                     " appears again; its later value is kept");
+    }
   }
 
   void StartPose()
@@ -765,13 +790,25 @@ private:
     {
       return;
     }
+    const auto given = std::find_if(this->Table.Metadata.begin(), this->Table.Metadata.end(),
+      [](const auto& field) { return field.first == "Date recording"; });
     if (date.empty())
     {
       this->Table.Metadata.erase(entry);
     }
-    else
+    else if (given == this->Table.Metadata.end())
     {
       *entry = { "Date recording", date };
+    }
+    else
+    {
+      // One key of the dictionary, at the place of the first, with the later value.
+      this->Table.Warnings.push_back(this->Source + ": the frame gives \"Date recording\" and a "
+                                                    "\"Timestamp\" in ticks; the later is kept");
+      const auto first = std::min(entry, given);
+      first->second = this->DateGivenLast ? given->second : date;
+      first->first = "Date recording";
+      this->Table.Metadata.erase(std::max(entry, given));
     }
   }
 

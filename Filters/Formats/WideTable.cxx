@@ -138,17 +138,12 @@ private:
         }
         this->Table.LengthUnit = unit;
       }
-      auto known = std::find_if(this->Table.Metadata.begin(), this->Table.Metadata.end(),
-        [&key](const auto& entry) { return entry.first == key; });
-      if (known == this->Table.Metadata.end())
+      if (!SetMetadata(this->Table, key, value))
       {
-        this->Table.Metadata.emplace_back(key, value);
-        continue;
+        this->Table.Warnings.push_back(this->Text.Source() + ": line " + std::to_string(number) +
+                                       ": the metadata key " + Quote(key) +
+                                       " appears again; its later value is kept");
       }
-      this->Table.Warnings.push_back(this->Text.Source() + ": line " + std::to_string(number) +
-                                     ": the metadata key " + Quote(key) +
-                                     " appears again; its later value is kept");
-      known->second = value;
     }
   }
 

@@ -1253,17 +1253,12 @@ public:
       }
       this->Table.LengthUnit = unit;
     }
-    auto known = std::find_if(this->Table.Metadata.begin(), this->Table.Metadata.end(),
-      [&key](const auto& entry) { return entry.first == key; });
-    if (known == this->Table.Metadata.end())
+    if (!SetMetadata(this->Table, key, std::move(text)))
     {
-      this->Table.Metadata.emplace_back(key, std::move(text));
-      return;
+      this->Table.Warnings.push_back(this->Source + ": sheet 2, row " + std::to_string(row) +
+                                     ": the metadata key " + Quote(key) +
+                                     " appears again; its later value is kept");
     }
-    this->Table.Warnings.push_back(this->Source + ": sheet 2, row " + std::to_string(row) +
-                                   ": the metadata key " + Quote(key) +
-                                   " appears again; its later value is kept");
-    known->second = std::move(text);
   }
 
 private:

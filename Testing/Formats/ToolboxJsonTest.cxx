@@ -398,6 +398,7 @@ TEST(ToolboxJson, MalformedFilesAreRefusedWithTheLineAndColumn)
   EXPECT_NE(
     ErrorOf(head + bad).find("the position's Y is not a number or null"), std::string::npos);
   EXPECT_NE(ErrorOf(head + pose).find("take.json: line 2"), std::string::npos); // cut short
+  EXPECT_EQ(ErrorOf("{\"name\" 1, " + head).substr(0, 24), "take.json: line 1, colum");
   EXPECT_EQ(ErrorOf("{\"name\": 1}"),
     "take.json: no \"Poses\" key: not a recording in the toolbox's JSON layout (nor a Kinect "
     "frame, which has \"Bodies\")");
@@ -428,6 +429,50 @@ TEST(ToolboxJson, MalformedFilesAreRefusedWithTheLineAndColumn)
       R"({"Bodies": [{"Joints": [{"JointType": "A", "Position": {"X": Infinity, "Y": 2, "Z": 3}}]}], "Timestamp": 0}]})")
       .find("take.json: line 2"),
     std::string::npos);
+}
+
+// Python's json.load makes a dictionary: a key met again keeps its first place and takes
+// the later value. So does the reader, saying where; two recordings in one file are refused.
+TEST(ToolboxJson, AKeyMetAgainKeepsItsPlaceAndTheLaterValue)
+{
+  const std::string poses =
+    R"("Poses": [{"Bodies": [{"Joints": [{"JointType": "A", "Position": {"X": 1, "Y": 2, "Z": 3}}]}], "Timestamp": 0}])";
+  const jitter::JointTable table =
+    ReadText("{\"name\": \"a\", \"Number\": 3,\n \"name\": \"b\", " + poses + "}");
+  const std::vector<std::pair<std::string, std::string>> expected = { { "name", "b" },
+    { "Number", "3" } };
+  EXPECT_EQ(table.Metadata, expected);
+  ASSERT_EQ(table.Warnings.size(), 1u);
+  EXPECT_EQ(table.Warnings[0].substr(0, 29), "take.json: line 2, column 2: ");
+  EXPECT_NE(
+    table.Warnings[0].find("the metadata key 'name' appears again; its later value is kept"),
+    std::string::npos)
+    << table.Warnings[0];
+
+  EXPECT_NE(ErrorOf("{" + poses + ",\n " + poses + "}")
+              .find("take.json: line 2, column 2: a second \"Poses\" key"),
+    std::string::npos)
+    << ErrorOf("{" + poses + ",\n " + poses + "}");
+}
+
+TEST_F(KinectFrames, AFramesDateComesFromTheLaterOfItsTimestampAndDateRecording)
+{
+  // 637641867152956553 ticks are 2021-08-10 10:05:15.295655 UTC.
+  const std::string joint = KinectJoint("Head", "\"Tracked\"", "1");
+  const std::string stamped = R"("Timestamp":637641867152956553,)";
+  const std::string dated = R"("Date recording":"2020-01-01 00:00:00",)";
+  const std::string bodies = R"("Bodies":[{"Joints":[)" + joint + "]}]}";
+  const jitter::JointTable later = ReadText("{" + stamped + dated + bodies, "frame_0.json");
+  const std::vector<std::pair<std::string, std::string>> given = { { "Date recording",
+    "2020-01-01 00:00:00" } };
+  EXPECT_EQ(later.Metadata, given);
+  const jitter::JointTable earlier = ReadText("{" + dated + stamped + bodies, "frame_0.json");
+  const std::vector<std::pair<std::string, std::string>> ticks = { { "Date recording",
+    "2021-08-10 10:05:15.295655" } };
+  EXPECT_EQ(earlier.Metadata, ticks);
+  EXPECT_EQ(earlier.Times[0], 637641867152956553.0);
+  ASSERT_EQ(earlier.Warnings.size(), 1u);
+  EXPECT_NE(earlier.Warnings[0].find("the later is kept"), std::string::npos);
 }
 
 TEST(ToolboxJson, JointsAPoseLacksAreMissingAndSaid)

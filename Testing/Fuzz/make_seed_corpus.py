@@ -97,6 +97,9 @@ JSON = {
                          '"Y": 2, "Z": 3}}]}]}').encode("utf-16-le"),
     "no_body.json": '{"Poses": [{"Bodies": [], "Timestamp": 0}, ' + POSE % "1" + "]}",
     "cut.json": '{"Poses": [' + POSE % "0",
+    # A key given twice: a dictionary keeps one, at its first place, with the later value.
+    "repeated_key.json": '{"name": "a", "Date recording": 1, "name": "b", "Poses": ['
+                         + POSE % "0" + "]}",
 }
 
 
