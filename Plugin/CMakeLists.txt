@@ -15,8 +15,9 @@ paraview_add_plugin(JitterCorrection
     JointSequenceReader.xml
     JointSequenceWriter.xml
   SOURCES JitterCorrectionPresentation.cxx JitterCorrectionPresentation.h
-  EXTRA_INCLUDES JitterCorrectionPresentation.h
-  INITIALIZERS JitterCorrectionPresentationInitialize
+    JitterCorrectionThreads.cxx JitterCorrectionThreads.h
+  EXTRA_INCLUDES JitterCorrectionPresentation.h JitterCorrectionThreads.h
+  INITIALIZERS JitterCorrectionPresentationInitialize JitterCorrectionThreadsInitialize
   ${jitter_ui_resources})
 # The core names the labels the colour legend shows.
 target_link_libraries(JitterCorrection PRIVATE ParaView::RemotingServerManager

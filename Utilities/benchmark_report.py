@@ -1,15 +1,18 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""Measures the peak memory of jitter-correct on one hour of 120 Hz, 64-joint capture, and
-writes the benchmark table (from BUILD/benchmarks.json) into README between the markers
+"""Measures the peak memory of jitter-correct on one hour of 120 Hz, 64-joint capture and
+the first update of that hour through ParaView's own pipeline (pvpython), and writes the
+benchmark table (from BUILD/benchmarks.json) into README between the markers
 <!-- benchmarks:begin --> and <!-- benchmarks:end -->.
 
     python3 benchmark_report.py BUILD README
 """
+import glob
 import json
 import os
 import platform
 import resource
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -30,11 +33,15 @@ def machine():
     return "%s, %d cores, %.0f GiB, %s" % (model, os.cpu_count(), memory, platform.platform())
 
 
-def peak_memory():
-    folder = tempfile.mkdtemp(prefix="jitter-memory-")
+def make_hour(folder):
     hour = os.path.join(folder, "hour.tsv")
     subprocess.run([os.path.join(BUILD, "bin", "jitter-make-recording"), hour, str(POSES),
                     str(JOINTS), str(RATE)], check=True)
+    return hour
+
+
+def peak_memory(hour):
+    folder = os.path.dirname(hour)
     size = os.path.getsize(hour)
     before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     result = subprocess.run([os.path.join(BUILD, "bin", "jitter-correct"), hour,
@@ -43,10 +50,26 @@ def peak_memory():
     peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024
     if before * 1024 >= peak:
         raise SystemExit("the generator used more memory than the tool: cannot tell the peak")
-    for name in os.listdir(folder):
-        os.remove(os.path.join(folder, name))
-    os.rmdir(folder)
+    os.remove(os.path.join(folder, "out.tsv"))
     return peak, size, result.stdout.strip()
+
+
+def paraview_first_update(hour, sequential):
+    """The hour's first update through paraview.simple (paraview_first_update.py)."""
+    plugins = glob.glob(os.path.join(BUILD, "lib", "paraview-*", "plugins", "JitterCorrection",
+                                     "JitterCorrection.so"))
+    pvpython = shutil.which("pvpython")
+    if not plugins or not pvpython:
+        return None
+    environment = dict(os.environ)
+    environment.pop("VTK_SMP_BACKEND_IN_USE", None)
+    if sequential:
+        environment["VTK_SMP_BACKEND_IN_USE"] = "Sequential"
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing",
+                          "Benchmarks", "paraview_first_update.py")
+    result = subprocess.run([pvpython, script, plugins[0], hour, "3"], capture_output=True,
+                            text=True, check=True, env=environment)
+    return json.loads(result.stdout.strip().splitlines()[-1])
 
 
 def main():
@@ -185,7 +208,21 @@ def main():
                         "(`STDThread`) | %.0f ms, %.0f ms (%.2fx faster) |"
                         % (label, times[0]["real_time"], times[1]["real_time"],
                            times[0]["real_time"] / times[1]["real_time"]))
-    peak, size, summary = peak_memory()
+    folder = tempfile.mkdtemp(prefix="jitter-hour-")
+    hour = make_hour(folder)
+    # Before pvpython runs: the children's peak is the largest of any child's.
+    peak, size, summary = peak_memory(hour)
+    threaded = paraview_first_update(hour, False)
+    sequential = paraview_first_update(hour, True)
+    if threaded and sequential:
+        rows.append("| ParaView, first full update of the hour through `paraview.simple` (reader -> "
+                    "Jitter Correction, `UpdatePipeline()`, new proxies, fastest of 3): the plugin's "
+                    "threads (%d cores), one thread (`VTK_SMP_BACKEND_IN_USE=Sequential`) "
+                    "| %.2f s (%d reader execution%s), %.2f s |"
+                    % (os.cpu_count(), threaded["seconds"], threaded["reader_executions"],
+                       "" if threaded["reader_executions"] == 1 else "s", sequential["seconds"]))
+    os.remove(hour)
+    os.rmdir(folder)
     rows.append("| peak memory, `jitter-correct` on the hour (%.0f MB of text; raw positions %.0f MB) "
                 "| %.0f MB = %.2fx raw |" % (size / 1e6, RAW / 1e6, peak / 1e6, peak / RAW))
 

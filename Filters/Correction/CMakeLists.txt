@@ -7,8 +7,8 @@ vtk_module_add_module(JitterCorrection::Filters
     vtkJointArrays
     vtkJointRecordingKeys
   # The whole input of the filter, gathered from its time steps.
-  SOURCES ExecutionProgress.cxx ProcessGroup.cxx vtkGatheredRecording.cxx
-  HEADERS ProcessGroup.h
+  SOURCES ExecutionProgress.cxx ProcessGroup.cxx SmpThreads.cxx vtkGatheredRecording.cxx
+  HEADERS ProcessGroup.h SmpThreads.h
   # Used by JitterCorrection::IO's sources too, never by a header of either module.
   PRIVATE_HEADERS ExecutionProgress.h vtkGatheredRecording.h)
 # The core is an implementation detail of the module: its headers are not part of the

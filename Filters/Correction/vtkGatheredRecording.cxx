@@ -14,6 +14,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cstring>
@@ -203,11 +204,17 @@ bool vtkGatheredRecording::TakeWhole(vtkInformation* input)
   double* target = this->GetPositions();
   const auto stride = static_cast<std::size_t>(total) * 3;
   const auto width = static_cast<std::size_t>(this->Joints) * 3;
-  for (std::size_t p = 0; p < this->Poses; ++p)
-  {
-    std::copy_n(
-      source + p * stride + static_cast<std::size_t>(first) * 3, width, target + p * width);
-  }
+  // On the SMP threads: the copy's pages are new, and giving them (the kernel clears each
+  // one) costs more than the copy itself; each thread is given its own share.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(this->Poses), 1 << 12,
+    [=](vtkIdType begin, vtkIdType end)
+    {
+      for (auto p = static_cast<std::size_t>(begin); p < static_cast<std::size_t>(end); ++p)
+      {
+        std::copy_n(
+          source + p * stride + static_cast<std::size_t>(first) * 3, width, target + p * width);
+      }
+    });
   this->Source = all;
   this->SourceFirst = static_cast<std::size_t>(first);
   this->SourceTotal = static_cast<std::size_t>(total);

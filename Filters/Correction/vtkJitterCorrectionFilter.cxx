@@ -10,6 +10,7 @@
 #include "ParameterChecks.h"
 #include "ProcessGroup.h"
 #include "ProcessingSteps.h"
+#include "SmpThreads.h"
 #include "SpeedSummary.h"
 #include "Speeds.h"
 #include "TimeSteps.h"
@@ -41,9 +42,15 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
 #include <iterator>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -149,6 +156,46 @@ jitter::Parameters ParametersOf(vtkJitterCorrectionFilter* filter)
   parameters.CorrectJumps = filter->GetCorrectJumps() != 0;
   parameters.TreatZerosAsMissing = filter->GetTreatZerosAsMissing() != 0;
   return parameters;
+}
+
+// Runs `work` on a thread of its own while this thread reports `fraction()` to `progress`
+// every 50 ms, so that progress events come from the thread that may send them. Returns
+// whether a report asked to stop (the work is not cut short: it has no way to stop).
+bool RunWhileReporting(const std::function<void()>& work, const std::function<double()>& fraction,
+  const jitter::Progress& progress)
+{
+  std::mutex mutex;
+  std::condition_variable done;
+  bool finished = false;
+  std::thread runner(
+    [&]
+    {
+      work();
+      const std::lock_guard<std::mutex> lock(mutex);
+      finished = true;
+      done.notify_one();
+    });
+  bool stopAsked = false;
+  std::unique_lock<std::mutex> lock(mutex);
+  while (!done.wait_for(lock, std::chrono::milliseconds(50), [&finished] { return finished; }))
+  {
+    lock.unlock();
+    try
+    {
+      if (!stopAsked)
+      {
+        progress.Report(fraction(), 1.0);
+      }
+    }
+    catch (const jitter::Stopped&)
+    {
+      stopAsked = true;
+    }
+    lock.lock();
+  }
+  lock.unlock();
+  runner.join();
+  return stopAsked;
 }
 
 } // namespace
@@ -338,6 +385,7 @@ int vtkJitterCorrectionFilter::RequestUpdateExtent(
 int vtkJitterCorrectionFilter::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const jitter::SmpThreadsScope threads; // SmpThreads.h
   Internals& internal = *this->Internal;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -561,93 +609,110 @@ bool vtkJitterCorrectionFilter::Correct()
     // Wide blocks: a pose's row of the block's joints is read in one go, and narrow ones
     // would read every row of the recording again for each (3 times slower on 64 joints).
     const vtkIdType grain = std::max<vtkIdType>(1, joints / (2 * threads));
-    // Progress and stopping by poses, from the blocks the calling thread runs (all of them
-    // with the sequential backend, ParaView's default); VTK's progress events are the
-    // calling thread's to send.
+    // VTK's progress events are the calling thread's to send. With the sequential backend
+    // (VTK's default) it runs every block, reports by poses, and a stop leaves the block by
+    // an exception. With threads (STDThread runs the blocks on threads of its own while the
+    // caller waits), every block keeps its own fraction, the calling thread reports their
+    // sum while they run, and a stop takes effect once every block has returned.
     const jitter::Progress progress =
       internal.Execution.Stage("Correcting jitter", recording.StepsTaken() > 1 ? 0.25 : 0.0, 1.0);
     progress.Report(0.0, 1.0);
-    const std::thread::id caller = std::this_thread::get_id();
-    // A stop leaves a block by an exception only where nothing runs beside it (the
-    // sequential backend); with threads, the calling thread's block notes it, and the
-    // correction stops once every block has returned.
     const bool sequential = std::string(vtkSMPTools::GetBackend()) == "Sequential";
-    bool stopNoted = false; // the calling thread's alone
-    const jitter::Progress noting(
-      [&progress, &stopNoted](double fraction)
-      {
-        try
-        {
-          progress.Report(fraction, 1.0);
-        }
-        catch (const jitter::Stopped&)
-        {
-          stopNoted = true;
-        }
-        return true;
-      });
-    const jitter::Progress& inBlocks = sequential ? progress : noting;
-    vtkSMPTools::For(0, joints, grain,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        const bool reporting = std::this_thread::get_id() == caller;
-        // The speeds of the input, while the block is as it came.
-        if (!speedsKept)
-        {
-          jitter::SummarizeSpeeds(internal.Times.data(), poses, static_cast<std::size_t>(joints),
-            positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-            parameters.MetresPerUnit, parameters.TreatZerosAsMissing,
-            internal.SpeedCache.data() + begin);
-        }
-        // Each joint's steps above its threshold: from the fastest speeds kept, or, for a
-        // threshold below them, counted through the block in one pass.
-        std::vector<double> throughBlock(
-          static_cast<std::size_t>(end - begin), std::numeric_limits<double>::quiet_NaN());
-        bool anyThrough = false;
-        for (vtkIdType j = begin; j < end; ++j)
-        {
-          const auto joint = static_cast<std::size_t>(j);
-          const double threshold =
-            joint < settings.size() && !std::isnan(settings[joint].VelocityThreshold)
-              ? settings[joint].VelocityThreshold
-              : parameters.VelocityThreshold;
-          const jitter::JointSpeeds& kept = internal.SpeedCache[joint];
-          jitter::SpeedSummary& summary = internal.Speeds[joint];
-          summary = kept.Summary;
-          if (kept.CountsAbove(threshold))
-          {
-            summary.StepsAboveThreshold = kept.StepsAbove(threshold);
-          }
-          else
-          {
-            throughBlock[static_cast<std::size_t>(j - begin)] = threshold;
-            anyThrough = true;
-          }
-        }
-        if (anyThrough)
-        {
-          std::vector<std::size_t> above(throughBlock.size());
-          jitter::CountStepsAbove(internal.Times.data(), poses, static_cast<std::size_t>(joints),
-            positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-            parameters.MetresPerUnit, parameters.TreatZerosAsMissing, throughBlock.data(),
-            above.data());
-          for (std::size_t k = 0; k < above.size(); ++k)
-          {
-            if (!std::isnan(throughBlock[k]))
-            {
-              internal.Speeds[static_cast<std::size_t>(begin) + k].StepsAboveThreshold = above[k];
-            }
-          }
-        }
-        EventRun& run = events.Local().emplace_back();
-        run.FirstJoint = begin;
-        counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
-          static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-          logUndo ? &undo.Local() : nullptr, &run.Events, reporting ? &inBlocks : nullptr);
-      });
-    if (stopNoted)
+    const auto blockCount = static_cast<std::size_t>((joints + grain - 1) / grain);
+    const std::unique_ptr<std::atomic<double>[]> shares(
+      new std::atomic<double>[sequential ? 0 : blockCount]);
+    for (std::size_t b = 0; !sequential && b < blockCount; ++b)
     {
-      throw jitter::Stopped();
+      shares[b].store(0.0, std::memory_order_relaxed);
+    }
+    auto correctBlock = [&](vtkIdType begin, vtkIdType end)
+    {
+      std::atomic<double>* share =
+        sequential ? nullptr : &shares[static_cast<std::size_t>(begin / grain)];
+      const jitter::Progress own(
+        [share](double fraction)
+        {
+          share->store(fraction, std::memory_order_relaxed);
+          return true;
+        });
+      // The speeds of the input, while the block is as it came.
+      if (!speedsKept)
+      {
+        jitter::SummarizeSpeeds(internal.Times.data(), poses, static_cast<std::size_t>(joints),
+          positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+          parameters.MetresPerUnit, parameters.TreatZerosAsMissing,
+          internal.SpeedCache.data() + begin);
+      }
+      // Each joint's steps above its threshold: from the fastest speeds kept, or, for a
+      // threshold below them, counted through the block in one pass.
+      std::vector<double> throughBlock(
+        static_cast<std::size_t>(end - begin), std::numeric_limits<double>::quiet_NaN());
+      bool anyThrough = false;
+      for (vtkIdType j = begin; j < end; ++j)
+      {
+        const auto joint = static_cast<std::size_t>(j);
+        const double threshold =
+          joint < settings.size() && !std::isnan(settings[joint].VelocityThreshold)
+            ? settings[joint].VelocityThreshold
+            : parameters.VelocityThreshold;
+        const jitter::JointSpeeds& kept = internal.SpeedCache[joint];
+        jitter::SpeedSummary& summary = internal.Speeds[joint];
+        summary = kept.Summary;
+        if (kept.CountsAbove(threshold))
+        {
+          summary.StepsAboveThreshold = kept.StepsAbove(threshold);
+        }
+        else
+        {
+          throughBlock[static_cast<std::size_t>(j - begin)] = threshold;
+          anyThrough = true;
+        }
+      }
+      if (anyThrough)
+      {
+        std::vector<std::size_t> above(throughBlock.size());
+        jitter::CountStepsAbove(internal.Times.data(), poses, static_cast<std::size_t>(joints),
+          positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+          parameters.MetresPerUnit, parameters.TreatZerosAsMissing, throughBlock.data(),
+          above.data());
+        for (std::size_t k = 0; k < above.size(); ++k)
+        {
+          if (!std::isnan(throughBlock[k]))
+          {
+            internal.Speeds[static_cast<std::size_t>(begin) + k].StepsAboveThreshold = above[k];
+          }
+        }
+      }
+      EventRun& run = events.Local().emplace_back();
+      run.FirstJoint = begin;
+      counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
+        static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+        logUndo ? &undo.Local() : nullptr, &run.Events, sequential ? &progress : &own);
+    };
+    if (sequential)
+    {
+      vtkSMPTools::For(0, joints, grain, correctBlock);
+    }
+    else
+    {
+      const bool stopAsked =
+        RunWhileReporting([&] { vtkSMPTools::For(0, joints, grain, correctBlock); },
+          [&]
+          {
+            double done = 0.0;
+            for (std::size_t b = 0; b < blockCount; ++b)
+            {
+              const auto width =
+                std::min<vtkIdType>(grain, joints - static_cast<vtkIdType>(b) * grain);
+              done += shares[b].load(std::memory_order_relaxed) * static_cast<double>(width);
+            }
+            return done / static_cast<double>(joints);
+          },
+          progress);
+      if (stopAsked)
+      {
+        throw jitter::Stopped();
+      }
     }
     progress.Report(1.0, 1.0);
     internal.Totals = jitter::Counts{};

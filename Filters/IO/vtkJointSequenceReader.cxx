@@ -8,6 +8,7 @@
 #include "ProcessGroup.h"
 #include "Skeleton.h"
 #include "SmpBlocks.h"
+#include "SmpThreads.h"
 #include "TimeSteps.h"
 #include "Units.h"
 #include "vtkJointArrays.h"
@@ -248,6 +249,7 @@ int vtkJointSequenceReader::CanReadFile(const char* fileName)
 int vtkJointSequenceReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  const jitter::SmpThreadsScope threads; // SmpThreads.h
   Internals& internal = *this->Internal;
   internal.Loaded = false;
   internal.Table = jitter::JointTable();
@@ -366,6 +368,7 @@ int vtkJointSequenceReader::RequestInformation(
 int vtkJointSequenceReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  const jitter::SmpThreadsScope threads; // SmpThreads.h
   Internals& internal = *this->Internal;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);

@@ -7,6 +7,7 @@
 #include "JointTable.h"
 #include "ProcessGroup.h"
 #include "SmpBlocks.h"
+#include "SmpThreads.h"
 #include "Units.h"
 #include "vtkJointArrays.h"
 #include "vtkJointRecordingKeys.h"
@@ -174,6 +175,7 @@ vtkTypeBool vtkJointSequenceWriter::ProcessRequest(
 int vtkJointSequenceWriter::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector*)
 {
+  const jitter::SmpThreadsScope threads; // SmpThreads.h
   Internals& internal = *this->Internal;
   const auto stages = internal.Execution.Stages();
   const std::size_t step = internal.NextStep;

@@ -11,6 +11,7 @@ add_executable(JitterFilterTests
   MetadataPipelineTest.cxx
   PiecesTest.cxx
   ProgressAndStopTest.cxx
+  SmpThreadsTest.cxx
   SpeedPercentilesPipelineTest.cxx
   PipelineTestUtilities.cxx
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")

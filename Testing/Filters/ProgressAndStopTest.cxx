@@ -29,6 +29,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -372,6 +373,42 @@ TEST_F(ProgressAndStop, AStoppedCorrectionLeavesEmptyOutputsAndTheKeptInputWhole
   EXPECT_EQ(filter->GetNumberOfCorrections(), 1);
   EXPECT_EQ(reads->Count, 1);
   EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+}
+
+// With threads the blocks run beside the calling thread (STDThread's own threads, the
+// caller waiting): it reports their progress while they run, the reports rise to the end,
+// and a stop asked on any of them takes effect once the blocks have returned.
+TEST_F(ProgressAndStop, WithThreadsTheCallerReportsTheBlocksAndAStopWaitsForThem)
+{
+  const Result expected = Uninterrupted(Recording);
+  const std::string was = vtkSMPTools::GetBackend();
+  ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+  vtkSMPTools::Initialize(2);
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(Recording.c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  vtkNew<ProgressRecorder> watching;
+  filter->AddObserver(vtkCommand::ProgressEvent, watching);
+  ExpectSame(ResultOf(filter), expected);
+  const std::vector<double> correcting = watching->ValuesOf("Correcting jitter");
+  ASSERT_GE(correcting.size(), 2u);
+  EXPECT_EQ(correcting.front(), 0.0);
+  EXPECT_EQ(correcting.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(correcting.begin(), correcting.end()));
+
+  filter->SetVelocityThreshold(filter->GetVelocityThreshold() * 0.9);
+  vtkNew<ProgressRecorder> stopping;
+  stopping->StopIn = "Correcting";
+  stopping->StopAt = 1e-9; // the first report after the start
+  filter->AddObserver(vtkCommand::ProgressEvent, stopping);
+  filter->UpdateTimeStep(PoseAt);
+  EXPECT_TRUE(stopping->Stopped);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  filter->RemoveAllObservers();
+  filter->SetVelocityThreshold(filter->GetVelocityThreshold() / 0.9);
+  ExpectSame(ResultOf(filter), expected);
+  vtkSMPTools::SetBackend(was.c_str());
 }
 
 TEST_F(ProgressAndStop, AStopWhileTakingTheInputStepByStepStartsAgainNextTime)

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The threads the module's algorithms (the reader, the filter, the writer) run on. VTK's
+// default SMP backend, which Debian's ParaView keeps, is Sequential: one core would parse,
+// correct and format a recording of an hour. A program that allows it (the ParaView plugin
+// does, when it is loaded) has each execution that finds the Sequential backend run in a
+// scope of STDThread on this process's share of the cores, unless the user chose the
+// backend (VTK_SMP_BACKEND_IN_USE); the process's own backend is back when it ends.
+// Results never depend on the number of threads.
+#ifndef JitterSmpThreads_h
+#define JitterSmpThreads_h
+
+#include "JitterCorrectionFiltersModule.h"
+
+#include <string>
+
+namespace jitter
+{
+
+class JITTERCORRECTIONFILTERS_EXPORT SmpThreadsScope
+{
+public:
+  SmpThreadsScope();
+  ~SmpThreadsScope();
+  SmpThreadsScope(const SmpThreadsScope&) = delete;
+  SmpThreadsScope& operator=(const SmpThreadsScope&) = delete;
+
+  // Off by default: a program's own choice of backend, Sequential included, stands.
+  static void SetThreadsWhenSequential(bool allowed);
+  static bool GetThreadsWhenSequential();
+
+  // The threads this process may use: the cores, shared among the MPI ranks on this
+  // machine (as mpirun tells them), or VTK_SMP_MAX_THREADS when it is set.
+  static int ThreadsOfThisProcess();
+
+private:
+  std::string Saved; // the backend to go back to; empty when nothing was changed
+};
+
+} // namespace jitter
+
+#endif
