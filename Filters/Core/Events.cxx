@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Events.h"
+#include "HugePages.h"
 
 #include <algorithm>
 #include <utility>
@@ -16,6 +17,7 @@ std::vector<Event> MergeEventRuns(const std::vector<std::vector<Event>>& runs)
   }
   std::vector<Event> merged;
   merged.reserve(total);
+  AdviseHugePages(merged.data(), total * sizeof(Event));
   // The next event of each run that has one, in a heap ordered by pose, then by run: the
   // earlier run (the lower joints) first within a pose. O(events x log runs): a correction
   // makes a run per block of joints, possibly one per joint.

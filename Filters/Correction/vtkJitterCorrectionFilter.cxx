@@ -2,6 +2,7 @@
 #include "vtkJitterCorrectionFilter.h"
 
 #include "ExecutionProgress.h"
+#include "HugePages.h"
 #include "InPlaceCorrection.h"
 #include "JitterError.h"
 #include "JointChoices.h"
@@ -20,6 +21,7 @@
 #include "vtkJointRecordingKeys.h"
 
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
@@ -102,6 +104,13 @@ vtkSmartPointer<Array> AddColumn(
 {
   array->SetName(name);
   array->SetNumberOfTuples(rows);
+  if (vtkDataArray::SafeDownCast(array))
+  {
+    // Filled next, in parallel: a dirty hour's columns come in huge pages (HugePages.h).
+    jitter::AdviseHugePages(
+      array->GetVoidPointer(0), static_cast<std::size_t>(array->GetDataSize()) *
+                                  static_cast<std::size_t>(array->GetDataTypeSize()));
+  }
   table->AddColumn(array);
   return array;
 }
@@ -588,8 +597,17 @@ bool vtkJitterCorrectionFilter::Correct()
     internal.Used = parameters;
     const jitter::InPlaceCorrection correction(
       internal.Times.data(), poses, static_cast<std::size_t>(joints), parameters, settings);
-    internal.Labels.assign(samples, 0);
-    internal.Missing.assign(samples, 0);
+    // A byte a sample each: in huge pages when new (HugePages.h).
+    for (std::vector<std::uint8_t>* bytes : { &internal.Labels, &internal.Missing })
+    {
+      if (bytes->capacity() < samples)
+      {
+        std::vector<std::uint8_t>().swap(*bytes);
+        bytes->reserve(samples);
+        jitter::AdviseHugePages(bytes->data(), samples);
+      }
+      bytes->assign(samples, 0);
+    }
     internal.MetresPerUnit = parameters.MetresPerUnit;
     internal.Speeds.assign(static_cast<std::size_t>(joints), jitter::SpeedSummary{});
     const bool speedsKept = internal.SpeedCacheValid &&
