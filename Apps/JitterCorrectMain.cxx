@@ -229,6 +229,9 @@ int main(int argc, char* argv[])
 
   reader->SetFileName(options.Input.c_str());
   reader->SetTimeUnit(options.TimeUnit);
+  // The read recording is for the filter alone: it takes it and corrects it where it is,
+  // rather than keeping a copy beside the reader's.
+  reader->HandOverRecordingOn();
   reader->UpdateInformation();
   if (!messages->Errors.empty())
   {

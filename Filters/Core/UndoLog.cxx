@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "UndoLog.h"
 
+#include "HugePages.h"
+
 #include <algorithm>
 #include <iterator>
 
@@ -15,6 +17,7 @@ void UndoLog::Add(std::size_t sample, const double* original)
     {
       this->Blocks.emplace_back();
       this->Blocks.back().reserve(BlockEntries);
+      AdviseHugePages(this->Blocks.back().data(), BlockEntries * sizeof(UndoEntry));
     }
     ++this->Used;
   }

@@ -32,7 +32,8 @@ public:
   std::vector<UndoEntry> Entries() const;
 
 private:
-  static constexpr std::size_t BlockEntries = 1 << 14;
+  // 8 MiB blocks: of a very dirty recording's log, most pages are huge ones (HugePages.h).
+  static constexpr std::size_t BlockEntries = 1 << 18;
   std::vector<std::vector<UndoEntry>> Blocks;
   std::size_t Used = 0; // blocks in use; the others are empty and kept for reuse
 };

@@ -57,6 +57,7 @@ void vtkGatheredRecording::Forget()
   this->Names.clear();
   this->PointArrays.clear();
   this->Source = nullptr;
+  this->Whole = false;
   this->Undo = jitter::UndoLog();
   this->UndoBySample.clear();
   this->UndoSorted = false;
@@ -92,7 +93,7 @@ bool vtkGatheredRecording::Take(
   vtkInformation* info, const std::vector<double>& times, bool emptyAllowed)
 {
   const bool taken = this->Gather(info, times, this->NextStep, emptyAllowed);
-  if (taken && !this->Source && ++this->NextStep < times.size())
+  if (taken && !this->Whole && ++this->NextStep < times.size())
   {
     return true;
   }
@@ -194,11 +195,22 @@ bool vtkGatheredRecording::TakeWhole(vtkInformation* input)
 {
   int first = 0;
   int total = 0;
+  bool given = false;
   vtkDoubleArray* all = vtkJointRecordingKeys::Find(
-    input, static_cast<long long>(this->Poses), this->Joints, first, total);
+    input, static_cast<long long>(this->Poses), this->Joints, first, total, &given);
   if (!all)
   {
     return false;
+  }
+  this->Whole = true;
+  if (given && first == 0 && total == this->Joints)
+  {
+    // Given up by the producer: corrected where it is, the originals of what a correction
+    // changes kept in the undo log, as for a recording taken step by step. No copy of the
+    // whole recording is made, nor its pages given.
+    this->Positions = all;
+    vtkJointRecordingKeys::Claim(input);
+    return true;
   }
   const double* source = all->GetPointer(0);
   double* target = this->GetPositions();

@@ -92,6 +92,7 @@ private:
   bool Fail(const std::string& why);
 
   // Gathering.
+  bool Whole = false; // the recording came whole with the first step
   bool Gathering = false;
   bool Complete = false;
   std::size_t NextStep = 0;

@@ -53,6 +53,7 @@ vtkInformationStringVectorKey* vtkJointRecordingKeys::JOINT_NAMES()
 }
 vtkInformationKeyRestrictedMacro(vtkJointRecordingKeys, JOINTS, IntegerVector, 3);
 vtkInformationKeyMacro(vtkJointRecordingKeys, REFUSED, Integer);
+vtkInformationKeyMacro(vtkJointRecordingKeys, GIVEN, Integer);
 
 void vtkJointRecordingKeys::SetRefused(vtkInformation* output, bool refused)
 {
@@ -96,11 +97,19 @@ bool vtkJointRecordingKeys::RefusedUpstream(vtkInformation* input)
 }
 
 void vtkJointRecordingKeys::Attach(
-  vtkDataObject* data, vtkDoubleArray* positions, int first, int end, int total)
+  vtkDataObject* data, vtkDoubleArray* positions, int first, int end, int total, bool given)
 {
   vtkInformation* info = data->GetInformation();
   info->Set(POSITIONS(), positions);
   info->Set(JOINTS(), first, end, total);
+  if (given)
+  {
+    info->Set(GIVEN(), 1);
+  }
+  else
+  {
+    info->Remove(GIVEN());
+  }
 }
 
 namespace
@@ -173,18 +182,38 @@ vtkInformation* PassedThrough(vtkInformation* info)
 } // namespace
 
 vtkDoubleArray* vtkJointRecordingKeys::Find(
-  vtkInformation* input, long long steps, long long points, int& first, int& total)
+  vtkInformation* input, long long steps, long long points, int& first, int& total, bool* given)
 {
+  if (given)
+  {
+    *given = false;
+  }
   // A few filters in between at most: a pipeline made of nothing else is not expected.
   constexpr int MostFiltersLookedThrough = 8;
   for (int depth = 0; input && depth <= MostFiltersLookedThrough; ++depth)
   {
-    if (vtkDoubleArray* positions =
-          AttachedTo(input->Get(vtkDataObject::DATA_OBJECT()), steps, points, first, total))
+    vtkDataObject* data = input->Get(vtkDataObject::DATA_OBJECT());
+    if (vtkDoubleArray* positions = AttachedTo(data, steps, points, first, total))
     {
+      if (given)
+      {
+        *given = depth == 0 && data->GetInformation()->Get(GIVEN()) != 0;
+      }
       return positions;
     }
     input = PassedThrough(input);
   }
   return nullptr;
+}
+
+void vtkJointRecordingKeys::Claim(vtkInformation* input)
+{
+  vtkDataObject* data = input ? input->Get(vtkDataObject::DATA_OBJECT()) : nullptr;
+  if (data)
+  {
+    vtkInformation* info = data->GetInformation();
+    info->Remove(POSITIONS());
+    info->Remove(JOINTS());
+    info->Remove(GIVEN());
+  }
 }

@@ -14,7 +14,14 @@
  * - JOINTS(): three integers: the first joint of the output and the one after its last
  *   (the output's points are those joints, in order), and J.
  *
- * The array is the producer's: read it during the request, do not keep or change it.
+ * The array is the producer's: read it during the request, do not keep or change it,
+ * unless the producer gave it up:
+ *
+ * - GIVEN(), beside them: the producer keeps nothing of the array (asked to:
+ *   vtkJointSequenceReader's HandOverRecording), so the consumer that finds it on its own
+ *   input (not through filters in between) may take it, Claim() it so that no other
+ *   consumer finds it, and change it in place instead of copying it. The producer reads
+ *   its file again if asked for a time step again.
  *
  * A filter in between that hands on the very same points object at the same time step
  * (ParaView puts a pass-through filter after every source; any shallow copy does the
@@ -49,6 +56,7 @@ public:
   static vtkInformationIntegerVectorKey* JOINTS();
   static vtkInformationStringVectorKey* JOINT_NAMES();
   static vtkInformationIntegerKey* REFUSED();
+  static vtkInformationIntegerKey* GIVEN();
 
   // Marks (or clears) the output of pipeline information `output` as refused.
   static void SetRefused(vtkInformation* output, bool refused);
@@ -57,14 +65,20 @@ public:
   // gave an empty output of their empty input.
   static bool RefusedUpstream(vtkInformation* input);
 
-  // Attaches the whole recording to `data`: joints [first, end) of `total`.
-  static void Attach(vtkDataObject* data, vtkDoubleArray* positions, int first, int end, int total);
+  // Attaches the whole recording to `data`: joints [first, end) of `total`; `given` when the
+  // producer gives the array up (GIVEN()).
+  static void Attach(vtkDataObject* data, vtkDoubleArray* positions, int first, int end, int total,
+    bool given = false);
 
   // The whole recording behind the data of `input` (the pipeline information of an input
   // connection), if it holds `steps` time steps of the data's `points` points; null
-  // otherwise. `first` and `total` say which joints the points are.
-  static vtkDoubleArray* Find(
-    vtkInformation* input, long long steps, long long points, int& first, int& total);
+  // otherwise. `first` and `total` say which joints the points are; `given`, when not null,
+  // whether the consumer of `input` may keep the array and change it (GIVEN()).
+  static vtkDoubleArray* Find(vtkInformation* input, long long steps, long long points, int& first,
+    int& total, bool* given = nullptr);
+  // Takes a given recording (GIVEN()) away from the data of `input`: consumers after this
+  // one find none, and take the time steps one by one.
+  static void Claim(vtkInformation* input);
 };
 
 #endif

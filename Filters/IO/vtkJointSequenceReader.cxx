@@ -89,6 +89,9 @@ struct vtkJointSequenceReader::Internals
   // Every time step, also given whole to the consumers that need them all at once
   // (vtkJointRecordingKeys), so they take the recording in one execution.
   vtkSmartPointer<vtkDoubleArray> Positions;
+  // Whether Positions were handed over since the file was read (HandOverRecording): once
+  // only, the positions read again being kept for the consumers that ask next.
+  bool HandedOver = false;
   std::vector<std::pair<std::size_t, std::size_t>> Bones; // joint indices of the file
   vtkSmartPointer<vtkStringArray> TimeUnit;
   // MetadataKeys, the values, then SourceFile (a C3D read): made once, shared by every step.
@@ -105,6 +108,36 @@ struct vtkJointSequenceReader::Internals
   vtkSmartPointer<vtkStringArray> LengthUnit;
   vtkSmartPointer<vtkCellArray> PieceVertices;
   vtkSmartPointer<vtkCellArray> PieceBones;
+
+  // The recording of the reader's files, its times in seconds; throws jitter::Error or
+  // jitter::Stopped.
+  jitter::JointTable Read(vtkJointSequenceReader* self) const
+  {
+    const std::string file = self->GetFileName();
+    const jitter::Progress progress =
+      this->Execution.Stage("Reading " + file.substr(file.find_last_of("/\\") + 1), 0.0, 1.0);
+    jitter::JointTable table;
+    if (this->MoreFiles.empty())
+    {
+      table = jitter::ReadJointTableFile(file, &progress);
+    }
+    else
+    {
+      std::vector<std::string> files{ file };
+      files.insert(files.end(), this->MoreFiles.begin(), this->MoreFiles.end());
+      table = jitter::ReadFrameFiles(files, &progress);
+    }
+    progress.Report(1.0, 1.0);
+    // The property's values: auto, then the core's table of units in order.
+    const int unit = self->GetTimeUnit();
+    jitter::ConvertTimes(table,
+      unit == vtkJointSequenceReader::AUTO ? "auto" : jitter::TimeUnitTable[unit - 1].Name, file);
+    if (self->GetTreatNotTrackedAsMissing())
+    {
+      jitter::TreatNotTrackedAsMissing(table);
+    }
+    return table;
+  }
 
   void SelectPiece(int piece, int pieces)
   {
@@ -255,6 +288,7 @@ int vtkJointSequenceReader::RequestInformation(
   internal.Table = jitter::JointTable();
   internal.Bones.clear();
   internal.Positions = nullptr;
+  internal.HandedOver = false;
   internal.TextFields.clear();
   internal.Piece = -1;
   // Nothing of an earlier file is announced while this one is read, or if it is refused.
@@ -282,24 +316,7 @@ int vtkJointSequenceReader::RequestInformation(
   }
   try
   {
-    const std::string file = this->FileName;
-    const jitter::Progress progress =
-      internal.Execution.Stage("Reading " + file.substr(file.find_last_of("/\\") + 1), 0.0, 1.0);
-    if (internal.MoreFiles.empty())
-    {
-      internal.Table = jitter::ReadJointTableFile(file, &progress);
-    }
-    else
-    {
-      std::vector<std::string> files{ file };
-      files.insert(files.end(), internal.MoreFiles.begin(), internal.MoreFiles.end());
-      internal.Table = jitter::ReadFrameFiles(files, &progress);
-    }
-    progress.Report(1.0, 1.0);
-    // The property's values: auto, then the core's table of units in order.
-    jitter::ConvertTimes(internal.Table,
-      this->TimeUnit == AUTO ? "auto" : jitter::TimeUnitTable[this->TimeUnit - 1].Name,
-      this->FileName);
+    internal.Table = internal.Read(this);
   }
   catch (const jitter::Error& error)
   {
@@ -320,10 +337,6 @@ int vtkJointSequenceReader::RequestInformation(
     return 1;
   }
   jitter::JointTable& table = internal.Table;
-  if (this->TreatNotTrackedAsMissing)
-  {
-    jitter::TreatNotTrackedAsMissing(table);
-  }
   internal.Positions = PositionArray(table.Positions); // kept once, in the array
 
   internal.LengthUnit = vtkSmartPointer<vtkStringArray>::New();
@@ -375,6 +388,11 @@ int vtkJointSequenceReader::RequestData(
   if (!internal.Loaded)
   {
     output->Initialize(); // RequestInformation has reported why
+    return 1;
+  }
+  if (!internal.Positions && !this->ReadPositionsAgain())
+  {
+    output->Initialize();
     return 1;
   }
   const jitter::JointTable& table = internal.Table;
@@ -433,10 +451,53 @@ int vtkJointSequenceReader::RequestData(
   // them is taken step by step.
   if (table.TrackingStates.empty())
   {
+    // Handed over, the whole recording is its consumer's, which corrects it where it is
+    // instead of copying it; the file is read again if the reader is asked again.
+    const bool give = this->HandOverRecording && !internal.HandedOver && internal.FirstJoint == 0 &&
+                      internal.EndJoint == table.Joints();
     vtkJointRecordingKeys::Attach(output, internal.Positions, static_cast<int>(internal.FirstJoint),
-      static_cast<int>(internal.EndJoint), static_cast<int>(table.Joints()));
+      static_cast<int>(internal.EndJoint), static_cast<int>(table.Joints()), give);
+    if (give)
+    {
+      internal.Positions = nullptr;
+      internal.HandedOver = true;
+    }
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkJointSequenceReader::ReadPositionsAgain()
+{
+  Internals& internal = *this->Internal;
+  try
+  {
+    jitter::JointTable again = internal.Read(this);
+    if (again.Times != internal.Table.Times || again.JointNames != internal.Table.JointNames)
+    {
+      vtkErrorMacro(<< this->FileName
+                    << ": the file has changed since it was opened (its poses or joints differ): "
+                       "open it again");
+      return false;
+    }
+    internal.Positions = PositionArray(again.Positions);
+    return true;
+  }
+  catch (const jitter::Error& error)
+  {
+    vtkErrorMacro(<< error.what());
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+  }
+  catch (const jitter::Stopped&)
+  {
+    internal.Execution.MarkStopped();
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< this->FileName << ": not enough memory to read the file");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -448,6 +509,7 @@ void vtkJointSequenceReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConnectSkeleton: " << this->ConnectSkeleton << "\n";
   os << indent << "TreatNotTrackedAsMissing: " << this->TreatNotTrackedAsMissing << "\n";
   os << indent << "TimeUnit: " << this->TimeUnit << "\n";
+  os << indent << "HandOverRecording: " << this->HandOverRecording << "\n";
   os << indent << "NumberOfPoses: " << this->GetNumberOfPoses() << "\n";
   os << indent << "NumberOfJoints: " << this->GetNumberOfJoints() << "\n";
 }

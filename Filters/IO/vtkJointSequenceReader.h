@@ -99,6 +99,20 @@ public:
   vtkGetMacro(TimeUnit, int);
   ///@}
 
+  ///@{
+  /**
+   * For a pipeline whose reader feeds one consumer once (jitter-correct): the whole
+   * recording the output carries (vtkJointRecordingKeys) is handed over, and the first
+   * consumer that needs it whole (the filter, the writer) takes it and works on it in
+   * place, instead of copying it beside the reader's own: one full-size buffer fewer.
+   * Asked for a time step again, the reader reads its file again. Off by default: in an
+   * interactive pipeline the reader keeps the recording for any number of consumers.
+   */
+  vtkSetMacro(HandOverRecording, vtkTypeBool);
+  vtkGetMacro(HandOverRecording, vtkTypeBool);
+  vtkBooleanMacro(HandOverRecording, vtkTypeBool);
+  ///@}
+
   /**
    * Whether the file looks like a joint table (used by ParaView to pick the reader).
    */
@@ -133,10 +147,15 @@ protected:
   vtkTypeBool ConnectSkeleton = 1;
   vtkTypeBool TreatNotTrackedAsMissing = 0;
   int TimeUnit = AUTO;
+  vtkTypeBool HandOverRecording = 0;
 
 private:
   vtkJointSequenceReader(const vtkJointSequenceReader&) = delete;
   void operator=(const vtkJointSequenceReader&) = delete;
+
+  // The positions once more, after they were given up to a consumer (vtkJointRecordingKeys
+  // GIVEN()); false, having said why, when the file cannot be read or has changed.
+  bool ReadPositionsAgain();
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

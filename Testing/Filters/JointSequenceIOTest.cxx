@@ -8,9 +8,11 @@
 #include "PipelineTestUtilities.h"
 #include "TemporaryFolder.h"
 #include "vtkJitterCorrectionFilter.h"
+#include "vtkJointRecordingKeys.h"
 #include "vtkJointSequenceReader.h"
 #include "vtkJointSequenceWriter.h"
 
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
@@ -598,4 +600,94 @@ TEST(JointSequenceIO, PropertyChangesOnAWholeRecordingStartFromTheInput)
         << "pose " << p;
     }
   }
+}
+
+namespace
+{
+// Every step's corrected points of `filter`, and its corrected-points total.
+std::vector<double> CorrectedSteps(
+  vtkJitterCorrectionFilter* filter, const double* times, int steps)
+{
+  std::vector<double> all;
+  for (int s = 0; s < steps; ++s)
+  {
+    filter->UpdateTimeStep(times[s]);
+    vtkPoints* points = filter->GetOutput()->GetPoints();
+    for (vtkIdType p = 0; points && p < points->GetNumberOfPoints(); ++p)
+    {
+      const double* xyz = points->GetPoint(p);
+      all.insert(all.end(), xyz, xyz + 3);
+    }
+  }
+  return all;
+}
+} // namespace
+
+// Handed over (jitter-correct's pipeline), the recording is the filter's: it corrects it
+// where it is, with the same result as from a copy beside the reader's. The reader keeps
+// nothing of it: a second consumer takes the steps one by one, the reader reading the file
+// once more for them, and a file changed since it was opened is refused, not mixed in.
+TEST(JointSequenceReader, AHandedOverRecordingIsCorrectedWhereItIsAndReadAgainWhenAsked)
+{
+  const TemporaryFolder folder;
+  const std::string path = folder.File("take.tsv");
+  jitter_testing::WriteFileBytes(path, jitter_testing::ReadFileBytes(GoldenInput()));
+
+  vtkNew<vtkJointSequenceReader> kept;
+  kept->SetFileName(path.c_str());
+  vtkNew<vtkJitterCorrectionFilter> fromCopy;
+  fromCopy->SetInputConnection(kept->GetOutputPort());
+  kept->UpdateInformation();
+  vtkInformation* info = kept->GetOutputInformation(0);
+  const int steps = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  const std::vector<double> times(info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS()),
+    info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) + steps);
+  const std::vector<double> expected = CorrectedSteps(fromCopy, times.data(), steps);
+  ASSERT_EQ(expected.size(), static_cast<std::size_t>(steps) * 5 * 3);
+  fromCopy->SetVelocityThreshold(0.5);
+  const std::vector<double> expectedAtHalf = CorrectedSteps(fromCopy, times.data(), steps);
+  ASSERT_NE(expectedAtHalf, expected);
+
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->HandOverRecordingOn();
+  vtkNew<jitter_testing::ExecutionCounter> executions;
+  reader->AddObserver(vtkCommand::StartEvent, executions);
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  EXPECT_EQ(CorrectedSteps(filter, times.data(), steps), expected);
+  EXPECT_EQ(executions->Count, 1);
+  // Taken: the reader's output no longer carries it.
+  EXPECT_FALSE(reader->GetOutput()->GetInformation()->Has(vtkJointRecordingKeys::POSITIONS()));
+  // A property change puts the input back from what the correction changed.
+  filter->SetVelocityThreshold(0.5);
+  EXPECT_EQ(CorrectedSteps(filter, times.data(), steps), expectedAtHalf);
+  filter->SetVelocityThreshold(1.0);
+  EXPECT_EQ(CorrectedSteps(filter, times.data(), steps), expected);
+  EXPECT_EQ(executions->Count, 1);
+
+  vtkNew<vtkJitterCorrectionFilter> second;
+  second->SetInputConnection(reader->GetOutputPort());
+  EXPECT_EQ(CorrectedSteps(second, times.data(), steps), expected);
+  EXPECT_GT(executions->Count, 1); // step by step from the reader, which read the file again
+
+  // Handed over again by a new reader; then the file changes before it is asked again.
+  vtkNew<vtkJointSequenceReader> another;
+  another->SetFileName(path.c_str());
+  another->HandOverRecordingOn();
+  vtkNew<vtkJitterCorrectionFilter> third;
+  third->SetInputConnection(another->GetOutputPort());
+  third->UpdateTimeStep(times[0]);
+  std::string text = jitter_testing::ReadFileBytes(path);
+  text.insert(text.find('\n', text.find("Timestamp")) + 1,
+    "-1\t0\t0\t0\t0\t0\t0\t0\t0\t0\t0\t0\t0\t0\t0\t0\n");
+  jitter_testing::WriteFileBytes(path, text);
+  vtkNew<jitter_testing::MessageObserver> messages;
+  another->AddObserver(vtkCommand::ErrorEvent, messages);
+  another->UpdateTimeStep(times[7]);
+  ASSERT_EQ(messages->Errors.size(), 1u);
+  EXPECT_NE(messages->Errors[0].find(path + ": the file has changed since it was opened"),
+    std::string::npos)
+    << messages->Errors[0];
+  EXPECT_EQ(another->GetOutput()->GetNumberOfPoints(), 0);
 }
