@@ -58,6 +58,7 @@ void vtkGatheredRecording::Forget()
   this->PointArrays.clear();
   this->Source = nullptr;
   this->Whole = false;
+  this->HandedOver = false;
   this->Undo = jitter::UndoLog();
   this->UndoBySample.clear();
   this->UndoSorted = false;
@@ -125,8 +126,10 @@ bool vtkGatheredRecording::Gather(
   {
     return true;
   }
-  // The whole recording may come with the first step: then it is taken at once.
-  if (step == 0 && this->TakeWhole(info))
+  // The whole recording may come with the first step: then it is taken at once. A producer
+  // that handed its own over to a consumer before has none at the step it still holds,
+  // and reads it again for the next.
+  if (step <= 1 && this->TakeWhole(info))
   {
     return true;
   }
@@ -209,6 +212,7 @@ bool vtkGatheredRecording::TakeWhole(vtkInformation* input)
     // changes kept in the undo log, as for a recording taken step by step. No copy of the
     // whole recording is made, nor its pages given.
     this->Positions = all;
+    this->HandedOver = true;
     vtkJointRecordingKeys::Claim(input);
     return true;
   }

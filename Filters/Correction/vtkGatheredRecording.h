@@ -75,6 +75,9 @@ public:
   /// back into the positions, given the labels of the last correction (IsChanged()): it
   /// may run twice, copying an original over an original.
   jitter::UndoLog* UndoLogToFill();
+  /// Whether the positions are the producer's own array, given up to this consumer
+  /// (vtkJointRecordingKeys GIVEN()): without an undo log, nothing else holds the originals.
+  bool IsHandedOver() const { return this->HandedOver; }
   void KeepUndo(jitter::UndoLog& entries);
   void Restore(const std::vector<std::uint8_t>& labels);
   /// The input's positions at `step`, 3 per joint, as they were before the correction
@@ -92,7 +95,8 @@ private:
   bool Fail(const std::string& why);
 
   // Gathering.
-  bool Whole = false; // the recording came whole with the first step
+  bool Whole = false;      // the recording came whole with the first step
+  bool HandedOver = false; // ... and is the producer's array, given up
   bool Gathering = false;
   bool Complete = false;
   std::size_t NextStep = 0;

@@ -256,6 +256,9 @@ struct vtkJitterCorrectionFilter::Internals
   vtkSmartPointer<vtkTable> SpeedTable; // what output port 2 shows
   vtkIdType JointOffset = 0;            // of this process's first joint in the recording
   jitter::Counts Totals;
+  // A handed-over recording corrected without an undo log (nothing asks for the input
+  // positions): another correction takes the input again from upstream.
+  bool NoOriginals = false;
   // The input's metadata with this correction recorded (MetadataKeys and processing_steps),
   // put over the input's own arrays of those names in every output step.
   std::vector<vtkSmartPointer<vtkStringArray>> History;
@@ -270,6 +273,7 @@ struct vtkJitterCorrectionFilter::Internals
     this->Labels.clear();
     this->Missing.clear();
     this->Settled = false;
+    this->NoOriginals = false;
   }
 
   // The names of the joints this process holds, the first being joint `offset` of the
@@ -378,6 +382,10 @@ int vtkJitterCorrectionFilter::RequestUpdateExtent(
     internal.ForgetInput();
     internal.Piece = piece;
     internal.Pieces = pieces;
+  }
+  if (internal.NoOriginals && (!internal.Settled || this->GetMTime() > internal.SettledMTime))
+  {
+    internal.ForgetInput(); // corrected in place, its originals kept nowhere: taken again
   }
   if (!internal.Temporal || !internal.TimesError.empty())
   {
@@ -586,7 +594,12 @@ bool vtkJitterCorrectionFilter::Correct()
   const vtkIdType joints = recording.GetNumberOfJoints();
   const auto samples = poses * static_cast<std::size_t>(joints);
   double* positions = recording.GetPositions();
-  const bool logUndo = recording.UndoLogToFill() != nullptr;
+  // A recording handed over by its producer is this filter's alone: unless the input
+  // positions are shown (KeepInputPositions), its originals are not kept (for the hour, a
+  // log of a third of its size), and a property change takes it again from upstream.
+  const bool logUndo =
+    recording.UndoLogToFill() != nullptr && (!recording.IsHandedOver() || this->KeepInputPositions);
+  internal.NoOriginals = internal.NoOriginals || (recording.UndoLogToFill() && !logUndo);
   vtkSMPThreadLocal<jitter::UndoLog> undo;
   try
   {

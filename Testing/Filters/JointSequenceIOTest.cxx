@@ -659,17 +659,39 @@ TEST(JointSequenceReader, AHandedOverRecordingIsCorrectedWhereItIsAndReadAgainWh
   EXPECT_EQ(executions->Count, 1);
   // Taken: the reader's output no longer carries it.
   EXPECT_FALSE(reader->GetOutput()->GetInformation()->Has(vtkJointRecordingKeys::POSITIONS()));
-  // A property change puts the input back from what the correction changed.
+  // Corrected in place without an undo log, its originals are nowhere: a property change
+  // takes the recording again, the reader reading its file once more (and keeping it).
   filter->SetVelocityThreshold(0.5);
   EXPECT_EQ(CorrectedSteps(filter, times.data(), steps), expectedAtHalf);
+  EXPECT_EQ(executions->Count, 2);
   filter->SetVelocityThreshold(1.0);
   EXPECT_EQ(CorrectedSteps(filter, times.data(), steps), expected);
-  EXPECT_EQ(executions->Count, 1);
+  EXPECT_EQ(executions->Count, 2); // a kept copy now, put back from the undo log
 
   vtkNew<vtkJitterCorrectionFilter> second;
   second->SetInputConnection(reader->GetOutputPort());
   EXPECT_EQ(CorrectedSteps(second, times.data(), steps), expected);
-  EXPECT_GT(executions->Count, 1); // step by step from the reader, which read the file again
+  EXPECT_EQ(executions->Count, 3); // the first step, which carries the whole recording
+
+  // Shown beside the input positions, the originals are kept: no reading again.
+  vtkNew<vtkJointSequenceReader> showing;
+  showing->SetFileName(path.c_str());
+  showing->HandOverRecordingOn();
+  vtkNew<jitter_testing::ExecutionCounter> reads;
+  showing->AddObserver(vtkCommand::StartEvent, reads);
+  vtkNew<vtkJitterCorrectionFilter> beside;
+  beside->SetInputConnection(showing->GetOutputPort());
+  beside->KeepInputPositionsOn();
+  EXPECT_EQ(CorrectedSteps(beside, times.data(), steps), expected);
+  beside->UpdateTimeStep(times[5]);
+  auto* input =
+    vtkDataArray::SafeDownCast(beside->GetOutput()->GetPointData()->GetArray("InputPosition"));
+  ASSERT_NE(input, nullptr);
+  kept->UpdateTimeStep(times[5]);
+  EXPECT_EQ(input->GetTuple3(0)[1], kept->GetOutput()->GetPoint(0)[1]);
+  beside->SetVelocityThreshold(0.5);
+  EXPECT_EQ(CorrectedSteps(beside, times.data(), steps), expectedAtHalf);
+  EXPECT_EQ(reads->Count, 1);
 
   // Handed over again by a new reader; then the file changes before it is asked again.
   vtkNew<vtkJointSequenceReader> another;
