@@ -209,8 +209,8 @@ bool vtkGatheredRecording::TakeWhole(vtkInformation* input)
   if (given && first == 0 && total == this->Joints)
   {
     // Given up by the producer: corrected where it is, the originals of what a correction
-    // changes kept in the undo log, as for a recording taken step by step. No copy of the
-    // whole recording is made, nor its pages given.
+    // changes kept, when they are needed, in the undo log, as for a recording taken step by
+    // step (IsHandedOver()). No copy of the whole recording is made, nor its pages given.
     this->Positions = all;
     this->HandedOver = true;
     vtkJointRecordingKeys::Claim(input);

@@ -470,6 +470,7 @@ int vtkJointSequenceReader::RequestData(
 bool vtkJointSequenceReader::ReadPositionsAgain()
 {
   Internals& internal = *this->Internal;
+  const auto stages = internal.Execution.Stages();
   try
   {
     jitter::JointTable again = internal.Read(this);
