@@ -247,6 +247,10 @@ int main(int argc, char* argv[])
   filter->SetCorrectJumps(options.CorrectJumps);
   filter->SetLengthUnit(options.LengthUnit);
   filter->SetTreatZerosAsMissing(options.ZerosMissing);
+  // Only what is printed or written is made: never the list of artifacts, the speeds only
+  // when asked for.
+  filter->ListArtifactsOff();
+  filter->SetSummarizeSpeeds(!options.SpeedPercentiles.empty());
   const std::string problem = ChooseJoints(options, reader, filter);
   if (!problem.empty())
   {

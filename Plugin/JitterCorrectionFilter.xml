@@ -151,6 +151,28 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="ListArtifacts"
+                         command="SetListArtifacts"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Whether the second output lists the artifacts, a row each (on/off). Off, the list has its columns and no rows: a very dirty hour has millions of artifacts, and their list takes as long to make as the correction itself.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SummarizeSpeeds"
+                         command="SetSummarizeSpeeds"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Whether the third output sums up each joint's input speeds (percentiles, steps above the threshold) to help choosing thresholds (on/off). Off, the table has its columns and no rows, and no speed is measured.
+        </Documentation>
+      </IntVectorProperty>
+
       <StringVectorProperty name="JointInfo"
                             information_only="1">
         <ArraySelectionInformationHelper attribute_name="Joint"/>
@@ -211,6 +233,8 @@
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="KeepInputPositions"/>
+        <Property name="ListArtifacts"/>
+        <Property name="SummarizeSpeeds"/>
       </PropertyGroup>
 
       <Hints>

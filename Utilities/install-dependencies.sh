@@ -21,7 +21,7 @@ packages=(
   default-libmysqlclient-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libtheora-dev libtbb-dev
   libpython3-dev mpi-default-dev mpi-default-bin tcl-dev tk-dev
-  nlohmann-json3-dev libsimdjson-dev libzip-dev libmatio-dev
+  nlohmann-json3-dev libsimdjson-dev libzip-dev libmatio-dev libfmt-dev
   python3-numpy python3-scipy python3-openpyxl
   xvfb xauth
 )

@@ -35,4 +35,20 @@ void AdviseHugePages(const void* data, std::size_t bytes, char** first, char** e
   }
 }
 
+void PopulatePages(const void* data, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  constexpr std::uintptr_t Page = 4096;
+  const auto start = reinterpret_cast<std::uintptr_t>(data) / Page * Page;
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(data) + bytes;
+  if (bytes > 0)
+  {
+    ::madvise(reinterpret_cast<void*>(start), end - start, MADV_POPULATE_WRITE);
+  }
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
 } // namespace jitter

@@ -18,6 +18,13 @@ constexpr std::size_t HugePageBytes = std::size_t(2) << 20;
 void AdviseHugePages(
   const void* data, std::size_t bytes, char** first = nullptr, char** end = nullptr);
 
+// Makes the pages of [data, data + bytes) present and writable now (Linux's
+// MADV_POPULATE_WRITE), the kernel clearing them on the calling thread: called from several
+// threads on parts of a new buffer, its pages are cleared on every core at once instead of
+// one at a time by whichever thread first writes there. The contents do not change;
+// nothing happens where the system has no such advice.
+void PopulatePages(const void* data, std::size_t bytes);
+
 } // namespace jitter
 
 #endif

@@ -97,6 +97,23 @@ struct EventRun
   std::vector<jitter::Event> Events;
 };
 
+// Makes the pages of a new buffer present on the SMP threads, 4 MB each (HugePages.h): the
+// kernel clears them on every core rather than on the one thread that writes first.
+void PopulateOnThreads(void* data, std::size_t bytes)
+{
+  constexpr std::size_t Piece = 2 * jitter::HugePageBytes;
+  char* const begin = static_cast<char*>(data);
+  vtkSMPTools::For(0, static_cast<vtkIdType>((bytes + Piece - 1) / Piece), 1,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType p = first; p < last; ++p)
+      {
+        const std::size_t from = static_cast<std::size_t>(p) * Piece;
+        jitter::PopulatePages(begin + from, std::min(Piece, bytes - from));
+      }
+    });
+}
+
 // `array`, named and sized for `rows` rows, as a new column of `table`.
 template<typename Array>
 vtkSmartPointer<Array> AddColumn(
@@ -619,15 +636,18 @@ bool vtkJitterCorrectionFilter::Correct()
         bytes->reserve(samples);
         jitter::AdviseHugePages(bytes->data(), samples);
       }
+      PopulateOnThreads(bytes->data(), samples);
       bytes->assign(samples, 0);
     }
     internal.MetresPerUnit = parameters.MetresPerUnit;
-    internal.Speeds.assign(static_cast<std::size_t>(joints), jitter::SpeedSummary{});
+    const bool summarize = this->SummarizeSpeeds != 0;
+    internal.Speeds.assign(
+      summarize ? static_cast<std::size_t>(joints) : 0, jitter::SpeedSummary{});
     const bool speedsKept = internal.SpeedCacheValid &&
                             internal.SpeedCacheScale == parameters.MetresPerUnit &&
                             internal.SpeedCacheZeros == parameters.TreatZerosAsMissing &&
                             internal.SpeedCache.size() == static_cast<std::size_t>(joints);
-    if (!speedsKept)
+    if (!speedsKept && summarize)
     {
       internal.SpeedCacheValid = false;
       internal.SpeedCache.assign(static_cast<std::size_t>(joints), jitter::JointSpeeds{});
@@ -667,7 +687,7 @@ bool vtkJitterCorrectionFilter::Correct()
           return true;
         });
       // The speeds of the input, while the block is as it came.
-      if (!speedsKept)
+      if (!speedsKept && summarize)
       {
         jitter::SummarizeSpeeds(internal.Times.data(), poses, static_cast<std::size_t>(joints),
           positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
@@ -679,7 +699,7 @@ bool vtkJitterCorrectionFilter::Correct()
       std::vector<double> throughBlock(
         static_cast<std::size_t>(end - begin), std::numeric_limits<double>::quiet_NaN());
       bool anyThrough = false;
-      for (vtkIdType j = begin; j < end; ++j)
+      for (vtkIdType j = begin; summarize && j < end; ++j)
       {
         const auto joint = static_cast<std::size_t>(j);
         const double threshold =
@@ -718,7 +738,8 @@ bool vtkJitterCorrectionFilter::Correct()
       run.FirstJoint = begin;
       counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
         static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-        logUndo ? &undo.Local() : nullptr, &run.Events, sequential ? &progress : &own);
+        logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &run.Events : nullptr,
+        sequential ? &progress : &own);
     };
     if (sequential)
     {
@@ -770,7 +791,8 @@ bool vtkJitterCorrectionFilter::Correct()
       blocks.push_back(std::move(run.Events));
     }
     internal.Events = jitter::MergeEventRuns(blocks);
-    internal.SpeedCacheValid = true;
+    // Kept from before, or measured now; else not there.
+    internal.SpeedCacheValid = speedsKept || summarize;
     internal.SpeedCacheScale = parameters.MetresPerUnit;
     internal.SpeedCacheZeros = parameters.TreatZerosAsMissing;
     const std::string unrecorded =
@@ -1189,6 +1211,8 @@ void vtkJitterCorrectionFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LengthUnit: " << this->LengthUnit << "\n";
   os << indent << "TreatZerosAsMissing: " << this->TreatZerosAsMissing << "\n";
   os << indent << "KeepInputPositions: " << this->KeepInputPositions << "\n";
+  os << indent << "ListArtifacts: " << this->ListArtifacts << "\n";
+  os << indent << "SummarizeSpeeds: " << this->SummarizeSpeeds << "\n";
   os << indent << "NumberOfCorrections: " << this->NumberOfCorrections << "\n";
   for (const jitter::JointChoices::Entry& e : this->Internal->Choices.Parameters())
   {

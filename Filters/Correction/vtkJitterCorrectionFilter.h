@@ -189,6 +189,29 @@ public:
 
   ///@{
   /**
+   * Whether output port 1 lists the artifacts, a row each (on by default). Off, the table
+   * has its columns and no rows, and the events are neither kept nor merged: for a program
+   * that never looks at the list, which on a very dirty hour has millions of rows (VTK
+   * makes every output port at once, so the list cannot wait until it is asked for).
+   */
+  vtkSetMacro(ListArtifacts, vtkTypeBool);
+  vtkGetMacro(ListArtifacts, vtkTypeBool);
+  vtkBooleanMacro(ListArtifacts, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Whether output port 2 sums up each joint's input speeds (percentiles, steps above the
+   * threshold; on by default). Off, the table has its columns and no rows, and no speed is
+   * measured or sorted.
+   */
+  vtkSetMacro(SummarizeSpeeds, vtkTypeBool);
+  vtkGetMacro(SummarizeSpeeds, vtkTypeBool);
+  vtkBooleanMacro(SummarizeSpeeds, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Unit of the input coordinates. AUTO (default) takes the string field-data array
    * `LengthUnit` of the input ("m", "cm" or "mm") when there is one, else metres.
    */
@@ -271,6 +294,8 @@ protected:
   int LengthUnit = AUTO;
   vtkTypeBool TreatZerosAsMissing = 0;
   vtkTypeBool KeepInputPositions = 0;
+  vtkTypeBool ListArtifacts = 1;
+  vtkTypeBool SummarizeSpeeds = 1;
   int NumberOfCorrections = 0;
   vtkSmartPointer<vtkMultiProcessController> Controller;
 

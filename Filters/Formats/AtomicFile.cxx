@@ -129,7 +129,7 @@ const std::string& AtomicFile::Path() const
   return this->Internal->Path;
 }
 
-void AtomicFile::WriteText(const std::string& text)
+void AtomicFile::WriteText(std::string_view text)
 {
   if (text.size() < FlushSize)
   {

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace jitter
 {
@@ -26,7 +27,7 @@ public:
   std::string& Pending();
   void Wrote();
   // Appends text that is already formatted.
-  void WriteText(const std::string& text);
+  void WriteText(std::string_view text);
   // Replaces bytes already written, from `offset` on: for a format whose first bytes say
   // what follows (a C3D's header), written once the rest is.
   void WriteAt(std::size_t offset, const std::string& bytes);

@@ -11,6 +11,7 @@ add_library(JitterCorrectionFormats STATIC
   FrameFolder.cxx
   JointTable.cxx
   MetadataValue.cxx
+  ShortestNumber.cxx
   Skeleton.cxx
   TableText.cxx
   TextEncoding.cxx

@@ -15,6 +15,7 @@
 #include "JitterError.h"
 #include "JsonLayout.h"
 #include "MetadataValue.h"
+#include "ShortestNumber.h"
 #include "TextEncoding.h"
 #include "Units.h"
 
@@ -910,10 +911,11 @@ JointTable ReadJson(FormatInput& input)
 
 // Python's repr of a float, which json.dumps writes: the shortest round-trip digits, with
 // ".0" after a whole number in positional form.
-char* AppendPythonNumber(char* at, char* end, double value)
+// `at` has ShortestNumberRoom bytes, and 2 more for the ".0".
+char* AppendPythonNumber(char* at, double value)
 {
   char* const start = at;
-  at = std::to_chars(at, end, value).ptr;
+  at = WriteShortest(at, value);
   bool plain = true;
   for (char* c = start; c < at; ++c)
   {
@@ -955,7 +957,7 @@ void AppendJsonPose(std::string& out, const std::vector<std::string>& quotedName
 {
   const std::size_t joints = quotedNames.size();
   out += "{\"Bodies\": [{\"Joints\": [";
-  char buffer[32];
+  char buffer[ShortestNumberRoom + 2];
   for (std::size_t j = 0; j < joints; ++j)
   {
     if (j > 0)
@@ -976,7 +978,7 @@ void AppendJsonPose(std::string& out, const std::vector<std::string>& quotedName
       }
       else
       {
-        out.append(buffer, AppendPythonNumber(buffer, buffer + sizeof(buffer), value));
+        out.append(buffer, AppendPythonNumber(buffer, value));
       }
     }
     out += '}';
@@ -989,7 +991,7 @@ void AppendJsonPose(std::string& out, const std::vector<std::string>& quotedName
     out += '}';
   }
   out += "]}], \"Timestamp\": ";
-  out.append(buffer, AppendPythonNumber(buffer, buffer + sizeof(buffer), time));
+  out.append(buffer, AppendPythonNumber(buffer, time));
   out += '}';
 }
 

@@ -8,6 +8,7 @@
 #include "FormatRegistry.h"
 #include "HugePages.h"
 #include "JitterError.h"
+#include "ShortestNumber.h"
 
 #include <algorithm>
 #include <cctype>
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <set>
 
 namespace jitter
@@ -439,6 +441,14 @@ private:
       }
       this->Text.SkipLineNumbers(line - (this->Text.LineNumber() + 1));
       this->Table.Times.resize(rows);
+      // The new rows' pages are cleared by the kernel on every thread before resize()
+      // writes its zeros there; within the room reserved, the vector does not move.
+      const std::size_t before = this->Table.Positions.size();
+      if (rows * width <= this->Table.Positions.capacity())
+      {
+        PopulatePagesInBlocks(
+          this->Table.Positions.data() + before, (rows * width - before) * sizeof(double));
+      }
       this->Table.Positions.resize(rows * width);
       RunBlocks(blocks.size(), [this, &blocks](std::size_t b) { this->ParseBlock(blocks[b]); });
       this->ReportFirstProblem(blocks);
@@ -480,14 +490,6 @@ private:
 
 namespace
 {
-
-void AppendNumber(std::string& out, double value)
-{
-  char buffer[32];
-  // Without a precision, to_chars writes the shortest representation that round-trips.
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out.append(buffer, result.ptr);
-}
 
 // Why a metadata line cannot be written, so that the reader would not give back this key
 // and value; empty when it can. The reader's own rules judge the line.
@@ -638,32 +640,55 @@ double PerSecondOf(const JointTable& table)
   return detail::PerSecondOfUnit(table.TimeUnit);
 }
 
-void AppendTime(std::string& out, double seconds, double perSecond)
+// The most a row of `count` coordinates takes, with the room the last number's writing
+// may touch past its end.
+std::size_t RowRoom(std::size_t count)
 {
-  AppendNumber(out, detail::TimeInFileUnit(seconds, perSecond));
+  return (count + 1) * (LongestShortestNumber + 1) + ShortestNumberRoom;
 }
 
-// The longest shortest-round-trip text of a double: "-2.2250738585072014e-308".
-constexpr std::size_t LongestNumber = 24;
+// Writes a row at `at`, which has RowRoom(count) bytes, and returns where it ends.
+char* FormatRow(char* at, double time, double perSecond, const double* coordinates,
+  std::size_t count, char delimiter)
+{
+  at = WriteShortest(at, detail::TimeInFileUnit(time, perSecond));
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    *at++ = delimiter;
+    at = WriteShortest(at, coordinates[i]);
+  }
+  *at++ = '\n';
+  return at;
+}
 
 void AppendRow(std::string& out, double time, double perSecond, const double* coordinates,
   std::size_t count, char delimiter)
 {
-  AppendTime(out, time, perSecond);
-  // Room for the longest numbers, written in place, then cut to what they took: one
-  // resize a row rather than an append a number.
+  // Room for the longest row, written in place, then cut to what it took.
   const std::size_t start = out.size();
-  out.resize(start + count * (LongestNumber + 1) + 1);
-  char* at = out.data() + start;
-  char* const end = out.data() + out.size();
-  for (std::size_t i = 0; i < count; ++i)
-  {
-    *at++ = delimiter;
-    at = std::to_chars(at, end, coordinates[i]).ptr;
-  }
-  *at++ = '\n';
-  out.resize(static_cast<std::size_t>(at - out.data()));
+  out.resize(start + RowRoom(count));
+  char* const end = FormatRow(out.data() + start, time, perSecond, coordinates, count, delimiter);
+  out.resize(static_cast<std::size_t>(end - out.data()));
 }
+
+// Text formatted by one block of rows: a buffer that is never cleared, since every byte
+// written out is formatted first.
+struct TextBlock
+{
+  std::unique_ptr<char[]> Data;
+  std::size_t Capacity = 0;
+  std::size_t Size = 0;
+
+  void Reserve(std::size_t bytes)
+  {
+    if (bytes > this->Capacity)
+    {
+      this->Data.reset(new char[bytes]);
+      this->Capacity = bytes;
+    }
+  }
+  std::string_view Text() const { return { this->Data.get(), this->Size }; }
+};
 
 bool EndsWith(const std::string& text, const std::string& suffix)
 {
@@ -702,8 +727,8 @@ public:
     // them at a time, so that the text held stays small.
     constexpr std::size_t BlockBytes = std::size_t(512) << 10;
     constexpr std::size_t BlocksPerBatch = 16;
-    const std::size_t rowsPerBlock =
-      std::max<std::size_t>(1, BlockBytes / ((LongestNumber + 1) * (count + 1)));
+    const std::size_t rowRoom = RowRoom(count);
+    const std::size_t rowsPerBlock = std::max<std::size_t>(1, BlockBytes / rowRoom);
     this->Blocks.resize(BlocksPerBatch);
     for (std::size_t done = 0; done < rows;)
     {
@@ -712,19 +737,21 @@ public:
       RunBlocks(blocks,
         [&, done](std::size_t b)
         {
-          std::string& text = this->Blocks[b];
-          text.clear();
+          TextBlock& block = this->Blocks[b];
           const std::size_t from = done + b * rowsPerBlock;
           const std::size_t to = std::min(done + batchRows, from + rowsPerBlock);
+          block.Reserve(rowsPerBlock * rowRoom);
+          char* at = block.Data.get();
           for (std::size_t r = from; r < to; ++r)
           {
-            AppendRow(
-              text, times[r], this->PerSecond, coordinates + r * stride, count, this->Delimiter);
+            at = FormatRow(
+              at, times[r], this->PerSecond, coordinates + r * stride, count, this->Delimiter);
           }
+          block.Size = static_cast<std::size_t>(at - block.Data.get());
         });
       for (std::size_t b = 0; b < blocks; ++b)
       {
-        this->File.WriteText(this->Blocks[b]);
+        this->File.WriteText(this->Blocks[b].Text());
       }
       done += batchRows;
     }
@@ -736,7 +763,7 @@ private:
   AtomicFile File;
   char Delimiter;
   double PerSecond;
-  std::vector<std::string> Blocks; // formatted rows, reused from batch to batch
+  std::vector<TextBlock> Blocks; // formatted rows, reused from batch to batch
 };
 
 bool ClaimsWideTable(std::string_view head)

@@ -18,6 +18,7 @@
 #include "Format.h"
 #include "JitterError.h"
 #include "MetadataValue.h"
+#include "ShortestNumber.h"
 
 #include <expat.h>
 #include <zip.h>
@@ -1524,8 +1525,8 @@ void AppendNumberCell(std::string& out, const std::string& reference, std::strin
 
 std::string ShortestText(double value)
 {
-  char buffer[32];
-  return std::string(buffer, std::to_chars(buffer, buffer + sizeof(buffer), value).ptr);
+  char buffer[ShortestNumberRoom];
+  return std::string(buffer, WriteShortest(buffer, value));
 }
 
 // A float as a number cell that openpyxl reads back as a float, not an int: with a
@@ -2066,7 +2067,7 @@ private:
     out += row;
     out += "\">";
     const double* coordinates = this->Coordinates.data() + pose * count;
-    char value[32];
+    char value[ShortestNumberRoom];
     for (std::size_t c = 0; c <= count; ++c)
     {
       const double v = c == 0 ? this->Times[pose] : coordinates[c - 1];
@@ -2085,7 +2086,7 @@ private:
       }
       else
       {
-        out.append(value, std::to_chars(value, value + sizeof(value), v).ptr);
+        out.append(value, WriteShortest(value, v));
       }
       out += "</v></c>";
     }

@@ -8,12 +8,16 @@
 #include "vtkJitterCorrectionFilter.h"
 #include "vtkJointSequenceReader.h"
 
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVariant.h"
 
 #include <gtest/gtest.h>
 
@@ -167,4 +171,110 @@ TEST(SpeedPercentilesPipeline, EmptyWhenTheRecordingIsRefused)
   filter->UpdateTimeStep(0.0);
   EXPECT_FALSE(messages->Errors.empty());
   EXPECT_EQ(vtkTable::SafeDownCast(filter->GetOutputDataObject(2))->GetNumberOfRows(), 0);
+}
+
+namespace
+{
+
+// Every value of every column of `table`, as text, row by row.
+std::vector<std::string> Cells(vtkTable* table)
+{
+  std::vector<std::string> cells;
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+  {
+    cells.emplace_back(table->GetColumnName(c));
+    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+    {
+      cells.push_back(table->GetValue(r, c).ToString());
+    }
+  }
+  return cells;
+}
+
+std::vector<std::string> ColumnNames(vtkTable* table)
+{
+  std::vector<std::string> names;
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+  {
+    names.emplace_back(table->GetColumnName(c));
+  }
+  return names;
+}
+
+} // namespace
+
+// The artifact list and the speed summary, each left out on request: their tables keep
+// their columns with no rows, the corrected recording is the same, and asked for again
+// they are what a new filter gives.
+TEST(SpeedPercentilesPipeline, TheArtifactListAndTheSpeedsAreMadeOnlyWhenAskedFor)
+{
+  const GoldenCase c = jitter_testing::LoadGoldenCases("default").front();
+  auto connect = [&c](vtkJointSequenceReader* reader, vtkJitterCorrectionFilter* filter)
+  {
+    reader->SetFileName(c.Input.c_str());
+    filter->SetInputConnection(reader->GetOutputPort());
+    filter->SetVelocityThreshold(c.VelocityThreshold);
+    filter->SetWindow(c.Window);
+  };
+  vtkNew<vtkJointSequenceReader> fullReader;
+  vtkNew<vtkJitterCorrectionFilter> full;
+  connect(fullReader, full);
+  EXPECT_EQ(full->GetListArtifacts(), 1);
+  EXPECT_EQ(full->GetSummarizeSpeeds(), 1);
+  full->UpdateTimeStep(0.0);
+  vtkTable* fullEvents = vtkTable::SafeDownCast(full->GetOutputDataObject(1));
+  vtkTable* fullSpeeds = vtkTable::SafeDownCast(full->GetOutputDataObject(2));
+  ASSERT_GT(fullEvents->GetNumberOfRows(), 0);
+  ASSERT_GT(fullSpeeds->GetNumberOfRows(), 0);
+
+  vtkNew<vtkJointSequenceReader> reader;
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  connect(reader, filter);
+  filter->ListArtifactsOff();
+  filter->SummarizeSpeedsOff();
+  vtkNew<jitter_testing::MessageObserver> messages;
+  filter->AddObserver(vtkCommand::ErrorEvent, messages);
+  const jitter::JointTable input = jitter::ReadJointTableFile(c.Input);
+  for (std::size_t step = 0; step < input.Poses(); step += input.Poses() / 7 + 1)
+  {
+    const double time = input.Times[step];
+    filter->UpdateTimeStep(time);
+    full->UpdateTimeStep(time);
+    ASSERT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+    vtkPolyData* lean = filter->GetOutput();
+    vtkPolyData* whole = full->GetOutput();
+    ASSERT_EQ(lean->GetNumberOfPoints(), whole->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < lean->GetNumberOfPoints(); ++p)
+    {
+      double a[3], b[3];
+      lean->GetPoint(p, a);
+      whole->GetPoint(p, b);
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_EQ(a[k], b[k]) << "step " << step << " point " << p;
+      }
+    }
+    for (const char* total : { "NumberOfJumps", "NumberOfTwitches", "NumberOfCorrectedPoints" })
+    {
+      EXPECT_EQ(lean->GetFieldData()->GetArray(total)->GetTuple1(0),
+        whole->GetFieldData()->GetArray(total)->GetTuple1(0))
+        << total;
+    }
+  }
+  vtkTable* events = vtkTable::SafeDownCast(filter->GetOutputDataObject(1));
+  vtkTable* speeds = vtkTable::SafeDownCast(filter->GetOutputDataObject(2));
+  EXPECT_EQ(events->GetNumberOfRows(), 0);
+  EXPECT_EQ(speeds->GetNumberOfRows(), 0);
+  EXPECT_EQ(ColumnNames(events), ColumnNames(fullEvents));
+  EXPECT_EQ(ColumnNames(speeds), ColumnNames(fullSpeeds));
+
+  // Asked for again: the same rows as the filter that always made them.
+  filter->ListArtifactsOn();
+  filter->UpdateTimeStep(0.0);
+  EXPECT_EQ(Cells(vtkTable::SafeDownCast(filter->GetOutputDataObject(1))), Cells(fullEvents));
+  EXPECT_EQ(vtkTable::SafeDownCast(filter->GetOutputDataObject(2))->GetNumberOfRows(), 0);
+  filter->SummarizeSpeedsOn();
+  filter->UpdateTimeStep(0.0);
+  EXPECT_EQ(Cells(vtkTable::SafeDownCast(filter->GetOutputDataObject(2))), Cells(fullSpeeds));
+  EXPECT_EQ(Cells(vtkTable::SafeDownCast(filter->GetOutputDataObject(1))), Cells(fullEvents));
 }

@@ -6,6 +6,7 @@ add_executable(JitterFormatsTests
   JointTableTest.cxx
   MatTest.cxx
   MetadataTest.cxx
+  ShortestNumberTest.cxx
   ToolboxJsonTest.cxx
   XlsxTest.cxx)
 target_link_libraries(JitterFormatsTests PRIVATE

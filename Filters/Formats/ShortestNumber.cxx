@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ShortestNumber.h"
+
+// Header-only (fmt::fmt-header-only): the digits' routine is compiled here, and the programs
+// load no library for it.
+#ifndef FMT_HEADER_ONLY
+#define FMT_HEADER_ONLY 1
+#endif
+#include <fmt/format.h>
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "digits are stored as words");
+static_assert(FMT_VERSION >= 90000 && FMT_VERSION < 110000,
+  "fmt::detail::dragonbox::to_decimal as fmt 9 and 10 have it");
+
+#include <algorithm>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+
+namespace jitter
+{
+
+namespace
+{
+
+constexpr char TwoDigits[] = "00010203040506070809"
+                             "10111213141516171819"
+                             "20212223242526272829"
+                             "30313233343536373839"
+                             "40414243444546474849"
+                             "50515253545556575859"
+                             "60616263646566676869"
+                             "70717273747576777879"
+                             "80818283848586878889"
+                             "90919293949596979899";
+
+constexpr std::uint64_t PowersOfTen[] = { 1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull,
+  1000000ull, 10000000ull, 100000000ull, 1000000000ull, 10000000000ull, 100000000000ull,
+  1000000000000ull, 10000000000000ull, 100000000000000ull, 1000000000000000ull,
+  10000000000000000ull, 100000000000000000ull, 1000000000000000000ull };
+
+// How many decimal digits v has (v < 10^18: a double's significand has at most 17).
+int DigitCount(std::uint64_t v)
+{
+  // log10(2) ~ 1233 / 4096 gives the count or one less.
+  const int bits = 64 - __builtin_clzll(v | 1);
+  const int guess = (bits * 1233) >> 12;
+  return guess + (v >= PowersOfTen[guess] ? 1 : 0);
+}
+
+// The 8 digits of v < 10^8 as the bytes of a word, the first digit in the lowest byte,
+// computed in the register: digits stored a byte or two at a time and read back as words
+// would stall the processor on every number.
+std::uint64_t EightDigitWord(std::uint32_t v)
+{
+  // Lanes of 32 bits hold the two halves of 4 digits, then lanes of 16 bits hold pairs,
+  // then bytes hold digits. A quotient by 100 of a value below 10^4 is (x * 10486) >> 20,
+  // by 10 of one below 100 is (x * 103) >> 10; what spills into the lane below is masked.
+  std::uint64_t x = (v / 10000) | (static_cast<std::uint64_t>(v % 10000) << 32);
+  std::uint64_t q = ((x * 10486) >> 20) & 0x0000007F0000007Full;
+  x = q | ((x - q * 100) << 16);
+  q = ((x * 103) >> 10) & 0x000F000F000F000Full;
+  x = q | ((x - q * 10) << 8);
+  return x + 0x3030303030303030ull;
+}
+
+void Store(char* at, std::uint64_t word)
+{
+  std::memcpy(at, &word, sizeof word); // the lowest byte first, on a little-endian machine
+}
+
+} // namespace
+
+char* WriteShortest(char* at, double value) noexcept
+{
+  char* const start = at;
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  constexpr std::uint64_t ExponentBits = 0x7ff0000000000000ull;
+  // Infinities and NaNs ("inf", "-nan", ...) as to_chars spells them.
+  if ((bits & ExponentBits) == ExponentBits)
+  {
+    return std::to_chars(at, at + LongestShortestNumber, value).ptr;
+  }
+  // The sign without a branch: half the numbers of a recording are negative, at random.
+  *at = '-';
+  at += bits >> 63;
+  if ((bits << 1) == 0)
+  {
+    *at = '0';
+    return at + 1;
+  }
+  // value = significand x 10^exponent, the significand as short as reading back allows.
+  const auto decimal = fmt::detail::dragonbox::to_decimal(value);
+  const std::uint64_t significand = decimal.significand;
+  const int exponent = decimal.exponent;
+  const int digits = DigitCount(significand);
+  const int scientificExponent = exponent + digits - 1;
+  const int magnitude = scientificExponent < 0 ? -scientificExponent : scientificExponent;
+  // d.ddde+XX, or one digit without the point.
+  const int scientificLength = digits + (digits > 1 ? 1 : 0) + 2 + (magnitude >= 100 ? 3 : 2);
+  const int fixedLength = exponent >= 0 ? digits + exponent
+                          : -exponent < digits
+                            ? digits + 1
+                            : 2 - exponent; // "0." and the zeros before the digits
+  if (fixedLength <= scientificLength && exponent > 0)
+  {
+    // An integer written with zeros after its significant digits: to_chars writes the
+    // double's exact decimal value there (above 2^53 the two differ), so it has the last word.
+    return std::to_chars(start, start + LongestShortestNumber, value).ptr;
+  }
+  // The digits, the first one leading whatever their count: one digit, then two words of
+  // eight (what follows the last digit is zeros, overwritten by the text after it or by the
+  // next number). Every piece is stored whole at its place; the decimal point is put in by
+  // storing the digits after it once more, a byte further on.
+  const std::uint64_t leading = significand * PowersOfTen[17 - digits];
+  const auto first = static_cast<char>('0' + leading / 10000000000000000ull);
+  const std::uint64_t rest = leading % 10000000000000000ull;
+  const std::uint64_t high = EightDigitWord(static_cast<std::uint32_t>(rest / 100000000u));
+  const std::uint64_t low = EightDigitWord(static_cast<std::uint32_t>(rest % 100000000u));
+  if (fixedLength <= scientificLength)
+  {
+    const int point = digits + exponent; // digits before the point; none when <= 0
+    if (exponent == 0 || point > 8)
+    {
+      // Integers, and numbers of more than 8 digits before the point: rare, branched.
+      at[0] = first;
+      Store(at + 1, high);
+      Store(at + 9, low);
+      if (exponent == 0)
+      {
+        return at + digits;
+      }
+      Store(at + point + 1, low >> (8 * (point - 9)));
+      at[point] = '.';
+      return at + digits + 1;
+    }
+    // Below 1 ("0.", 0-3 zeros, the digits: a longer text would lose to the scientific
+    // one) or with 1-8 digits before the point. Which of the two comes at random in a
+    // recording, so both are written by the same stores, their places and words chosen
+    // without a branch.
+    const bool belowOne = point <= 0;
+    std::memcpy(at, "0.000000", 8);
+    char* const digitsAt = belowOne ? at + 2 - point : at;
+    digitsAt[0] = first;
+    Store(digitsAt + 1, high);
+    Store(digitsAt + 9, low);
+    // Above 1, the digits after the point once more a byte further on, then the point;
+    // below 1, the same words again where they are, and the point where it is.
+    const int shift = belowOne ? 0 : 8 * (point - 1);
+    Store(belowOne ? digitsAt + 1 : at + point + 1, high >> shift);
+    Store(belowOne ? digitsAt + 9 : at + 10, low);
+    at[belowOne ? 1 : point] = '.';
+    return belowOne ? digitsAt + digits : at + digits + 1;
+  }
+  at[0] = first;
+  at[1] = '.';
+  Store(at + 2, high);
+  Store(at + 10, low);
+  at += digits > 1 ? digits + 1 : 1;
+  at[0] = 'e';
+  at[1] = scientificExponent < 0 ? '-' : '+';
+  at += 2;
+  int magnitudeLeft = magnitude;
+  if (magnitudeLeft >= 100)
+  {
+    *at++ = static_cast<char>('0' + magnitudeLeft / 100);
+    magnitudeLeft %= 100;
+  }
+  std::memcpy(at, TwoDigits + 2 * magnitudeLeft, 2);
+  return at + 2;
+}
+
+} // namespace jitter
