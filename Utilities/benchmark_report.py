@@ -137,6 +137,10 @@ def main():
                         ("ReadHourFile", "read the hour from a file"),
                         ("FormatHour", "format the hour as text in memory"),
                         ("WriteHourFile", "write the hour to a file (atomic)"),
+                        ("ParseHourOnTwoThreads", "parse the hour's text in memory, 2 threads"),
+                        ("ReadHourFileOnTwoThreads", "read the hour from a file, 2 threads"),
+                        ("WriteHourFileOnTwoThreads", "format and write the hour to a file on "
+                                                      "tmpfs (atomic), 2 threads"),
                         ("ReadHourC3d", "read the hour as a C3D file (float storage)"),
                         ("WriteHourNewC3d", "write the hour as a new C3D file"),
                         ("WriteHourOverSourceC3d", "write the hour over its source C3D "

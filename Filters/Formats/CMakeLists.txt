@@ -10,6 +10,7 @@ add_library(JitterCorrectionFormats STATIC
   FormatRegistry.cxx
   FrameFolder.cxx
   JointTable.cxx
+  MatioLibrary.cxx
   MetadataValue.cxx
   ShortestNumber.cxx
   Skeleton.cxx

@@ -38,10 +38,10 @@
 #include "AtomicFile.h"
 #include "Format.h"
 #include "JitterError.h"
+#include "MatioLibrary.h"
 #include "MetadataValue.h"
 #include "TextEncoding.h"
 
-#include <matio.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -118,9 +118,11 @@ void KeepMatioMessage(int level, char* message)
   }
 }
 
-void QuietMatio()
+// Loads matio (MatioLibrary.h) for `what` (the file, and what is done with it), and routes
+// its log.
+void QuietMatio(const std::string& what)
 {
-  static const bool routed = (Mat_LogInitFunc("JitterCorrection", &KeepMatioMessage), true);
+  static const bool routed = (Matio(what).LogInitFunc("JitterCorrection", &KeepMatioMessage), true);
   (void)routed;
   MatioMessage.clear();
 }
@@ -132,13 +134,13 @@ std::string MatioSays()
 
 struct VarDeleter
 {
-  void operator()(matvar_t* var) const { Mat_VarFree(var); }
+  void operator()(matvar_t* var) const { Matio().VarFree(var); }
 };
 using Var = std::unique_ptr<matvar_t, VarDeleter>;
 
 struct MatCloser
 {
-  void operator()(mat_t* mat) const { Mat_Close(mat); }
+  void operator()(mat_t* mat) const { Matio().Close(mat); }
 };
 using MatFile = std::unique_ptr<mat_t, MatCloser>;
 
@@ -1246,13 +1248,13 @@ public:
       progress->Report(0.3, 1.0);
       progress->Check();
     }
-    QuietMatio();
-    const MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
-    if (!mat || Mat_GetVersion(mat.get()) != MAT_FT_MAT5)
+    QuietMatio(this->Name + ": cannot read it");
+    const MatFile mat(Matio().Open(path.c_str(), MAT_ACC_RDONLY));
+    if (!mat || Matio().GetVersion(mat.get()) != MAT_FT_MAT5)
     {
       throw Error(this->Name + ": matio cannot open the MAT-file" + MatioSays());
     }
-    const Var data(Mat_VarRead(mat.get(), "data"));
+    const Var data(Matio().VarRead(mat.get(), "data"));
     if (!data)
     {
       throw Error(this->Name + ": variable data: matio cannot read it" + MatioSays());
@@ -1276,12 +1278,12 @@ private:
   std::vector<std::pair<std::string, matvar_t*>> FieldsOf(matvar_t* var) const
   {
     std::vector<std::pair<std::string, matvar_t*>> fields;
-    const unsigned count = Mat_VarGetNumberOfFields(var);
-    char* const* names = Mat_VarGetStructFieldnames(var);
+    const unsigned count = Matio().VarGetNumberOfFields(var);
+    char* const* names = Matio().VarGetStructFieldnames(var);
     for (unsigned f = 0; f < count; ++f)
     {
       std::string name = names && names[f] ? names[f] : "";
-      fields.emplace_back(Latin1Name(name), Mat_VarGetStructFieldByIndex(var, f, 0));
+      fields.emplace_back(Latin1Name(name), Matio().VarGetStructFieldByIndex(var, f, 0));
     }
     return fields;
   }
@@ -1423,14 +1425,14 @@ private:
         }
         for (std::uint64_t i = 0; i < count; ++i)
         {
-          items.push_back(this->ValueOf(Mat_VarGetCell(var, static_cast<int>(i)),
+          items.push_back(this->ValueOf(Matio().VarGetCell(var, static_cast<int>(i)),
             where + "{" + std::to_string(i + 1) + "}", depth + 1));
         }
         return Nest(items, dims);
       case MAT_C_STRUCT:
       {
-        const unsigned fieldCount = Mat_VarGetNumberOfFields(var);
-        char* const* names = Mat_VarGetStructFieldnames(var);
+        const unsigned fieldCount = Matio().VarGetNumberOfFields(var);
+        char* const* names = Matio().VarGetStructFieldnames(var);
         for (std::uint64_t e = 0; e < count; ++e)
         {
           MetadataValue dict;
@@ -1441,7 +1443,7 @@ private:
           {
             const std::string name = Latin1Name(names && names[f] ? names[f] : "");
             MetadataValue field =
-              this->ValueOf(Mat_VarGetStructFieldByIndex(var, f, static_cast<std::size_t>(e)),
+              this->ValueOf(Matio().VarGetStructFieldByIndex(var, f, static_cast<std::size_t>(e)),
                 element + "." + name, depth + 1);
             auto known = std::find_if(dict.Fields.begin(), dict.Fields.end(),
               [&name](const auto& entry) { return entry.first == name; });
@@ -1924,14 +1926,16 @@ Var Checked(matvar_t* var)
 Var Scalar(enum matio_classes type, enum matio_types stored, const void* value, int flags = 0)
 {
   std::size_t dims[2] = { 1, 1 };
-  return Checked(Mat_VarCreate(nullptr, type, stored, 2, dims, const_cast<void*>(value), flags));
+  return Checked(
+    Matio().VarCreate(nullptr, type, stored, 2, dims, const_cast<void*>(value), flags));
 }
 
 Var Row(enum matio_classes type, enum matio_types stored, const void* values, std::size_t count,
   int flags = 0)
 {
   std::size_t dims[2] = { count == 0 ? std::size_t(0) : std::size_t(1), count };
-  return Checked(Mat_VarCreate(nullptr, type, stored, 2, dims, const_cast<void*>(values), flags));
+  return Checked(
+    Matio().VarCreate(nullptr, type, stored, 2, dims, const_cast<void*>(values), flags));
 }
 
 // A struct of the fields given, which it takes.
@@ -1944,10 +1948,10 @@ Var StructOf(const char* name, std::vector<std::pair<std::string, Var>>& fields)
   }
   names.push_back(nullptr);
   std::size_t dims[2] = { 1, 1 };
-  Var out = Checked(Mat_VarCreateStruct2(name, 2, dims, names.data()));
+  Var out = Checked(Matio().VarCreateStruct2(name, 2, dims, names.data()));
   for (std::size_t f = 0; f < fields.size(); ++f)
   {
-    Mat_VarSetStructFieldByIndex(out.get(), f, 0, fields[f].second.release());
+    Matio().VarSetStructFieldByIndex(out.get(), f, 0, fields[f].second.release());
   }
   return out;
 }
@@ -2034,7 +2038,7 @@ Var ArrayOf(const MetadataValue& value, const std::string& where, std::uint64_t&
           .size();
       std::size_t dims[2] = { points == 0 ? std::size_t(0) : std::size_t(1), points };
       // matio counts a UTF-8 row's bytes from its characters, as savemat stores it.
-      return Checked(Mat_VarCreate(
+      return Checked(Matio().VarCreate(
         nullptr, MAT_C_CHAR, MAT_T_UTF8, 2, dims, const_cast<char*>(value.Text.data()), 0));
     }
     case Kind::Dict:
@@ -2108,11 +2112,11 @@ Var ArrayOf(const MetadataValue& value, const std::string& where, std::uint64_t&
     }
   }
   std::size_t dims[2] = { 1, items.size() };
-  Var cell = Checked(Mat_VarCreate(nullptr, MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0));
+  Var cell = Checked(Matio().VarCreate(nullptr, MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0));
   for (std::size_t i = 0; i < items.size(); ++i)
   {
     Var item = ArrayOf(items[i], where + "[" + std::to_string(i) + "]", arrays);
-    Mat_VarSetCell(cell.get(), static_cast<int>(i), item.release());
+    Matio().VarSetCell(cell.get(), static_cast<int>(i), item.release());
   }
   return cell;
 }
@@ -2127,6 +2131,8 @@ public:
     , File(path)
     , Joints(description.JointNames)
   {
+    // The metadata's arrays are matio's, made now: no file is written without matio.
+    QuietMatio(path + ": cannot write it");
     this->PerSecond = detail::PerSecondOfUnit(description.TimeUnit);
     this->PrepareMetadata(description);
     this->PrepareJoints();
@@ -2190,10 +2196,10 @@ public:
     {
       time = detail::TimeInFileUnit(time, this->PerSecond);
     }
-    QuietMatio();
+    QuietMatio(this->Target + ": cannot write it");
     const PrivateFile scratch(this->Target);
     {
-      MatFile mat(Mat_CreateVer(scratch.Path.c_str(),
+      MatFile mat(Matio().CreateVer(scratch.Path.c_str(),
         "MATLAB 5.0 MAT-file, Platform: posix, Created by: JitterCorrection with libmatio",
         MAT_FT_MAT5));
       if (!mat)
@@ -2209,12 +2215,12 @@ public:
       {
         throw Error(this->Target + ": " + failure.What);
       }
-      if (Mat_VarWrite(mat.get(), data.get(), MAT_COMPRESSION_NONE) != 0)
+      if (Matio().VarWrite(mat.get(), data.get(), MAT_COMPRESSION_NONE) != 0)
       {
         throw Error(this->Target + ": matio cannot write the MAT-file" + MatioSays());
       }
       data.reset();
-      if (Mat_Close(mat.release()) != 0)
+      if (Matio().Close(mat.release()) != 0)
       {
         throw Error(this->Target + ": matio cannot finish the MAT-file" + MatioSays());
       }
@@ -2325,8 +2331,9 @@ private:
       std::vector<double>& column = this->Columns[c];
       // The rows as savemat writes a list, 1xN; matio writes them from here, uncopied.
       std::size_t dims[2] = { 1, column.size() };
-      poses.emplace_back(this->Fields[c], Checked(Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE,
-                                            2, dims, column.data(), MAT_F_DONT_COPY_DATA)));
+      poses.emplace_back(
+        this->Fields[c], Checked(Matio().VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+                           column.data(), MAT_F_DONT_COPY_DATA)));
     }
     std::vector<std::pair<std::string, Var>> fields;
     for (auto& [key, array] : this->Metadata)

@@ -224,7 +224,7 @@ private:
     bool FirstTimeRead = false;
   };
 
-  static constexpr std::size_t ChunkBytes = std::size_t(8) << 20;
+  static constexpr std::size_t ChunkBytes = std::size_t(2) << 20;
   static constexpr std::size_t BlockBytes = std::size_t(256) << 10;
 
   static void CutIntoBlocks(std::string_view chunk, std::vector<RowBlock>& blocks)
@@ -726,7 +726,7 @@ public:
     // Blocks of rows formatted apart, perhaps at once, then written in order: a batch of
     // them at a time, so that the text held stays small.
     constexpr std::size_t BlockBytes = std::size_t(512) << 10;
-    constexpr std::size_t BlocksPerBatch = 16;
+    constexpr std::size_t BlocksPerBatch = 4;
     const std::size_t rowRoom = RowRoom(count);
     const std::size_t rowsPerBlock = std::max<std::size_t>(1, BlockBytes / rowRoom);
     this->Blocks.resize(BlocksPerBatch);

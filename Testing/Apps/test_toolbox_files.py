@@ -216,6 +216,24 @@ class ToolboxFiles(unittest.TestCase):
         self.assertEqual(steps[0]["processing_type"], "correct_jitter")
         self.assertEqual(steps[0]["velocity_threshold"], 1e9)
 
+    def test_matio_is_loaded_only_for_mat_files(self):
+        # The dynamic loader's own account of what it loads (glibc's LD_DEBUG=libs).
+        def loaded(*args):
+            env = dict(os.environ, LD_DEBUG="libs")
+            result = subprocess.run([TOOL, *args], capture_output=True, text=True, env=env)
+            self.assertEqual(result.returncode, 0, result.stderr[-2000:])
+            return "libmatio" in result.stderr
+        self.source()
+        self.assertFalse(loaded(self.path("in.tsv"), self.path("out.tsv"), *NO_CORRECTION))
+        self.assertFalse(loaded(self.path("in.tsv"), self.path("out.json"), *NO_CORRECTION))
+        self.assertTrue(loaded(self.path("in.tsv"), self.path("out.mat"), *NO_CORRECTION))
+        self.assertTrue(loaded(self.path("out.mat"), self.path("back.tsv"), *NO_CORRECTION))
+        def rows(name):
+            with open(self.path(name)) as handle:
+                text = handle.read()
+            return text[text.index("Timestamp\t"):]
+        self.assertEqual(rows("back.tsv"), rows("out.tsv"))
+
     def source(self, missing=True):
         joints, times, values = recording(missing=missing)
         metadata = {"name": "take 5", "Subject": "'30'", "processing_steps": "[]"}

@@ -3,12 +3,15 @@
 // (432,000 poses, 27.6 million samples), made by the benchmark: as a table, as a C3D, as the
 // toolbox's JSON, XLSX and MAT; and a minute of it as a folder of JSON frames.
 #include "AtomicFile.h"
+#include "Blocks.h"
 #include "FormatRegistry.h"
 #include "SyntheticRecording.h"
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 #include <simdjson.h>
+
+#include "vtkSMPTools.h"
 
 #include <cstdio>
 #include <map>
@@ -88,6 +91,91 @@ void WriteHourFile(benchmark::State& state)
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
 }
 BENCHMARK(WriteHourFile)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// The text table's blocks of lines on two threads, as the reader and the writer run them
+// (vtkSMPTools' STDThread backend); the backend and the runner before are back at the end.
+class TwoThreads
+{
+public:
+  TwoThreads()
+    : Backend(vtkSMPTools::GetBackend())
+  {
+    vtkSMPTools::SetBackend("STDThread");
+    vtkSMPTools::Initialize(2);
+    jitter::SetBlockRunner(
+      [](std::size_t blocks, const std::function<void(std::size_t)>& work)
+      {
+        vtkSMPTools::For(0, static_cast<vtkIdType>(blocks), 1,
+          [&work](vtkIdType begin, vtkIdType end)
+          {
+            for (vtkIdType b = begin; b < end; ++b)
+            {
+              work(static_cast<std::size_t>(b));
+            }
+          });
+      });
+  }
+  ~TwoThreads()
+  {
+    jitter::SetBlockRunner(nullptr);
+    vtkSMPTools::SetBackend(this->Backend.c_str());
+  }
+  TwoThreads(const TwoThreads&) = delete;
+  TwoThreads& operator=(const TwoThreads&) = delete;
+
+private:
+  std::string Backend;
+};
+
+void ParseHourOnTwoThreads(benchmark::State& state)
+{
+  const std::string& text = HourText();
+  const TwoThreads threads;
+  for (auto _ : state)
+  {
+    const jitter::JointTable table = jitter::ParseJointTable(text, "hour.tsv");
+    benchmark::DoNotOptimize(table.Positions.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
+}
+BENCHMARK(ParseHourOnTwoThreads)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+void ReadHourFileOnTwoThreads(benchmark::State& state)
+{
+  const std::string path = "/tmp/jitter-benchmark-hour.tsv";
+  jitter::WriteFileAtomically(path, HourText());
+  const TwoThreads threads;
+  for (auto _ : state)
+  {
+    const jitter::JointTable table = jitter::ReadJointTableFile(path);
+    benchmark::DoNotOptimize(table.Positions.data());
+  }
+  std::remove(path.c_str());
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * HourText().size()));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
+}
+BENCHMARK(ReadHourFileOnTwoThreads)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// Formatting and writing without the disk: into memory's own file system, as the
+// end-to-end figures are measured.
+void WriteHourFileOnTwoThreads(benchmark::State& state)
+{
+  const jitter::JointTable& table =
+    jitter_benchmarks::CachedRecording(HourPoses, Joints, 120.0, true);
+  struct stat info;
+  const std::string folder = ::stat("/dev/shm", &info) == 0 ? "/dev/shm" : "/tmp";
+  const std::string path = folder + "/jitter-benchmark-written.tsv";
+  const TwoThreads threads;
+  for (auto _ : state)
+  {
+    jitter::WriteJointTableFile(path, table);
+  }
+  std::remove(path.c_str());
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * HourText().size()));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
+}
+BENCHMARK(WriteHourFileOnTwoThreads)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 // The hour as a new C3D (float storage), made once; its path and size.
 const std::string& HourC3d(std::size_t& bytes)

@@ -10,7 +10,9 @@ add_executable(JitterFormatsTests
   ToolboxJsonTest.cxx
   XlsxTest.cxx)
 target_link_libraries(JitterFormatsTests PRIVATE
-  JitterCorrectionFormats JitterTestCommon jitter_warnings GTest::gtest_main)
+  JitterCorrectionFormats JitterTestCommon jitter_warnings GTest::gtest_main
+  # MatTest.cxx makes its files with matio itself.
+  PkgConfig::jitter_matio)
 target_compile_definitions(JitterFormatsTests PRIVATE
   JITTER_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
 # Listed when ctest runs, not when the program is built: building never needs test data.
