@@ -265,10 +265,8 @@ void WriteJointTableFile(const std::string& path, const JointTable& table)
 {
   const std::unique_ptr<RecordingWriter> writer = OpenRecordingWriter(path, table);
   const std::size_t count = 3 * table.Joints();
-  for (std::size_t p = 0; p < table.Poses(); ++p)
-  {
-    writer->WriteRow(table.Times[p], table.Positions.data() + p * count, count);
-  }
+  // All rows at once: a format may format them in parallel (the same file as row by row).
+  writer->WriteRows(table.Times.data(), table.Positions.data(), table.Poses(), count, count);
   writer->Commit();
 }
 
