@@ -326,20 +326,26 @@ void vtkGatheredRecording::Restore(const std::vector<std::uint8_t>& labels)
   {
     return; // no correction has labelled anything yet
   }
+  // Every label is read: on the SMP threads, a property change being mostly this and the
+  // correction.
   const double* source = this->Source->GetPointer(0);
   double* target = this->GetPositions();
-  for (std::size_t p = 0; p < this->Poses; ++p)
-  {
-    for (std::size_t j = 0; j < joints; ++j)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(this->Poses), 1 << 12,
+    [&](vtkIdType first, vtkIdType last)
     {
-      const std::size_t i = p * joints + j;
-      if (jitter::IsChanged(labels[i]))
+      for (auto p = static_cast<std::size_t>(first); p < static_cast<std::size_t>(last); ++p)
       {
-        std::copy_n(
-          source + (p * this->SourceTotal + this->SourceFirst + j) * 3, 3, target + i * 3);
+        for (std::size_t j = 0; j < joints; ++j)
+        {
+          const std::size_t i = p * joints + j;
+          if (jitter::IsChanged(labels[i]))
+          {
+            std::copy_n(
+              source + (p * this->SourceTotal + this->SourceFirst + j) * 3, 3, target + i * 3);
+          }
+        }
       }
-    }
-  }
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -114,6 +114,19 @@ void PopulateOnThreads(void* data, std::size_t bytes)
     });
 }
 
+// Zeros in [data, data + bytes), written on the SMP threads.
+void ClearOnThreads(std::uint8_t* data, std::size_t bytes)
+{
+  constexpr std::size_t Piece = std::size_t(1) << 20;
+  vtkSMPTools::For(0, static_cast<vtkIdType>((bytes + Piece - 1) / Piece), 1,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      const std::size_t from = static_cast<std::size_t>(first) * Piece;
+      std::fill(data + from, data + std::min(bytes, static_cast<std::size_t>(last) * Piece),
+        std::uint8_t(0));
+    });
+}
+
 // `array`, named and sized for `rows` rows, as a new column of `table`.
 template<typename Array>
 vtkSmartPointer<Array> AddColumn(
@@ -637,7 +650,8 @@ bool vtkJitterCorrectionFilter::Correct()
         jitter::AdviseHugePages(bytes->data(), samples);
       }
       PopulateOnThreads(bytes->data(), samples);
-      bytes->assign(samples, 0);
+      bytes->resize(samples);
+      ClearOnThreads(bytes->data(), samples);
     }
     internal.MetresPerUnit = parameters.MetresPerUnit;
     const bool summarize = this->SummarizeSpeeds != 0;

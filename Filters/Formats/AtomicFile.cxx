@@ -131,7 +131,10 @@ const std::string& AtomicFile::Path() const
 
 void AtomicFile::WriteText(std::string_view text)
 {
-  if (text.size() < FlushSize)
+  // Small pieces are gathered into one write; a block of rows (hundreds of KB) is no
+  // fewer system calls for being copied first.
+  constexpr std::size_t Direct = std::size_t(64) << 10;
+  if (text.size() < Direct)
   {
     this->Internal->Buffer += text;
     this->Internal->FlushIfFull();

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <future>
 #include <memory>
 #include <set>
 
@@ -724,20 +725,27 @@ public:
     std::size_t stride, std::size_t count) override
   {
     // Blocks of rows formatted apart, perhaps at once, then written in order: a batch of
-    // them at a time, so that the text held stays small.
+    // them at a time, so that the text held stays small. A batch is written on a thread
+    // of its own while the next one is formatted (two sets of blocks in turn).
     constexpr std::size_t BlockBytes = std::size_t(512) << 10;
     constexpr std::size_t BlocksPerBatch = 4;
     const std::size_t rowRoom = RowRoom(count);
     const std::size_t rowsPerBlock = std::max<std::size_t>(1, BlockBytes / rowRoom);
-    this->Blocks.resize(BlocksPerBatch);
-    for (std::size_t done = 0; done < rows;)
+    for (std::vector<TextBlock>& set : this->Blocks)
+    {
+      set.resize(BlocksPerBatch);
+    }
+    std::future<void> writing;
+    std::size_t set = 0;
+    for (std::size_t done = 0; done < rows; set ^= 1)
     {
       const std::size_t batchRows = std::min(rows - done, rowsPerBlock * BlocksPerBatch);
       const std::size_t blocks = (batchRows + rowsPerBlock - 1) / rowsPerBlock;
+      std::vector<TextBlock>& formatted = this->Blocks[set];
       RunBlocks(blocks,
         [&, done](std::size_t b)
         {
-          TextBlock& block = this->Blocks[b];
+          TextBlock& block = formatted[b];
           const std::size_t from = done + b * rowsPerBlock;
           const std::size_t to = std::min(done + batchRows, from + rowsPerBlock);
           block.Reserve(rowsPerBlock * rowRoom);
@@ -749,11 +757,23 @@ public:
           }
           block.Size = static_cast<std::size_t>(at - block.Data.get());
         });
-      for (std::size_t b = 0; b < blocks; ++b)
+      if (writing.valid())
       {
-        this->File.WriteText(this->Blocks[b].Text());
+        writing.get(); // the batch before, written (or its failure thrown here)
       }
+      writing = std::async(std::launch::async,
+        [this, &formatted, blocks]
+        {
+          for (std::size_t b = 0; b < blocks; ++b)
+          {
+            this->File.WriteText(formatted[b].Text());
+          }
+        });
       done += batchRows;
+    }
+    if (writing.valid())
+    {
+      writing.get();
     }
   }
 
@@ -763,7 +783,7 @@ private:
   AtomicFile File;
   char Delimiter;
   double PerSecond;
-  std::vector<TextBlock> Blocks; // formatted rows, reused from batch to batch
+  std::vector<TextBlock> Blocks[2]; // formatted rows, the two sets used in turn
 };
 
 bool ClaimsWideTable(std::string_view head)
