@@ -16,7 +16,7 @@ JITTER_BUILD_DIR="$build" bash "$root/Utilities/build.sh" \
   -DJITTER_BUILD_FUZZERS=ON -DJITTER_WARNINGS_AS_ERRORS=OFF
 
 targets=(fuzz_wide_table fuzz_qualisys_tsv fuzz_trc fuzz_c3d fuzz_toolbox_json fuzz_xlsx fuzz_mat fuzz_any_table fuzz_correction
-  fuzz_reinterpolation fuzz_options)
+  fuzz_reinterpolation fuzz_shortest_number fuzz_options)
 failed=0
 for target in "${targets[@]}"; do
   corpus="$build/corpus-$target"

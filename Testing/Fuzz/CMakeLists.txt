@@ -1,4 +1,5 @@
-# libFuzzer targets, one per parser entry point, the correction and the command line.
+# libFuzzer targets, one per parser entry point, the correction, the writers' numbers and
+# the command line.
 # Built by a clang tree of their own (see Utilities/run-fuzzers.sh): every target is
 # instrumented with libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer.
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g)
@@ -39,5 +40,6 @@ jitter_add_format_fuzzer(fuzz_mat MatFormat)
 jitter_add_fuzzer(fuzz_any_table FuzzJointTable.cxx)
 jitter_add_fuzzer(fuzz_correction FuzzCorrection.cxx)
 jitter_add_fuzzer(fuzz_reinterpolation FuzzReinterpolation.cxx)
+jitter_add_fuzzer(fuzz_shortest_number FuzzShortestNumber.cxx)
 jitter_add_fuzzer(fuzz_options FuzzOptions.cxx "${PROJECT_SOURCE_DIR}/Apps/JitterCorrectOptions.cxx")
 target_include_directories(fuzz_options PRIVATE "${PROJECT_SOURCE_DIR}/Apps")

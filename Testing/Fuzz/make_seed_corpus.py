@@ -180,12 +180,22 @@ OPTIONS = {
     "bad": b"--threshold\0fast\0--frobnicate",
 }
 
+# Doubles of each layout the writers' numbers take: coordinates, timestamps, "0.000ddd",
+# scientific, integers, and the edges (subnormal, largest, above 2^53).
+NUMBERS = {
+    "coordinates": struct.pack("<8d", -0.0456607060891073, 1.0444834236526488,
+                               1983.7508437340732, -0.07237191359744942, 0.008333333333333333,
+                               12345678.25, 123456789.25, 1e-05),
+    "edges": struct.pack("<8d", 0.0, -0.0, 5e-324, 1.7976931348623157e308, 2.0 ** 70,
+                         123000.0, 0.000123, 1e100),
+}
+
 for target, seeds in (("fuzz_wide_table", WIDE), ("fuzz_qualisys_tsv", QTM), ("fuzz_trc", TRC),
                       ("fuzz_c3d", C3D), ("fuzz_toolbox_json", JSON), ("fuzz_xlsx", XLSX),
                       ("fuzz_mat", MAT),
                       ("fuzz_any_table", {**WIDE, **QTM, **TRC, **C3D, **JSON, **XLSX, **MAT}),
                       ("fuzz_correction", CORRECTION), ("fuzz_reinterpolation", REINTERPOLATION),
-                      ("fuzz_options", OPTIONS)):
+                      ("fuzz_shortest_number", NUMBERS), ("fuzz_options", OPTIONS)):
     folder = os.path.join(HERE, "corpus", target)
     os.makedirs(folder, exist_ok=True)
     for name, content in seeds.items():

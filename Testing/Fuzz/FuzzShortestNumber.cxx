@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// libFuzzer target for the writers' numbers (ShortestNumber.h): every 8 bytes of the input
+// are a double, whose text must be byte for byte what std::to_chars writes without a
+// format, and must read back as the same double.
+#include "ShortestNumber.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  for (std::size_t at = 0; at + sizeof(double) <= size; at += sizeof(double))
+  {
+    double value = 0.0;
+    std::memcpy(&value, data + at, sizeof value);
+    char expected[64];
+    char actual[jitter::ShortestNumberRoom];
+    const char* const expectedEnd = std::to_chars(expected, expected + sizeof expected, value).ptr;
+    const char* const actualEnd = jitter::WriteShortest(actual, value);
+    const auto length = static_cast<std::size_t>(actualEnd - actual);
+    if (length != static_cast<std::size_t>(expectedEnd - expected) ||
+        std::memcmp(actual, expected, length) != 0)
+    {
+      std::fprintf(stderr, "to_chars gives %.*s, WriteShortest %.*s\n",
+        static_cast<int>(expectedEnd - expected), expected, static_cast<int>(length), actual);
+      std::abort();
+    }
+    if (std::isfinite(value))
+    {
+      double back = 0.0;
+      std::from_chars(actual, actualEnd, back);
+      if (std::memcmp(&back, &value, sizeof value) != 0)
+      {
+        std::fprintf(stderr, "%.*s does not read back\n", static_cast<int>(length), actual);
+        std::abort();
+      }
+    }
+  }
+  return 0;
+}
