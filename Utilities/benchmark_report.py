@@ -133,14 +133,14 @@ def main():
         dirty = rate("CorrectInPlace/%s/poses:1000000/dirty:1/real_time" % method)
         rows.append("| correction, %s time / Default time, worst of 100k and 1M, clean and dirty "
                     "(1M dirty: %.0f M samples/s) | %.2fx |" % (method, dirty, worst))
-    for name, label in (("ParseHour", "parse the hour's text in memory"),
-                        ("ReadHourFile", "read the hour from a file"),
+    for name, label in (("ParseHour/threads:1", "parse the hour's text in memory"),
+                        ("ParseHour/threads:2", "parse the hour's text in memory, 2 threads"),
+                        ("ReadHourFile/threads:1", "read the hour from a file"),
+                        ("ReadHourFile/threads:2", "read the hour from a file, 2 threads"),
                         ("FormatHour", "format the hour as text in memory"),
-                        ("WriteHourFile", "write the hour to a file (atomic)"),
-                        ("ParseHourOnTwoThreads", "parse the hour's text in memory, 2 threads"),
-                        ("ReadHourFileOnTwoThreads", "read the hour from a file, 2 threads"),
-                        ("WriteHourFileOnTwoThreads", "format and write the hour to a file on "
-                                                      "tmpfs (atomic), 2 threads"),
+                        ("WriteHourFile/threads:1/tmpfs:0", "write the hour to a file (atomic)"),
+                        ("WriteHourFile/threads:2/tmpfs:1", "format and write the hour to a "
+                                                            "file on tmpfs (atomic), 2 threads"),
                         ("ReadHourC3d", "read the hour as a C3D file (float storage)"),
                         ("WriteHourNewC3d", "write the hour as a new C3D file"),
                         ("WriteHourOverSourceC3d", "write the hour over its source C3D "

@@ -32,9 +32,50 @@ const std::string& HourText()
   return text;
 }
 
+// The text table's blocks of lines on `threads` threads as the reader and the writer run
+// them (vtkSMPTools' STDThread backend), or one after the other on one; the backend and
+// the runner before are back at the end.
+class TextThreads
+{
+public:
+  explicit TextThreads(int threads)
+    : Backend(vtkSMPTools::GetBackend())
+  {
+    if (threads < 2)
+    {
+      return;
+    }
+    vtkSMPTools::SetBackend("STDThread");
+    vtkSMPTools::Initialize(threads);
+    jitter::SetBlockRunner(
+      [](std::size_t blocks, const std::function<void(std::size_t)>& work)
+      {
+        vtkSMPTools::For(0, static_cast<vtkIdType>(blocks), 1,
+          [&work](vtkIdType begin, vtkIdType end)
+          {
+            for (vtkIdType b = begin; b < end; ++b)
+            {
+              work(static_cast<std::size_t>(b));
+            }
+          });
+      });
+  }
+  ~TextThreads()
+  {
+    jitter::SetBlockRunner(nullptr);
+    vtkSMPTools::SetBackend(this->Backend.c_str());
+  }
+  TextThreads(const TextThreads&) = delete;
+  TextThreads& operator=(const TextThreads&) = delete;
+
+private:
+  std::string Backend;
+};
+
 void ParseHour(benchmark::State& state)
 {
   const std::string& text = HourText();
+  const TextThreads threads(static_cast<int>(state.range(0)));
   for (auto _ : state)
   {
     const jitter::JointTable table = jitter::ParseJointTable(text, "hour.tsv");
@@ -44,12 +85,19 @@ void ParseHour(benchmark::State& state)
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
   state.counters["MB"] = static_cast<double>(text.size()) / 1e6;
 }
-BENCHMARK(ParseHour)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(ParseHour)
+  ->ArgName("threads")
+  ->Arg(1)
+  ->Arg(2)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->Iterations(3);
 
 void ReadHourFile(benchmark::State& state)
 {
   const std::string path = "/tmp/jitter-benchmark-hour.tsv";
   jitter::WriteFileAtomically(path, HourText());
+  const TextThreads threads(static_cast<int>(state.range(0)));
   for (auto _ : state)
   {
     const jitter::JointTable table = jitter::ReadJointTableFile(path);
@@ -59,7 +107,13 @@ void ReadHourFile(benchmark::State& state)
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * HourText().size()));
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
 }
-BENCHMARK(ReadHourFile)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(ReadHourFile)
+  ->ArgName("threads")
+  ->Arg(1)
+  ->Arg(2)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->Iterations(3);
 
 void FormatHour(benchmark::State& state)
 {
@@ -81,92 +135,12 @@ void WriteHourFile(benchmark::State& state)
 {
   const jitter::JointTable& table =
     jitter_benchmarks::CachedRecording(HourPoses, Joints, 120.0, true);
-  const std::string path = "/tmp/jitter-benchmark-written.tsv";
-  for (auto _ : state)
-  {
-    jitter::WriteJointTableFile(path, table);
-  }
-  std::remove(path.c_str());
-  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * HourText().size()));
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
-}
-BENCHMARK(WriteHourFile)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-
-// The text table's blocks of lines on two threads, as the reader and the writer run them
-// (vtkSMPTools' STDThread backend); the backend and the runner before are back at the end.
-class TwoThreads
-{
-public:
-  TwoThreads()
-    : Backend(vtkSMPTools::GetBackend())
-  {
-    vtkSMPTools::SetBackend("STDThread");
-    vtkSMPTools::Initialize(2);
-    jitter::SetBlockRunner(
-      [](std::size_t blocks, const std::function<void(std::size_t)>& work)
-      {
-        vtkSMPTools::For(0, static_cast<vtkIdType>(blocks), 1,
-          [&work](vtkIdType begin, vtkIdType end)
-          {
-            for (vtkIdType b = begin; b < end; ++b)
-            {
-              work(static_cast<std::size_t>(b));
-            }
-          });
-      });
-  }
-  ~TwoThreads()
-  {
-    jitter::SetBlockRunner(nullptr);
-    vtkSMPTools::SetBackend(this->Backend.c_str());
-  }
-  TwoThreads(const TwoThreads&) = delete;
-  TwoThreads& operator=(const TwoThreads&) = delete;
-
-private:
-  std::string Backend;
-};
-
-void ParseHourOnTwoThreads(benchmark::State& state)
-{
-  const std::string& text = HourText();
-  const TwoThreads threads;
-  for (auto _ : state)
-  {
-    const jitter::JointTable table = jitter::ParseJointTable(text, "hour.tsv");
-    benchmark::DoNotOptimize(table.Positions.data());
-  }
-  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
-}
-BENCHMARK(ParseHourOnTwoThreads)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-
-void ReadHourFileOnTwoThreads(benchmark::State& state)
-{
-  const std::string path = "/tmp/jitter-benchmark-hour.tsv";
-  jitter::WriteFileAtomically(path, HourText());
-  const TwoThreads threads;
-  for (auto _ : state)
-  {
-    const jitter::JointTable table = jitter::ReadJointTableFile(path);
-    benchmark::DoNotOptimize(table.Positions.data());
-  }
-  std::remove(path.c_str());
-  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * HourText().size()));
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
-}
-BENCHMARK(ReadHourFileOnTwoThreads)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-
-// Formatting and writing without the disk: into memory's own file system, as the
-// end-to-end figures are measured.
-void WriteHourFileOnTwoThreads(benchmark::State& state)
-{
-  const jitter::JointTable& table =
-    jitter_benchmarks::CachedRecording(HourPoses, Joints, 120.0, true);
+  // On the disk, or in memory's own file system (as the end-to-end figures are measured).
   struct stat info;
-  const std::string folder = ::stat("/dev/shm", &info) == 0 ? "/dev/shm" : "/tmp";
-  const std::string path = folder + "/jitter-benchmark-written.tsv";
-  const TwoThreads threads;
+  const bool inMemory = state.range(1) != 0 && ::stat("/dev/shm", &info) == 0;
+  const std::string path =
+    std::string(inMemory ? "/dev/shm" : "/tmp") + "/jitter-benchmark-written.tsv";
+  const TextThreads threads(static_cast<int>(state.range(0)));
   for (auto _ : state)
   {
     jitter::WriteJointTableFile(path, table);
@@ -175,7 +149,13 @@ void WriteHourFileOnTwoThreads(benchmark::State& state)
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * HourText().size()));
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
 }
-BENCHMARK(WriteHourFileOnTwoThreads)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(WriteHourFile)
+  ->ArgNames({ "threads", "tmpfs" })
+  ->Args({ 1, 0 })
+  ->Args({ 2, 1 })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->Iterations(3);
 
 // The hour as a new C3D (float storage), made once; its path and size.
 const std::string& HourC3d(std::size_t& bytes)
