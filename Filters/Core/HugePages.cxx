@@ -2,6 +2,8 @@
 #include "HugePages.h"
 
 #include <cstdint>
+#include <new>
+#include <utility>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -49,6 +51,85 @@ void PopulatePages(const void* data, std::size_t bytes)
   (void)data;
   (void)bytes;
 #endif
+}
+
+namespace
+{
+constexpr std::size_t MappedFrom = std::size_t(1) << 20;
+}
+
+PageBuffer::PageBuffer(std::size_t bytes)
+  : Bytes(bytes)
+{
+#if defined(__linux__)
+  if (bytes >= MappedFrom)
+  {
+    // Mapped with a huge page to spare, then trimmed to whole huge pages on both sides.
+    const std::size_t rounded = (bytes + HugePageBytes - 1) / HugePageBytes * HugePageBytes;
+    void* mapped = ::mmap(
+      nullptr, rounded + HugePageBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (mapped == MAP_FAILED)
+    {
+      throw std::bad_alloc();
+    }
+    const auto start = reinterpret_cast<std::uintptr_t>(mapped);
+    const std::uintptr_t aligned = (start + HugePageBytes - 1) / HugePageBytes * HugePageBytes;
+    if (aligned > start)
+    {
+      ::munmap(mapped, aligned - start);
+    }
+    const std::uintptr_t tail = start + rounded + HugePageBytes - (aligned + rounded);
+    if (tail > 0)
+    {
+      ::munmap(reinterpret_cast<void*>(aligned + rounded), tail);
+    }
+    this->Data = reinterpret_cast<char*>(aligned);
+    this->Mapped = rounded;
+#if defined(MADV_HUGEPAGE)
+    ::madvise(this->Data, rounded, MADV_HUGEPAGE);
+#endif
+    return;
+  }
+#endif
+  this->Data = bytes > 0 ? new char[bytes] : nullptr;
+}
+
+PageBuffer::~PageBuffer()
+{
+  this->Release();
+}
+
+PageBuffer::PageBuffer(PageBuffer&& other) noexcept
+  : Data(std::exchange(other.Data, nullptr))
+  , Bytes(std::exchange(other.Bytes, 0))
+  , Mapped(std::exchange(other.Mapped, 0))
+{
+}
+
+PageBuffer& PageBuffer::operator=(PageBuffer&& other) noexcept
+{
+  if (this != &other)
+  {
+    this->Release();
+    this->Data = std::exchange(other.Data, nullptr);
+    this->Bytes = std::exchange(other.Bytes, 0);
+    this->Mapped = std::exchange(other.Mapped, 0);
+  }
+  return *this;
+}
+
+void PageBuffer::Release()
+{
+#if defined(__linux__)
+  if (this->Mapped > 0)
+  {
+    ::munmap(this->Data, this->Mapped);
+    this->Data = nullptr;
+    return;
+  }
+#endif
+  delete[] this->Data;
+  this->Data = nullptr;
 }
 
 } // namespace jitter

@@ -25,6 +25,34 @@ void AdviseHugePages(
 // nothing happens where the system has no such advice.
 void PopulatePages(const void* data, std::size_t bytes);
 
+// Plain bytes, never cleared, for the working buffers that are filled and refilled (a
+// file's text as it is read, rows as they are formatted). From a megabyte up they are
+// mapped on their own, aligned to whole huge pages and advised as such, so that the kernel
+// gives them in 2 MB pages: where every page fault is costly (a virtual machine's, about
+// 10 us each here) a buffer of 4 KB pages costs more than what is done in it.
+class PageBuffer
+{
+public:
+  PageBuffer() = default;
+  // Throws std::bad_alloc when the memory cannot be had.
+  explicit PageBuffer(std::size_t bytes);
+  ~PageBuffer();
+  PageBuffer(PageBuffer&& other) noexcept;
+  PageBuffer& operator=(PageBuffer&& other) noexcept;
+  PageBuffer(const PageBuffer&) = delete;
+  PageBuffer& operator=(const PageBuffer&) = delete;
+
+  char* data() const { return this->Data; }
+  std::size_t size() const { return this->Bytes; }
+
+private:
+  void Release();
+
+  char* Data = nullptr;
+  std::size_t Bytes = 0;
+  std::size_t Mapped = 0; // bytes mapped on their own; 0 when from the heap
+};
+
 } // namespace jitter
 
 #endif

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <utility>
 
 namespace jitter
 {
@@ -48,47 +49,110 @@ void TableText::DropByteOrderMark()
   }
 }
 
+TableText::~TableText()
+{
+  if (this->Ahead.valid())
+  {
+    this->Ahead.wait(); // the spare buffer is being read into
+  }
+}
+
 bool TableText::Refill(std::size_t block)
 {
   if (this->FileDone)
   {
     return false;
   }
-  // Keep what is not consumed yet at the front, then append a block.
   const std::size_t kept = this->Text.size() - this->Position;
+  const char* const rest = this->Text.data() + this->Position;
   this->Consumed += this->Position;
   if (this->Reports)
   {
     this->Reports->Report(static_cast<double>(this->Consumed), static_cast<double>(this->FileSize));
   }
-  if (kept + block > this->Capacity)
+  this->Position = 0;
+  if (this->Ahead.valid())
   {
-    const std::size_t capacity = std::max(kept + block, this->Capacity * 2);
-    std::unique_ptr<char[]> larger(new char[capacity]);
+    return this->TakeReadAhead(rest, kept);
+  }
+  // Keep what is not consumed yet at the front, then append a block.
+  if (kept + block > this->Buffer.size())
+  {
+    PageBuffer larger(std::max(kept + block, this->Buffer.size() * 2));
     if (kept > 0)
     {
-      std::memcpy(larger.get(), this->Text.data() + this->Position, kept);
+      std::memcpy(larger.data(), rest, kept);
     }
     this->Buffer = std::move(larger);
-    this->Capacity = capacity;
   }
-  else if (kept > 0 && this->Position > 0)
+  else if (kept > 0 && rest != this->Buffer.data())
   {
-    std::memmove(this->Buffer.get(), this->Text.data() + this->Position, kept);
+    std::memmove(this->Buffer.data(), rest, kept);
   }
-  this->Position = 0;
-  const std::size_t got = std::fread(this->Buffer.get() + kept, 1, block, this->File);
-  if (got < block)
+  const ReadResult read = ReadBlock(this->File, this->Buffer.data() + kept, block);
+  return this->Took(read, block, this->Buffer.data(), kept);
+}
+
+TableText::ReadResult TableText::ReadBlock(std::FILE* file, char* into, std::size_t bytes)
+{
+  ReadResult read;
+  read.Got = std::fread(into, 1, bytes, file);
+  read.Error = read.Got < bytes && std::ferror(file) ? errno : 0;
+  if (read.Got < bytes && std::ferror(file) && read.Error == 0)
   {
-    if (std::ferror(this->File))
-    {
-      const int error = errno;
-      throw Error(this->Name + ": read error: " + std::strerror(error));
-    }
+    read.Error = EIO;
+  }
+  return read;
+}
+
+bool TableText::Took(const ReadResult& read, std::size_t wanted, const char* text, std::size_t kept)
+{
+  if (read.Error != 0)
+  {
+    throw Error(this->Name + ": read error: " + std::strerror(read.Error));
+  }
+  if (read.Got < wanted)
+  {
     this->FileDone = true;
   }
-  this->Text = std::string_view(this->Buffer.get(), kept + got);
-  return got > 0;
+  this->Text = std::string_view(text, kept + read.Got);
+  return read.Got > 0;
+}
+
+void TableText::StartReadAhead(std::size_t bytes)
+{
+  if (!this->File || this->FileDone || this->Ahead.valid())
+  {
+    return;
+  }
+  if (this->Spare.size() < ReadAheadRoom + bytes)
+  {
+    this->Spare = PageBuffer(ReadAheadRoom + bytes);
+  }
+  this->AheadBytes = bytes;
+  this->Ahead = std::async(std::launch::async, &TableText::ReadBlock, this->File,
+    this->Spare.data() + ReadAheadRoom, bytes);
+}
+
+bool TableText::TakeReadAhead(const char* rest, std::size_t kept)
+{
+  const ReadResult read = this->Ahead.get();
+  char* text = this->Spare.data() + ReadAheadRoom;
+  if (kept <= ReadAheadRoom)
+  {
+    text -= kept;
+    std::memcpy(text, rest, kept);
+  }
+  else // a line longer than the room before what was read: both in one buffer
+  {
+    PageBuffer joined(kept + read.Got);
+    std::memcpy(joined.data(), rest, kept);
+    std::memcpy(joined.data() + kept, text, read.Got);
+    this->Spare = std::move(joined);
+    text = this->Spare.data();
+  }
+  std::swap(this->Buffer, this->Spare);
+  return this->Took(read, this->AheadBytes, text, kept);
 }
 
 bool TableText::NextLine(std::string_view& line)
@@ -140,6 +204,8 @@ bool TableText::NextLines(std::string_view& lines, std::size_t atLeast)
   }
   lines = this->Text.substr(this->Position, cut - this->Position);
   this->Position = cut;
+  // The next lines are read from the file while the caller works on these.
+  this->StartReadAhead(std::max(atLeast, BlockSize));
   return true;
 }
 

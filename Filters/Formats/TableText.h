@@ -5,10 +5,12 @@
 #ifndef TableText_h
 #define TableText_h
 
+#include "HugePages.h"
 #include "Progress.h"
 
 #include <cstddef>
 #include <cstdio>
+#include <future>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -29,14 +31,20 @@ public:
   // size is parsed without holding its text. `size` is the file's size if known (for
   // estimates only). The file is not closed here.
   TableText(std::FILE* file, std::size_t size, const std::string& source);
+  // Waits for a read still under way; the file is not closed here.
+  ~TableText();
+  TableText(const TableText&) = delete;
+  TableText& operator=(const TableText&) = delete;
 
   // The next physical line without its end-of-line characters; false at the end. The
   // line stays valid until the next call.
   bool NextLine(std::string_view& line);
-  // The next whole lines, at least `atLeast` bytes of them unless the text ends first,
-  // with their end-of-line characters; false at the end. They stay valid until the next
-  // call. Their first line is number LineNumber() + 1: the caller, which splits them,
-  // says how many there were with SkipLineNumbers().
+  // The next whole lines at hand, with their end-of-line characters: at least `atLeast`
+  // bytes of text (or the rest of it) are brought in first, and the lines end at the last
+  // line end among them, or with the line that starts there if none ends; false at the end. They
+  // stay valid until the next call. From a file, the text after them is read on a thread of its own
+  // meanwhile. Their first line is number LineNumber() + 1: the caller, which splits them, says how
+  // many there were with SkipLineNumbers().
   bool NextLines(std::string_view& lines, std::size_t atLeast);
   void SkipLineNumbers(std::size_t lines) { this->Line += lines; }
   // The first line that is not blank, without consuming it; empty at the end.
@@ -59,9 +67,24 @@ public:
   [[noreturn]] void Fail(std::size_t line, const std::string& what) const;
 
 private:
-  // Reads the next `block` bytes of the file after the unconsumed text; false at the end.
+  struct ReadResult
+  {
+    std::size_t Got = 0;
+    int Error = 0; // errno of a failed read
+  };
+  static ReadResult ReadBlock(std::FILE* file, char* into, std::size_t bytes);
+  // Reads the next `block` bytes of the file after the unconsumed text (or takes those
+  // read ahead); false at the end.
   bool Refill(std::size_t block);
+  // Text becomes the `kept` bytes at `text` and what was read after them.
+  bool Took(const ReadResult& read, std::size_t wanted, const char* text, std::size_t kept);
+  void StartReadAhead(std::size_t bytes);
+  bool TakeReadAhead(const char* rest, std::size_t kept);
   void DropByteOrderMark();
+
+  // Room before the text read ahead for the end of the lines before it (a partial line):
+  // longer lines than that take a copy.
+  static constexpr std::size_t ReadAheadRoom = std::size_t(256) << 10;
 
   std::string_view Text; // what is at hand: all of it in memory, a window of a file
   const std::string& Name;
@@ -71,9 +94,12 @@ private:
   bool FileDone = true;
   std::size_t FileSize = 0;
   std::size_t Consumed = 0; // bytes of the file before Text
-  // Holds Text when reading a file; not zeroed before it is read into.
-  std::unique_ptr<char[]> Buffer;
-  std::size_t Capacity = 0;
+  // Holds Text when reading a file; neither is zeroed before it is read into. The spare
+  // one is read into ahead, then they change places.
+  PageBuffer Buffer;
+  PageBuffer Spare;
+  std::size_t AheadBytes = 0;
+  std::future<ReadResult> Ahead; // after the buffers: waited for before they go
   const Progress* Reports = nullptr;
 };
 

@@ -18,6 +18,7 @@
 #include <cstring>
 #include <future>
 #include <memory>
+#include <new>
 #include <set>
 
 namespace jitter
@@ -225,7 +226,7 @@ private:
     bool FirstTimeRead = false;
   };
 
-  static constexpr std::size_t ChunkBytes = std::size_t(2) << 20;
+  static constexpr std::size_t ChunkBytes = std::size_t(8) << 20;
   static constexpr std::size_t BlockBytes = std::size_t(256) << 10;
 
   static void CutIntoBlocks(std::string_view chunk, std::vector<RowBlock>& blocks)
@@ -672,23 +673,25 @@ void AppendRow(std::string& out, double time, double perSecond, const double* co
   out.resize(static_cast<std::size_t>(end - out.data()));
 }
 
-// Text formatted by one block of rows: a buffer that is never cleared, since every byte
-// written out is formatted first.
-struct TextBlock
+// The text of a batch of blocks of rows, each block formatted into its own room: one buffer
+// that is never cleared, since every byte written out is formatted first.
+struct TextBlocks
 {
-  std::unique_ptr<char[]> Data;
-  std::size_t Capacity = 0;
-  std::size_t Size = 0;
+  PageBuffer Data;
+  std::size_t Room = 0; // of a block
+  std::vector<std::size_t> Sizes;
 
-  void Reserve(std::size_t bytes)
+  void Reserve(std::size_t blocks, std::size_t room)
   {
-    if (bytes > this->Capacity)
+    if (blocks * room > this->Data.size())
     {
-      this->Data.reset(new char[bytes]);
-      this->Capacity = bytes;
+      this->Data = PageBuffer(blocks * room);
     }
+    this->Room = room;
+    this->Sizes.assign(blocks, 0);
   }
-  std::string_view Text() const { return { this->Data.get(), this->Size }; }
+  char* Block(std::size_t b) const { return this->Data.data() + b * this->Room; }
+  std::string_view Text(std::size_t b) const { return { this->Block(b), this->Sizes[b] }; }
 };
 
 bool EndsWith(const std::string& text, const std::string& suffix)
@@ -715,8 +718,11 @@ public:
     this->File.Wrote();
   }
 
+  ~WideTableWriter() override { this->FinishWriting(std::nothrow); }
+
   void WriteRow(double time, const double* coordinates, std::size_t count) override
   {
+    this->FinishWriting();
     AppendRow(this->File.Pending(), time, this->PerSecond, coordinates, count, this->Delimiter);
     this->File.Wrote();
   }
@@ -726,64 +732,78 @@ public:
   {
     // Blocks of rows formatted apart, perhaps at once, then written in order: a batch of
     // them at a time, so that the text held stays small. A batch is written on a thread
-    // of its own while the next one is formatted (two sets of blocks in turn).
+    // of its own while the next one is formatted (two sets of blocks in turn), the last
+    // one while the caller goes on to its next rows.
     constexpr std::size_t BlockBytes = std::size_t(512) << 10;
-    constexpr std::size_t BlocksPerBatch = 4;
+    constexpr std::size_t BlocksPerBatch = 16;
     const std::size_t rowRoom = RowRoom(count);
     const std::size_t rowsPerBlock = std::max<std::size_t>(1, BlockBytes / rowRoom);
-    for (std::vector<TextBlock>& set : this->Blocks)
+    for (std::size_t done = 0; done < rows; this->NextSet ^= 1)
     {
-      set.resize(BlocksPerBatch);
-    }
-    std::future<void> writing;
-    std::size_t set = 0;
-    for (std::size_t done = 0; done < rows; set ^= 1)
-    {
+      TextBlocks& formatted = this->Sets[this->NextSet];
+      if (formatted.Room != rowsPerBlock * rowRoom)
+      {
+        this->FinishWriting(); // the other set may be written still, with its own room
+        formatted.Reserve(BlocksPerBatch, rowsPerBlock * rowRoom);
+      }
       const std::size_t batchRows = std::min(rows - done, rowsPerBlock * BlocksPerBatch);
       const std::size_t blocks = (batchRows + rowsPerBlock - 1) / rowsPerBlock;
-      std::vector<TextBlock>& formatted = this->Blocks[set];
       RunBlocks(blocks,
         [&, done](std::size_t b)
         {
-          TextBlock& block = formatted[b];
           const std::size_t from = done + b * rowsPerBlock;
           const std::size_t to = std::min(done + batchRows, from + rowsPerBlock);
-          block.Reserve(rowsPerBlock * rowRoom);
-          char* at = block.Data.get();
+          char* const start = formatted.Block(b);
+          char* at = start;
           for (std::size_t r = from; r < to; ++r)
           {
             at = FormatRow(
               at, times[r], this->PerSecond, coordinates + r * stride, count, this->Delimiter);
           }
-          block.Size = static_cast<std::size_t>(at - block.Data.get());
+          formatted.Sizes[b] = static_cast<std::size_t>(at - start);
         });
-      if (writing.valid())
-      {
-        writing.get(); // the batch before, written (or its failure thrown here)
-      }
-      writing = std::async(std::launch::async,
+      this->FinishWriting(); // the batch before (or its failure thrown here)
+      this->Writing = std::async(std::launch::async,
         [this, &formatted, blocks]
         {
           for (std::size_t b = 0; b < blocks; ++b)
           {
-            this->File.WriteText(formatted[b].Text());
+            this->File.WriteText(formatted.Text(b));
           }
         });
       done += batchRows;
     }
-    if (writing.valid())
-    {
-      writing.get();
-    }
   }
 
-  void Commit() override { this->File.Commit(); }
+  void Commit() override
+  {
+    this->FinishWriting();
+    this->File.Commit();
+  }
 
 private:
   AtomicFile File;
   char Delimiter;
   double PerSecond;
-  std::vector<TextBlock> Blocks[2]; // formatted rows, the two sets used in turn
+  TextBlocks Sets[2]; // formatted rows, the two used in turn
+  std::size_t NextSet = 0;
+  std::future<void> Writing; // of the last batch; last, so that it ends before the rest goes
+
+  void FinishWriting()
+  {
+    if (this->Writing.valid())
+    {
+      this->Writing.get();
+    }
+  }
+  // For the destructor: a writer abandoned on a failure leaves nothing behind anyway.
+  void FinishWriting(std::nothrow_t) noexcept
+  {
+    if (this->Writing.valid())
+    {
+      this->Writing.wait();
+    }
+  }
 };
 
 bool ClaimsWideTable(std::string_view head)

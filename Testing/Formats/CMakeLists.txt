@@ -7,6 +7,7 @@ add_executable(JitterFormatsTests
   MatTest.cxx
   MetadataTest.cxx
   ShortestNumberTest.cxx
+  TableTextTest.cxx
   ToolboxJsonTest.cxx
   XlsxTest.cxx)
 target_link_libraries(JitterFormatsTests PRIVATE
