@@ -4,7 +4,6 @@
 #include "HugePages.h"
 
 #include <algorithm>
-#include <iterator>
 
 namespace jitter
 {
@@ -26,20 +25,12 @@ void UndoLog::Add(std::size_t sample, const double* original)
 
 void UndoLog::Take(UndoLog& other)
 {
-  // Spare blocks stay at the end, after the ones in use.
-  std::vector<std::vector<UndoEntry>> spare(
-    std::make_move_iterator(this->Blocks.begin() + static_cast<std::ptrdiff_t>(this->Used)),
-    std::make_move_iterator(this->Blocks.end()));
   this->Blocks.resize(this->Used);
   for (std::size_t b = 0; b < other.Used; ++b)
   {
     this->Blocks.push_back(std::move(other.Blocks[b]));
   }
   this->Used = this->Blocks.size();
-  for (auto& block : spare)
-  {
-    this->Blocks.push_back(std::move(block));
-  }
   other.Blocks.clear();
   other.Used = 0;
 }

@@ -22,12 +22,17 @@ class UndoLog
 {
 public:
   void Add(std::size_t sample, const double* original);
-  // Moves the other log's blocks into this one.
+  // Moves the other log's blocks into this one. Its own empty blocks are let go: the
+  // entries come from logs filled apart (one per thread), which have blocks of their own,
+  // so a recording corrected again and again holds the originals of its last correction
+  // only.
   void Take(UndoLog& other);
   // Puts the originals back: the positions become the input again. Then empties the log,
   // keeping its memory for the next correction (a property change corrects again).
   void Restore(double* positions);
   std::size_t Size() const;
+  // How many entries the blocks held could take, in use or not.
+  std::size_t Room() const { return this->Blocks.size() * BlockEntries; }
   // Every entry, in the order they were added.
   std::vector<UndoEntry> Entries() const;
 

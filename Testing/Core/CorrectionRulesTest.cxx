@@ -4,9 +4,11 @@
 #include "InPlaceCorrection.h"
 #include "JitterError.h"
 #include "ReferenceCorrection.h"
+#include "UndoLog.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -238,6 +240,39 @@ TEST(CorrectionRules, InPlaceOverJointRangesEqualsOneRunAndUndoRestoresTheInput)
     EXPECT_EQ(undo.Size(), 0u);
     EXPECT_EQ(positions, p);
   }
+}
+
+TEST(UndoLog, ARecordingCorrectedAgainHoldsOnlyItsLastOriginals)
+{
+  // As a filter does on every property change: the input put back, then the logs filled
+  // by the threads taken in. A log holding on to the blocks of every correction before
+  // would grow with each change.
+  std::vector<double> positions(3 * 400000, 1.5);
+  const double changed[3] = { 2.5, 3.5, 4.5 };
+  jitter::UndoLog kept;
+  std::size_t roomOfOne = 0;
+  for (int change = 0; change < 6; ++change)
+  {
+    kept.Restore(positions.data());
+    jitter::UndoLog threads[2];
+    for (std::size_t sample = 0; sample < 400000; ++sample)
+    {
+      threads[sample % 2].Add(sample, positions.data() + 3 * sample);
+      std::copy_n(changed, 3, positions.data() + 3 * sample);
+    }
+    if (change == 0)
+    {
+      roomOfOne = threads[0].Room() + threads[1].Room();
+      ASSERT_GT(roomOfOne, 0u);
+    }
+    kept.Take(threads[0]);
+    kept.Take(threads[1]);
+    EXPECT_EQ(threads[0].Room(), 0u);
+    EXPECT_EQ(kept.Size(), 400000u);
+    EXPECT_EQ(kept.Room(), roomOfOne) << "after change " << change;
+  }
+  kept.Restore(positions.data());
+  EXPECT_EQ(positions, std::vector<double>(3 * 400000, 1.5));
 }
 
 std::vector<jitter::Event> EventsOf(const Line& line, const jitter::Parameters& parameters)
