@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HugePages.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <new>
 #include <utility>
@@ -51,6 +52,26 @@ void PopulatePages(const void* data, std::size_t bytes)
   (void)data;
   (void)bytes;
 #endif
+}
+
+void PopulatePagesInPieces(const void* data, std::size_t bytes, const PieceRunner& run)
+{
+  constexpr std::uintptr_t Piece = 2 * HugePageBytes;
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t end = begin + bytes;
+  const std::uintptr_t firstBoundary = (begin / Piece + 1) * Piece;
+  const std::size_t pieces =
+    bytes == 0 ? 0 : 1 + (end > firstBoundary ? (end - firstBoundary + Piece - 1) / Piece : 0);
+  run(pieces,
+    [&](std::size_t p)
+    {
+      const std::uintptr_t from = p == 0 ? begin : firstBoundary + (p - 1) * Piece;
+      const std::uintptr_t to = std::min(end, p == 0 ? firstBoundary : from + Piece);
+      if (to > from)
+      {
+        PopulatePages(reinterpret_cast<const void*>(from), to - from);
+      }
+    });
 }
 
 namespace

@@ -7,6 +7,7 @@
 #define JitterHugePages_h
 
 #include <cstddef>
+#include <functional>
 
 namespace jitter
 {
@@ -24,6 +25,16 @@ void AdviseHugePages(
 // one at a time by whichever thread first writes there. The contents do not change;
 // nothing happens where the system has no such advice.
 void PopulatePages(const void* data, std::size_t bytes);
+
+// Runs work(p) for every piece p in [0, pieces), perhaps several at once, and returns when
+// all are done: how the caller spreads work over its threads (VTK's SMP tools, ...).
+using PieceRunner =
+  std::function<void(std::size_t pieces, const std::function<void(std::size_t)>& work)>;
+
+// PopulatePages of a new buffer about to be written, in pieces of 4 MB that begin at
+// huge-page boundaries (no huge page is cleared by two threads), run by `run`: the kernel
+// clears them on every thread at once. The contents do not change.
+void PopulatePagesInPieces(const void* data, std::size_t bytes, const PieceRunner& run);
 
 // Plain bytes, never cleared, for the working buffers that are filled and refilled (a
 // file's text as it is read, rows as they are formatted). From a megabyte up they are

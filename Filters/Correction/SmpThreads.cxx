@@ -82,4 +82,16 @@ SmpThreadsScope::~SmpThreadsScope()
   }
 }
 
+void RunOnSmpThreads(std::size_t pieces, const std::function<void(std::size_t)>& work)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(pieces), 1,
+    [&work](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType p = first; p < last; ++p)
+      {
+        work(static_cast<std::size_t>(p));
+      }
+    });
+}
+
 } // namespace jitter

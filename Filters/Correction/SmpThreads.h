@@ -11,6 +11,8 @@
 
 #include "JitterCorrectionFiltersModule.h"
 
+#include <cstddef>
+#include <functional>
 #include <string>
 
 namespace jitter
@@ -35,6 +37,12 @@ public:
 private:
   std::string Saved; // the backend to go back to; empty when nothing was changed
 };
+
+// Runs work(p) for every piece p in [0, pieces) with vtkSMPTools::For, a piece at a time:
+// how the module's classes hand their pieces of work (a new buffer's pages, a table's
+// blocks of lines) to the threads of whatever SMP backend is in use.
+JITTERCORRECTIONFILTERS_EXPORT void RunOnSmpThreads(
+  std::size_t pieces, const std::function<void(std::size_t)>& work);
 
 } // namespace jitter
 

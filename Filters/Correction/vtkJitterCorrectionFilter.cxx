@@ -97,23 +97,6 @@ struct EventRun
   std::vector<jitter::Event> Events;
 };
 
-// Makes the pages of a new buffer present on the SMP threads, 4 MB each (HugePages.h): the
-// kernel clears them on every core rather than on the one thread that writes first.
-void PopulateOnThreads(void* data, std::size_t bytes)
-{
-  constexpr std::size_t Piece = 2 * jitter::HugePageBytes;
-  char* const begin = static_cast<char*>(data);
-  vtkSMPTools::For(0, static_cast<vtkIdType>((bytes + Piece - 1) / Piece), 1,
-    [&](vtkIdType first, vtkIdType last)
-    {
-      for (vtkIdType p = first; p < last; ++p)
-      {
-        const std::size_t from = static_cast<std::size_t>(p) * Piece;
-        jitter::PopulatePages(begin + from, std::min(Piece, bytes - from));
-      }
-    });
-}
-
 // Zeros in [data, data + bytes), written on the SMP threads.
 void ClearOnThreads(std::uint8_t* data, std::size_t bytes)
 {
@@ -640,18 +623,25 @@ bool vtkJitterCorrectionFilter::Correct()
     internal.Used = parameters;
     const jitter::InPlaceCorrection correction(
       internal.Times.data(), poses, static_cast<std::size_t>(joints), parameters, settings);
-    // A byte a sample each: in huge pages when new (HugePages.h).
+    // A byte a sample each: in huge pages when new (HugePages.h). Cleared on the threads
+    // for a property change; when new, the zeros of resize() go into pages made present
+    // on the threads.
     for (std::vector<std::uint8_t>* bytes : { &internal.Labels, &internal.Missing })
     {
+      if (bytes->size() == samples)
+      {
+        ClearOnThreads(bytes->data(), samples);
+        continue;
+      }
       if (bytes->capacity() < samples)
       {
         std::vector<std::uint8_t>().swap(*bytes);
         bytes->reserve(samples);
         jitter::AdviseHugePages(bytes->data(), samples);
       }
-      PopulateOnThreads(bytes->data(), samples);
+      bytes->clear();
+      jitter::PopulatePagesInPieces(bytes->data(), samples, &jitter::RunOnSmpThreads);
       bytes->resize(samples);
-      ClearOnThreads(bytes->data(), samples);
     }
     internal.MetresPerUnit = parameters.MetresPerUnit;
     const bool summarize = this->SummarizeSpeeds != 0;

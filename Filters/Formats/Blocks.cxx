@@ -3,9 +3,7 @@
 
 #include "HugePages.h"
 
-#include <algorithm>
 #include <atomic>
-#include <cstdint>
 
 namespace jitter
 {
@@ -35,24 +33,7 @@ void RunBlocks(std::size_t blocks, const std::function<void(std::size_t)>& work)
 
 void PopulatePagesInBlocks(const void* data, std::size_t bytes)
 {
-  // Pieces that begin at huge-page boundaries, so that no huge page is cleared by two
-  // threads; small enough for every thread to have some.
-  constexpr std::uintptr_t Piece = 2 * HugePageBytes;
-  const auto begin = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t end = begin + bytes;
-  const std::uintptr_t firstBoundary = (begin / Piece + 1) * Piece;
-  const std::size_t pieces =
-    bytes == 0 ? 0 : 1 + (end > firstBoundary ? (end - firstBoundary + Piece - 1) / Piece : 0);
-  RunBlocks(pieces,
-    [&](std::size_t p)
-    {
-      const std::uintptr_t from = p == 0 ? begin : firstBoundary + (p - 1) * Piece;
-      const std::uintptr_t to = std::min(end, p == 0 ? firstBoundary : from + Piece);
-      if (to > from)
-      {
-        PopulatePages(reinterpret_cast<const void*>(from), to - from);
-      }
-    });
+  PopulatePagesInPieces(data, bytes, &RunBlocks);
 }
 
 } // namespace jitter

@@ -20,9 +20,7 @@ using BlockRunner = void (*)(std::size_t blocks, const std::function<void(std::s
 void SetBlockRunner(BlockRunner runner);
 void RunBlocks(std::size_t blocks, const std::function<void(std::size_t)>& work);
 
-// Makes the pages of [data, data + bytes), a part of a new buffer about to be written,
-// present in blocks run by RunBlocks (PopulatePages, HugePages.h): the kernel clears them
-// on every thread at once. The contents do not change.
+// PopulatePagesInPieces (HugePages.h) run by RunBlocks.
 void PopulatePagesInBlocks(const void* data, std::size_t bytes);
 
 } // namespace jitter

@@ -62,11 +62,17 @@ struct LoadedMatio
   }
 };
 
+const LoadedMatio& Loaded()
+{
+  static const LoadedMatio loaded; // once, whichever thread comes first (C++11 statics)
+  return loaded;
+}
+
 } // namespace
 
 const MatioFunctions& Matio(const std::string& what)
 {
-  static const LoadedMatio loaded; // once, whichever thread comes first (C++11 statics)
+  const LoadedMatio& loaded = Loaded();
   if (!loaded.Problem.empty())
   {
     throw Error(what + ": " + loaded.Problem);
@@ -76,7 +82,8 @@ const MatioFunctions& Matio(const std::string& what)
 
 const MatioFunctions& Matio()
 {
-  return Matio("MAT-file");
+  const LoadedMatio& loaded = Loaded();
+  return loaded.Problem.empty() ? loaded.Functions : Matio("MAT-file");
 }
 
 } // namespace jitter

@@ -314,26 +314,8 @@ int vtkJointSequenceReader::RequestInformation(
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return 1;
   }
-  try
+  if (!this->ReadTable(internal.Table))
   {
-    internal.Table = internal.Read(this);
-  }
-  catch (const jitter::Error& error)
-  {
-    vtkErrorMacro(<< error.what());
-    this->SetErrorCode(vtkErrorCode::FileFormatError);
-    return 1;
-  }
-  catch (const jitter::Stopped&)
-  {
-    internal.Table = jitter::JointTable();
-    internal.Execution.MarkStopped(); // asked for: no error, and read again next time
-    return 1;
-  }
-  catch (const std::bad_alloc&)
-  {
-    vtkErrorMacro(<< this->FileName << ": not enough memory to read the file");
-    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
     return 1;
   }
   jitter::JointTable& table = internal.Table;
@@ -471,17 +453,29 @@ bool vtkJointSequenceReader::ReadPositionsAgain()
 {
   Internals& internal = *this->Internal;
   const auto stages = internal.Execution.Stages();
+  jitter::JointTable again;
+  if (!this->ReadTable(again))
+  {
+    return false;
+  }
+  if (again.Times != internal.Table.Times || again.JointNames != internal.Table.JointNames)
+  {
+    vtkErrorMacro(<< this->FileName
+                  << ": the file has changed since it was opened (its poses or joints differ): "
+                     "open it again");
+    return false;
+  }
+  internal.Positions = PositionArray(again.Positions);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkJointSequenceReader::ReadTable(jitter::JointTable& table)
+{
+  Internals& internal = *this->Internal;
   try
   {
-    jitter::JointTable again = internal.Read(this);
-    if (again.Times != internal.Table.Times || again.JointNames != internal.Table.JointNames)
-    {
-      vtkErrorMacro(<< this->FileName
-                    << ": the file has changed since it was opened (its poses or joints differ): "
-                       "open it again");
-      return false;
-    }
-    internal.Positions = PositionArray(again.Positions);
+    table = internal.Read(this);
     return true;
   }
   catch (const jitter::Error& error)
@@ -491,7 +485,7 @@ bool vtkJointSequenceReader::ReadPositionsAgain()
   }
   catch (const jitter::Stopped&)
   {
-    internal.Execution.MarkStopped();
+    internal.Execution.MarkStopped(); // asked for: no error, and read again next time
   }
   catch (const std::bad_alloc&)
   {

@@ -28,6 +28,11 @@
 
 #include <memory>
 
+namespace jitter
+{
+struct JointTable;
+}
+
 class JITTERCORRECTIONIO_EXPORT vtkJointSequenceReader : public vtkPolyDataAlgorithm
 {
 public:
@@ -156,6 +161,9 @@ private:
   // The positions once more, after they were given up to a consumer (vtkJointRecordingKeys
   // GIVEN()); false, having said why, when the file cannot be read or has changed.
   bool ReadPositionsAgain();
+  // The file read into `table`; false, having said why (or marked the stop), when it cannot
+  // be read.
+  bool ReadTable(jitter::JointTable& table);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
