@@ -8,9 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -122,6 +124,58 @@ TEST(RecordingWriter, RowsAppearOnlyAtCommitAndReadBack)
   {
     EXPECT_EQ(back.Positions[i], rows[i / 6][i % 6]) << i;
   }
+}
+
+TEST(RecordingWriter, RowsGivenInSlicesReadBackInOrder)
+{
+  // Slices of every size (a table's writer leaves the last batch of a slice writing while
+  // the next is given), single rows in between, one slice of several batches; then the
+  // same writer abandoned after many slices leaves nothing behind.
+  const jitter_testing::TemporaryFolder folder;
+  jitter::JointTable description;
+  for (int j = 0; j < 30; ++j)
+  {
+    description.JointNames.push_back("J" + std::to_string(j));
+  }
+  const std::size_t count = 90;
+  const std::size_t poses = 30000;
+  std::vector<double> times(poses);
+  std::vector<double> positions(poses * count);
+  for (std::size_t p = 0; p < poses; ++p)
+  {
+    times[p] = 0.125 * static_cast<double>(p);
+    for (std::size_t v = 0; v < count; ++v)
+    {
+      positions[p * count + v] = static_cast<double>((p * 31 + v * 7) % 4001) / 16.0 - 100.0;
+    }
+  }
+  const std::string path = folder.File("slices.tsv");
+  for (const bool commit : { false, true })
+  {
+    auto writer = jitter::OpenRecordingWriter(path, description);
+    std::size_t done = 0;
+    for (std::size_t slice = 1; done < poses; slice = slice * 3 + 1)
+    {
+      const std::size_t rows = std::min(poses - done, slice);
+      writer->WriteRows(times.data() + done, positions.data() + done * count, rows, count, count);
+      done += rows;
+      if (done < poses)
+      {
+        writer->WriteRow(times[done], positions.data() + done * count, count);
+        ++done;
+      }
+    }
+    if (!commit)
+    {
+      writer.reset();
+      EXPECT_EQ(folder.Entries(), 0u);
+      continue;
+    }
+    writer->Commit();
+  }
+  const jitter::JointTable back = jitter::ReadJointTableFile(path);
+  EXPECT_EQ(back.Times, times);
+  EXPECT_TRUE(back.Positions == positions);
 }
 
 TEST(FormatRegistry, CanReadTellsTablesFromOtherFiles)
