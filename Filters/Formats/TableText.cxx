@@ -97,10 +97,9 @@ TableText::ReadResult TableText::ReadBlock(std::FILE* file, char* into, std::siz
 {
   ReadResult read;
   read.Got = std::fread(into, 1, bytes, file);
-  read.Error = read.Got < bytes && std::ferror(file) ? errno : 0;
-  if (read.Got < bytes && std::ferror(file) && read.Error == 0)
+  if (read.Got < bytes && std::ferror(file))
   {
-    read.Error = EIO;
+    read.Error = errno != 0 ? errno : EIO; // read on this thread: its errno
   }
   return read;
 }
