@@ -12,10 +12,12 @@ add_library(JitterCorrectionFormats STATIC
   JointTable.cxx
   MatioLibrary.cxx
   MetadataValue.cxx
+  RuntimeLibrary.cxx
   ShortestNumber.cxx
   Skeleton.cxx
   TableText.cxx
   TextEncoding.cxx
+  ZipLibrary.cxx
   # The formats.
   C3d.cxx
   Mat.cxx

@@ -19,9 +19,9 @@
 #include "JitterError.h"
 #include "MetadataValue.h"
 #include "ShortestNumber.h"
+#include "ZipLibrary.h"
 
 #include <expat.h>
-#include <zip.h>
 
 #include <algorithm>
 #include <cctype>
@@ -102,9 +102,22 @@ bool EndsWith(std::string_view text, std::string_view suffix)
 // ---------------------------------------------------------------------------------------
 // The zip container, read.
 
+// A source callback's arguments, as libzip's ZIP_SOURCE_GET_ARGS gives them (which calls
+// libzip by name, not through LibZip()): null, the error set, when `length` is too short.
+template<typename Arguments>
+Arguments* SourceArguments(void* data, zip_uint64_t length, zip_error_t* error)
+{
+  if (length < sizeof(Arguments))
+  {
+    LibZip().ErrorSet(error, ZIP_ER_INVAL, 0);
+    return nullptr;
+  }
+  return static_cast<Arguments*>(data);
+}
+
 std::string ZipErrorText(zip_error_t* error)
 {
-  return zip_error_strerror(error);
+  return LibZip().ErrorStrerror(error);
 }
 
 class Archive
@@ -113,29 +126,30 @@ public:
   explicit Archive(FormatInput& input)
     : Name(input.Name())
   {
+    LibZip(this->Name + ": cannot read it");
     const std::string_view head = input.Head();
     if (head.empty())
     {
       this->Fail("the file is empty");
     }
     zip_error_t error;
-    zip_error_init(&error);
+    LibZip().ErrorInit(&error);
     zip_source_t* source = input.Path().empty()
-                             ? zip_source_buffer_create(head.data(), head.size(), 0, &error)
-                             : zip_source_file_create(input.Path().c_str(), 0, -1, &error);
+                             ? LibZip().SourceBufferCreate(head.data(), head.size(), 0, &error)
+                             : LibZip().SourceFileCreate(input.Path().c_str(), 0, -1, &error);
     if (source)
     {
-      this->Zip = zip_open_from_source(source, ZIP_RDONLY, &error);
+      this->Zip = LibZip().OpenFromSource(source, ZIP_RDONLY, &error);
       if (!this->Zip)
       {
-        zip_source_free(source);
+        LibZip().SourceFree(source);
       }
     }
     if (!this->Zip)
     {
-      const int code = zip_error_code_zip(&error);
+      const int code = LibZip().ErrorCodeZip(&error);
       const std::string reason = ZipErrorText(&error);
-      zip_error_fini(&error);
+      LibZip().ErrorFini(&error);
       if (code == ZIP_ER_NOZIP && head.substr(0, 4) == std::string_view("PK\x03\x04", 4))
       {
         this->Fail("the zip archive is truncated or damaged: the directory that ends it is "
@@ -151,10 +165,10 @@ public:
       }
       this->Fail("cannot open the zip archive: " + reason);
     }
-    zip_error_fini(&error);
+    LibZip().ErrorFini(&error);
   }
 
-  ~Archive() { zip_discard(this->Zip); }
+  ~Archive() { LibZip().Discard(this->Zip); }
   Archive(const Archive&) = delete;
   Archive& operator=(const Archive&) = delete;
 
@@ -165,7 +179,7 @@ public:
   // The index of an entry (part names are case-insensitive); -1 when absent.
   zip_int64_t Locate(const std::string& entry) const
   {
-    return zip_name_locate(this->Zip, entry.c_str(), ZIP_FL_NOCASE);
+    return LibZip().NameLocate(this->Zip, entry.c_str(), ZIP_FL_NOCASE);
   }
 
   // Gives the bytes of an entry to feed(data, size) as they inflate. An entry declaring more
@@ -176,8 +190,8 @@ public:
     const Progress* progress, Feed feed) const
   {
     zip_stat_t stat;
-    zip_stat_init(&stat);
-    if (zip_stat_index(this->Zip, static_cast<zip_uint64_t>(index), 0, &stat) != 0 ||
+    LibZip().StatInit(&stat);
+    if (LibZip().StatIndex(this->Zip, static_cast<zip_uint64_t>(index), 0, &stat) != 0 ||
         (stat.valid & ZIP_STAT_SIZE) == 0)
     {
       this->Fail(entry + ": cannot read its size from the zip directory");
@@ -197,11 +211,11 @@ public:
                  std::to_string(declared / std::max<std::uint64_t>(packed, 1)) +
                  " times), far more than XML deflates: refused as a decompression bomb");
     }
-    zip_file_t* file = zip_fopen_index(this->Zip, static_cast<zip_uint64_t>(index), 0);
+    zip_file_t* file = LibZip().FopenIndex(this->Zip, static_cast<zip_uint64_t>(index), 0);
     if (!file)
     {
-      zip_error_t* error = zip_get_error(this->Zip);
-      const int code = zip_error_code_zip(error);
+      zip_error_t* error = LibZip().GetError(this->Zip);
+      const int code = LibZip().ErrorCodeZip(error);
       if (code == ZIP_ER_NOPASSWD || code == ZIP_ER_ENCRNOTSUPP || code == ZIP_ER_WRONGPASSWD)
       {
         this->Fail(entry + ": is encrypted (a workbook protected by a password): save it "
@@ -212,17 +226,17 @@ public:
     struct Closer
     {
       zip_file_t* File;
-      ~Closer() { zip_fclose(this->File); }
+      ~Closer() { LibZip().Fclose(this->File); }
     } closer{ file };
     std::vector<char> buffer(ChunkBytes);
     std::uint64_t done = 0;
     while (true)
     {
-      const zip_int64_t got = zip_fread(file, buffer.data(), buffer.size());
+      const zip_int64_t got = LibZip().Fread(file, buffer.data(), buffer.size());
       if (got < 0)
       {
-        zip_error_t* error = zip_file_get_error(file);
-        const int code = zip_error_code_zip(error);
+        zip_error_t* error = LibZip().FileGetError(file);
+        const int code = LibZip().ErrorCodeZip(error);
         const std::string reason = ZipErrorText(error);
         this->Fail(
           entry + (code == ZIP_ER_CRC ? ": is damaged: its checksum does not match its content"
@@ -1681,9 +1695,9 @@ public:
   explicit ZipTarget(AtomicFile& file)
     : File(file)
   {
-    zip_error_init(&this->Failure);
+    LibZip().ErrorInit(&this->Failure);
   }
-  ~ZipTarget() { zip_error_fini(&this->Failure); }
+  ~ZipTarget() { LibZip().ErrorFini(&this->Failure); }
   ZipTarget(const ZipTarget&) = delete;
   ZipTarget& operator=(const ZipTarget&) = delete;
 
@@ -1701,17 +1715,17 @@ private:
     switch (command)
     {
       case ZIP_SOURCE_SUPPORTS:
-        return zip_source_make_command_bitmap(ZIP_SOURCE_OPEN, ZIP_SOURCE_READ, ZIP_SOURCE_CLOSE,
+        return LibZip().SourceMakeCommandBitmap(ZIP_SOURCE_OPEN, ZIP_SOURCE_READ, ZIP_SOURCE_CLOSE,
           ZIP_SOURCE_STAT, ZIP_SOURCE_ERROR, ZIP_SOURCE_FREE, ZIP_SOURCE_SEEK, ZIP_SOURCE_TELL,
           ZIP_SOURCE_SUPPORTS, ZIP_SOURCE_BEGIN_WRITE, ZIP_SOURCE_COMMIT_WRITE,
           ZIP_SOURCE_ROLLBACK_WRITE, ZIP_SOURCE_WRITE, ZIP_SOURCE_SEEK_WRITE, ZIP_SOURCE_TELL_WRITE,
           ZIP_SOURCE_REMOVE, -1);
       case ZIP_SOURCE_STAT:
         // A new archive: libzip starts an empty one rather than reading this.
-        zip_error_set(&this->Failure, ZIP_ER_READ, ENOENT);
+        LibZip().ErrorSet(&this->Failure, ZIP_ER_READ, ENOENT);
         return -1;
       case ZIP_SOURCE_ERROR:
-        return zip_error_to_data(&this->Failure, data, length);
+        return LibZip().ErrorToData(&this->Failure, data, length);
       case ZIP_SOURCE_BEGIN_WRITE:
         this->Size = this->Position = 0;
         return 0;
@@ -1719,7 +1733,7 @@ private:
         return this->Write(static_cast<const char*>(data), length);
       case ZIP_SOURCE_SEEK_WRITE:
       {
-        auto* seek = ZIP_SOURCE_GET_ARGS(zip_source_args_seek_t, data, length, &this->Failure);
+        auto* seek = SourceArguments<zip_source_args_seek_t>(data, length, &this->Failure);
         if (!seek)
         {
           return -1;
@@ -1731,7 +1745,7 @@ private:
         const zip_int64_t to = base + seek->offset;
         if (to < 0 || static_cast<zip_uint64_t>(to) > this->Size)
         {
-          zip_error_set(&this->Failure, ZIP_ER_INVAL, 0);
+          LibZip().ErrorSet(&this->Failure, ZIP_ER_INVAL, 0);
           return -1;
         }
         this->Position = static_cast<zip_uint64_t>(to);
@@ -1745,7 +1759,7 @@ private:
       case ZIP_SOURCE_FREE:
         return 0;
       default:
-        zip_error_set(&this->Failure, ZIP_ER_OPNOTSUPP, 0);
+        LibZip().ErrorSet(&this->Failure, ZIP_ER_OPNOTSUPP, 0);
         return -1;
     }
   }
@@ -1769,7 +1783,7 @@ private:
     catch (...)
     {
       this->Thrown = std::current_exception();
-      zip_error_set(&this->Failure, ZIP_ER_WRITE, 0);
+      LibZip().ErrorSet(&this->Failure, ZIP_ER_WRITE, 0);
       return -1;
     }
     this->Position += length;
@@ -1791,6 +1805,7 @@ public:
     , Joints(description.Joints())
     , File(path)
   {
+    LibZip(path + ": cannot write it");
     if (this->Joints == 0)
     {
       throw Error(path + ": a recording without joints has no table to write");
@@ -1846,18 +1861,18 @@ public:
     SheetSource sheet(*this);
     ZipTarget target(this->File);
     zip_error_t error;
-    zip_error_init(&error);
-    zip_source_t* output = zip_source_function_create(&ZipTarget::Callback, &target, &error);
+    LibZip().ErrorInit(&error);
+    zip_source_t* output = LibZip().SourceFunctionCreate(&ZipTarget::Callback, &target, &error);
     zip_t* archive =
-      output ? zip_open_from_source(output, ZIP_CREATE | ZIP_TRUNCATE, &error) : nullptr;
+      output ? LibZip().OpenFromSource(output, ZIP_CREATE | ZIP_TRUNCATE, &error) : nullptr;
     if (!archive)
     {
       const std::string reason = ZipErrorText(&error);
-      zip_error_fini(&error);
-      zip_source_free(output);
+      LibZip().ErrorFini(&error);
+      LibZip().SourceFree(output);
       throw Error(this->Path + ": cannot start the zip archive: " + reason);
     }
-    zip_error_fini(&error);
+    LibZip().ErrorFini(&error);
     this->Parts.clear();
     try
     {
@@ -1865,13 +1880,13 @@ public:
     }
     catch (...)
     {
-      zip_discard(archive);
+      LibZip().Discard(archive);
       throw;
     }
-    if (zip_close(archive) != 0)
+    if (LibZip().Close(archive) != 0)
     {
-      const std::string reason = zip_strerror(archive);
-      zip_discard(archive);
+      const std::string reason = LibZip().Strerror(archive);
+      LibZip().Discard(archive);
       if (target.Thrown)
       {
         std::rethrow_exception(target.Thrown);
@@ -1891,7 +1906,7 @@ private:
     explicit SheetSource(const XlsxWriter& writer)
       : Writer(writer)
     {
-      zip_error_init(&this->Failure);
+      LibZip().ErrorInit(&this->Failure);
       this->Restart();
       while (this->Refill())
       {
@@ -1899,7 +1914,7 @@ private:
       }
       this->Restart();
     }
-    ~SheetSource() { zip_error_fini(&this->Failure); }
+    ~SheetSource() { LibZip().ErrorFini(&this->Failure); }
     SheetSource(const SheetSource&) = delete;
     SheetSource& operator=(const SheetSource&) = delete;
 
@@ -1915,8 +1930,9 @@ private:
       switch (command)
       {
         case ZIP_SOURCE_SUPPORTS:
-          return zip_source_make_command_bitmap(ZIP_SOURCE_OPEN, ZIP_SOURCE_READ, ZIP_SOURCE_CLOSE,
-            ZIP_SOURCE_STAT, ZIP_SOURCE_ERROR, ZIP_SOURCE_FREE, ZIP_SOURCE_SUPPORTS, -1);
+          return LibZip().SourceMakeCommandBitmap(ZIP_SOURCE_OPEN, ZIP_SOURCE_READ,
+            ZIP_SOURCE_CLOSE, ZIP_SOURCE_STAT, ZIP_SOURCE_ERROR, ZIP_SOURCE_FREE,
+            ZIP_SOURCE_SUPPORTS, -1);
         case ZIP_SOURCE_OPEN:
           this->Restart();
           return 0;
@@ -1924,23 +1940,23 @@ private:
           return this->Read(static_cast<char*>(data), length);
         case ZIP_SOURCE_STAT:
         {
-          auto* stat = ZIP_SOURCE_GET_ARGS(zip_stat_t, data, length, &this->Failure);
+          auto* stat = SourceArguments<zip_stat_t>(data, length, &this->Failure);
           if (!stat)
           {
             return -1;
           }
-          zip_stat_init(stat);
+          LibZip().StatInit(stat);
           stat->size = this->Size;
           stat->valid |= ZIP_STAT_SIZE;
           return sizeof(zip_stat_t);
         }
         case ZIP_SOURCE_ERROR:
-          return zip_error_to_data(&this->Failure, data, length);
+          return LibZip().ErrorToData(&this->Failure, data, length);
         case ZIP_SOURCE_CLOSE:
         case ZIP_SOURCE_FREE:
           return 0;
         default:
-          zip_error_set(&this->Failure, ZIP_ER_OPNOTSUPP, 0);
+          LibZip().ErrorSet(&this->Failure, ZIP_ER_OPNOTSUPP, 0);
           return -1;
       }
     }
@@ -1966,7 +1982,7 @@ private:
       }
       catch (...)
       {
-        zip_error_set(&this->Failure, ZIP_ER_MEMORY, 0);
+        LibZip().ErrorSet(&this->Failure, ZIP_ER_MEMORY, 0);
         return -1;
       }
     }
@@ -2095,29 +2111,30 @@ private:
 
   void AddPart(zip_t* archive, const char* name, const std::string& text)
   {
-    zip_source_t* source = zip_source_buffer(archive, text.data(), text.size(), 0);
+    zip_source_t* source = LibZip().SourceBuffer(archive, text.data(), text.size(), 0);
     this->AddSource(archive, name, source);
   }
 
   void AddSource(zip_t* archive, const char* name, zip_source_t* source)
   {
-    const zip_int64_t index = source ? zip_file_add(archive, name, source, ZIP_FL_ENC_UTF_8) : -1;
+    const zip_int64_t index =
+      source ? LibZip().FileAdd(archive, name, source, ZIP_FL_ENC_UTF_8) : -1;
     if (index < 0)
     {
-      const std::string reason = zip_strerror(archive);
-      zip_source_free(source);
+      const std::string reason = LibZip().Strerror(archive);
+      LibZip().SourceFree(source);
       throw Error(this->Path + ": cannot add " + name + " to the workbook: " + reason);
     }
     // Level 1: a sheet of numbers comes out an eighth larger than at zlib's default level
     // (openpyxl's), written in less than half the time.
-    zip_set_file_compression(archive, static_cast<zip_uint64_t>(index), ZIP_CM_DEFLATE, 1);
+    LibZip().SetFileCompression(archive, static_cast<zip_uint64_t>(index), ZIP_CM_DEFLATE, 1);
     // A fixed date on every part (2000-01-01, local time, as zip keeps it), so that the
     // same recording always gives the same bytes: libzip stamps the time of writing.
     std::tm date{};
     date.tm_year = 100;
     date.tm_mday = 1;
     date.tm_isdst = -1;
-    zip_file_set_mtime(archive, static_cast<zip_uint64_t>(index), std::mktime(&date), 0);
+    LibZip().FileSetMtime(archive, static_cast<zip_uint64_t>(index), std::mktime(&date), 0);
   }
 
   void AddParts(zip_t* archive, SheetSource& sheet)
@@ -2186,9 +2203,9 @@ private:
     this->AddPart(archive, "xl/_rels/workbook.xml.rels", this->Parts[3]);
     this->AddPart(archive, "xl/styles.xml", this->Parts[4]);
     zip_error_t error;
-    zip_error_init(&error);
-    zip_source_t* source = zip_source_function_create(&SheetSource::Callback, &sheet, &error);
-    zip_error_fini(&error);
+    LibZip().ErrorInit(&error);
+    zip_source_t* source = LibZip().SourceFunctionCreate(&SheetSource::Callback, &sheet, &error);
+    LibZip().ErrorFini(&error);
     this->AddSource(archive, "xl/worksheets/sheet1.xml", source);
     if (metadata)
     {

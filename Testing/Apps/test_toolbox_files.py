@@ -216,23 +216,33 @@ class ToolboxFiles(unittest.TestCase):
         self.assertEqual(steps[0]["processing_type"], "correct_jitter")
         self.assertEqual(steps[0]["velocity_threshold"], 1e9)
 
-    def test_matio_is_loaded_only_for_mat_files(self):
-        # The dynamic loader's own account of what it loads (glibc's LD_DEBUG=libs).
+    def test_matio_and_libzip_are_loaded_only_for_their_files(self):
+        # The dynamic loader's own account of what it loads (glibc's LD_DEBUG=libs): matio
+        # for MAT files, libzip (and OpenSSL's libcrypto with it) for XLSX ones.
         def loaded(*args):
             env = dict(os.environ, LD_DEBUG="libs")
             result = subprocess.run([TOOL, *args], capture_output=True, text=True, env=env)
             self.assertEqual(result.returncode, 0, result.stderr[-2000:])
-            return "libmatio" in result.stderr
+            return {name for name in ("libmatio", "libzip", "libcrypto")
+                    if name in result.stderr}
         self.source()
-        self.assertFalse(loaded(self.path("in.tsv"), self.path("out.tsv"), *NO_CORRECTION))
-        self.assertFalse(loaded(self.path("in.tsv"), self.path("out.json"), *NO_CORRECTION))
-        self.assertTrue(loaded(self.path("in.tsv"), self.path("out.mat"), *NO_CORRECTION))
-        self.assertTrue(loaded(self.path("out.mat"), self.path("back.tsv"), *NO_CORRECTION))
+        self.assertEqual(loaded(self.path("in.tsv"), self.path("out.tsv"), *NO_CORRECTION), set())
+        self.assertEqual(loaded(self.path("in.tsv"), self.path("out.json"), *NO_CORRECTION),
+                         set())
+        # matio's own dependencies bring libcrypto too.
+        for args in (("in.tsv", "out.mat"), ("out.mat", "back.tsv")):
+            libraries = loaded(*map(self.path, args), *NO_CORRECTION)
+            self.assertIn("libmatio", libraries)
+            self.assertNotIn("libzip", libraries)
+        for args in (("in.tsv", "out.xlsx"), ("out.xlsx", "back2.tsv")):
+            self.assertEqual(loaded(*map(self.path, args), *NO_CORRECTION),
+                             {"libzip", "libcrypto"})
         def rows(name):
             with open(self.path(name)) as handle:
                 text = handle.read()
             return text[text.index("Timestamp\t"):]
         self.assertEqual(rows("back.tsv"), rows("out.tsv"))
+        self.assertEqual(rows("back2.tsv"), rows("out.tsv"))
 
     def source(self, missing=True):
         joints, times, values = recording(missing=missing)

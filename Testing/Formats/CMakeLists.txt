@@ -12,8 +12,8 @@ add_executable(JitterFormatsTests
   XlsxTest.cxx)
 target_link_libraries(JitterFormatsTests PRIVATE
   JitterCorrectionFormats JitterTestCommon jitter_warnings GTest::gtest_main
-  # MatTest.cxx makes its files with matio itself.
-  PkgConfig::jitter_matio)
+  # MatTest.cxx and XlsxTest.cxx make their files with matio and libzip themselves.
+  PkgConfig::jitter_matio PkgConfig::jitter_zip)
 target_compile_definitions(JitterFormatsTests PRIVATE
   JITTER_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
 # Listed when ctest runs, not when the program is built: building never needs test data.

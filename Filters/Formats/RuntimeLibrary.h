@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A library opened when a file that needs it is met rather than with every program (matio
+// for MAT files, libzip for XLSX ones: MatioLibrary.h, ZipLibrary.h), by the soname the
+// build found, so that the library loaded is the one its headers describe.
+#ifndef JitterRuntimeLibrary_h
+#define JitterRuntimeLibrary_h
+
+#include <string>
+
+namespace jitter
+{
+
+class RuntimeLibrary
+{
+public:
+  // Opens `soname`; `name` and `package` (the library and its Debian package) say what is
+  // missing when it cannot be. Kept open for the process's life: the library's objects
+  // outlive any one call.
+  RuntimeLibrary(const char* soname, const char* name, const char* package);
+  RuntimeLibrary(const RuntimeLibrary&) = delete;
+  RuntimeLibrary& operator=(const RuntimeLibrary&) = delete;
+
+  // `function` found under `name`, with the type it is given here (its declaration in the
+  // library's header); null, and Problem() saying so, when the library lacks it.
+  template<typename Function>
+  void Find(Function& function, const char* name)
+  {
+    function = reinterpret_cast<Function>(this->Symbol(name));
+  }
+
+  // Why the library or one of its functions cannot be had; empty when all were found.
+  const std::string& Problem() const { return this->Why; }
+
+private:
+  void* Symbol(const char* name);
+
+  void* Handle = nullptr;
+  std::string Description; // "the matio library (libmatio.so.11)"
+  std::string Why;
+};
+
+} // namespace jitter
+
+#endif
