@@ -188,8 +188,8 @@ def main():
         run = runs.get("EndToEnd/poses:%d/joints:%d/iterations:3/manual_time" % (poses, joints))
         if run:
             rows.append("| `jitter-correct` file to file (start-up included, output on tmpfs, "
-                        "2 threads), %s at 120 Hz (%.0f MB of text) | %.2f s, %.0f MB/s |"
-                        % (label, run["input_MB"], run["fastest_s"], run["MB_per_s"]))
+                        "2 threads), fastest of 3, %s at 120 Hz (%.0f MB of text) | %.3f s, "
+                        "%.0f MB/s |" % (label, run["input_MB"], run["fastest_s"], run["MB_per_s"]))
     cost = runs.get("PipelineFirstUpdateProgressCost/iterations:1/real_time")
     if cost:
         rows.append("| progress reporting in that first update: %d reports of %.2f us (observer "

@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fcntl.h>
+#include <spawn.h>
 #include <string>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -38,19 +40,28 @@ std::string OutputFolder()
   return ::stat("/dev/shm", &info) == 0 && S_ISDIR(info.st_mode) ? "/dev/shm" : "/tmp";
 }
 
-// Runs the tool on `input`; false when it fails.
+// Runs the tool on `input`; false when it fails. Spawned rather than forked: a fork copies
+// the page tables of this process, which holds the benchmarks' recordings, and that copy
+// (milliseconds) is no part of the tool's time.
 bool RunTool(const std::string& input, const std::string& output)
 {
-  const pid_t child = ::fork();
-  if (child == 0)
+  posix_spawn_file_actions_t actions;
+  if (::posix_spawn_file_actions_init(&actions) != 0)
   {
-    std::freopen("/dev/null", "w", stdout);
-    ::execl(JITTER_CORRECT_TOOL, JITTER_CORRECT_TOOL, input.c_str(), output.c_str(), "--quiet",
-      static_cast<char*>(nullptr));
-    std::_Exit(127);
+    return false;
   }
+  ::posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  std::string tool = JITTER_CORRECT_TOOL;
+  std::string quiet = "--quiet";
+  std::string in = input;
+  std::string out = output;
+  char* const arguments[] = { tool.data(), in.data(), out.data(), quiet.data(), nullptr };
+  pid_t child = -1;
+  const int spawned =
+    ::posix_spawn(&child, JITTER_CORRECT_TOOL, &actions, nullptr, arguments, environ);
+  ::posix_spawn_file_actions_destroy(&actions);
   int status = 0;
-  return child > 0 && ::waitpid(child, &status, 0) == child && WIFEXITED(status) &&
+  return spawned == 0 && ::waitpid(child, &status, 0) == child && WIFEXITED(status) &&
          WEXITSTATUS(status) == 0;
 }
 
