@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <system_error>
 #include <utility>
 
 namespace jitter
@@ -129,8 +130,15 @@ void TableText::StartReadAhead(std::size_t bytes)
     this->Spare = PageBuffer(ReadAheadRoom + bytes);
   }
   this->AheadBytes = bytes;
-  this->Ahead = std::async(std::launch::async, &TableText::ReadBlock, this->File,
-    this->Spare.data() + ReadAheadRoom, bytes);
+  try
+  {
+    this->Ahead = std::async(std::launch::async, &TableText::ReadBlock, this->File,
+      this->Spare.data() + ReadAheadRoom, bytes);
+  }
+  catch (const std::system_error&)
+  {
+    // No thread to be had: the next lines are read when they are asked for.
+  }
 }
 
 bool TableText::TakeReadAhead(const char* rest, std::size_t kept)

@@ -20,6 +20,7 @@
 #include <memory>
 #include <new>
 #include <set>
+#include <system_error>
 
 namespace jitter
 {
@@ -763,14 +764,21 @@ public:
           formatted.Sizes[b] = static_cast<std::size_t>(at - start);
         });
       this->FinishWriting(); // the batch before (or its failure thrown here)
-      this->Writing = std::async(std::launch::async,
-        [this, &formatted, blocks]
+      auto write = [this, &formatted, blocks]
+      {
+        for (std::size_t b = 0; b < blocks; ++b)
         {
-          for (std::size_t b = 0; b < blocks; ++b)
-          {
-            this->File.WriteText(formatted.Text(b));
-          }
-        });
+          this->File.WriteText(formatted.Text(b));
+        }
+      };
+      try
+      {
+        this->Writing = std::async(std::launch::async, write);
+      }
+      catch (const std::system_error&)
+      {
+        write(); // no thread to be had: written here
+      }
       done += batchRows;
     }
   }
