@@ -5,6 +5,8 @@
 #ifndef JitterRuntimeLibrary_h
 #define JitterRuntimeLibrary_h
 
+#include "JitterError.h"
+
 #include <string>
 
 namespace jitter
@@ -38,6 +40,34 @@ private:
   std::string Description; // "the matio library (libmatio.so.11)"
   std::string Why;
 };
+
+// The functions `find(library, functions)` finds in the library `soname`: looked for once
+// per process, the first time they are asked for (from any thread). Throws jitter::Error
+// "<what>: <why>" when the library or one of them cannot be had. `what` says which file
+// and what was being done with it; null for `fallback`, cheaper once they are loaded.
+template<typename Functions, typename Find>
+const Functions& LoadedFunctions(const char* soname, const char* name, const char* package,
+  Find find, const std::string* what, const char* fallback)
+{
+  struct Loaded
+  {
+    Functions Table;
+    std::string Problem;
+  };
+  static const Loaded loaded = [&]
+  {
+    RuntimeLibrary library(soname, name, package);
+    Loaded found;
+    find(library, found.Table);
+    found.Problem = library.Problem();
+    return found;
+  }();
+  if (!loaded.Problem.empty())
+  {
+    throw Error((what ? *what : std::string(fallback)) + ": " + loaded.Problem);
+  }
+  return loaded.Table;
+}
 
 } // namespace jitter
 
