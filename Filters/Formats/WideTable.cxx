@@ -744,7 +744,9 @@ public:
       TextBlocks& formatted = this->Sets[this->NextSet];
       if (formatted.Room != rowsPerBlock * rowRoom)
       {
-        this->FinishWriting(); // the other set may be written still, with its own room
+        // New room for this set (its first batch, or rows of another width): rare enough
+        // to wait first for the other set's batch being written.
+        this->FinishWriting();
         formatted.Reserve(BlocksPerBatch, rowsPerBlock * rowRoom);
       }
       const std::size_t batchRows = std::min(rows - done, rowsPerBlock * BlocksPerBatch);
