@@ -101,12 +101,11 @@ struct EventRun
 void ClearOnThreads(std::uint8_t* data, std::size_t bytes)
 {
   constexpr std::size_t Piece = std::size_t(1) << 20;
-  vtkSMPTools::For(0, static_cast<vtkIdType>((bytes + Piece - 1) / Piece), 1,
-    [&](vtkIdType first, vtkIdType last)
+  jitter::RunOnSmpThreads((bytes + Piece - 1) / Piece,
+    [&](std::size_t p)
     {
-      const std::size_t from = static_cast<std::size_t>(first) * Piece;
-      std::fill(data + from, data + std::min(bytes, static_cast<std::size_t>(last) * Piece),
-        std::uint8_t(0));
+      const std::size_t from = p * Piece;
+      std::fill(data + from, data + std::min(bytes, from + Piece), std::uint8_t(0));
     });
 }
 

@@ -5,6 +5,7 @@
 #include "AtomicFile.h"
 #include "Blocks.h"
 #include "FormatRegistry.h"
+#include "SmpThreads.h"
 #include "SyntheticRecording.h"
 
 #include <benchmark/benchmark.h>
@@ -47,18 +48,7 @@ public:
     }
     vtkSMPTools::SetBackend("STDThread");
     vtkSMPTools::Initialize(threads);
-    jitter::SetBlockRunner(
-      [](std::size_t blocks, const std::function<void(std::size_t)>& work)
-      {
-        vtkSMPTools::For(0, static_cast<vtkIdType>(blocks), 1,
-          [&work](vtkIdType begin, vtkIdType end)
-          {
-            for (vtkIdType b = begin; b < end; ++b)
-            {
-              work(static_cast<std::size_t>(b));
-            }
-          });
-      });
+    jitter::SetBlockRunner(&jitter::RunOnSmpThreads);
   }
   ~TextThreads()
   {
@@ -71,6 +61,17 @@ public:
 private:
   std::string Backend;
 };
+
+// The text benchmarks timed on one thread and on two (their `threads` argument).
+void OnOneThreadAndTwo(benchmark::internal::Benchmark* benchmark)
+{
+  benchmark->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+}
 
 void ParseHour(benchmark::State& state)
 {
@@ -85,13 +86,7 @@ void ParseHour(benchmark::State& state)
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
   state.counters["MB"] = static_cast<double>(text.size()) / 1e6;
 }
-BENCHMARK(ParseHour)
-  ->ArgName("threads")
-  ->Arg(1)
-  ->Arg(2)
-  ->Unit(benchmark::kMillisecond)
-  ->UseRealTime()
-  ->Iterations(3);
+BENCHMARK(ParseHour)->Apply(OnOneThreadAndTwo);
 
 void ReadHourFile(benchmark::State& state)
 {
@@ -107,13 +102,7 @@ void ReadHourFile(benchmark::State& state)
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * HourText().size()));
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * HourPoses * Joints));
 }
-BENCHMARK(ReadHourFile)
-  ->ArgName("threads")
-  ->Arg(1)
-  ->Arg(2)
-  ->Unit(benchmark::kMillisecond)
-  ->UseRealTime()
-  ->Iterations(3);
+BENCHMARK(ReadHourFile)->Apply(OnOneThreadAndTwo);
 
 void FormatHour(benchmark::State& state)
 {
