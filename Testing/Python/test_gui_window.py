@@ -23,6 +23,7 @@
 """
 import json
 import os
+import select
 import shutil
 import signal
 import subprocess
@@ -40,27 +41,62 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 def start_x_server(folder):
     """An X server of our own whose screen is a file in `folder`, so that the window can be
-    captured. Away from the low display numbers `xvfb-run -a` takes and gives back."""
-    for number in range(140, 200):
-        if os.path.exists("/tmp/.X%d-lock" % number):
-            continue
-        server = subprocess.Popen(["Xvfb", ":%d" % number, "-screen", "0", "1400x900x24",
-                                   "-fbdir", folder, "-nolisten", "tcp"],
-                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    captured. The server picks a free display itself (-displayfd) and tells its number; it
+    starts from :0, away from the numbers `xvfb-run -a` takes and gives back from :99 up, and
+    it takes over a display whose lock file a killed server left behind."""
+    read_end, write_end = os.pipe()
+    log_path = os.path.join(folder, "xvfb.log")
+    with open(log_path, "w") as log:
+        server = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0",
+                                   "1400x900x24", "-fbdir", folder, "-nolisten", "tcp"],
+                                  pass_fds=(write_end,), stdout=subprocess.DEVNULL, stderr=log)
+    os.close(write_end)
+    told = b""
+    with os.fdopen(read_end, "rb", buffering=0) as reader:
         deadline = time.time() + 20
-        while time.time() < deadline and server.poll() is None:
-            if os.path.exists("/tmp/.X11-unix/X%d" % number):
-                return server, ":%d" % number
-            time.sleep(0.1)
+        while not told.endswith(b"\n") and time.time() < deadline:
+            ready, _, _ = select.select([reader], [], [], max(0, deadline - time.time()))
+            if not ready:
+                break
+            piece = reader.read(16)
+            if not piece:
+                break  # the server ended before it had a display
+            told += piece
+    if told.strip().isdigit():
+        return server, ":" + told.strip().decode()
+    stop_x_server(server)
+    with open(log_path) as log:
+        raise RuntimeError("Xvfb could not start a display:\n" + log.read()[-2000:])
+
+
+def stop_x_server(server):
+    """Asks the server to end, so that it removes its lock file and socket; kills it only if
+    it does not."""
+    server.terminate()
+    try:
+        server.wait(timeout=10)
+    except subprocess.TimeoutExpired:
         server.kill()
         server.wait()
-    raise RuntimeError("no X server could be started on displays :140 to :199")
+
+
+def end_session(process):
+    """Ends a client that did not finish, with everything in its session: first asked, so
+    that an Xvfb among them removes its lock file and socket, then killed."""
+    os.killpg(process.pid, signal.SIGTERM)
+    try:
+        process.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        pass
+    try:
+        os.killpg(process.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
 
 
 class GuiWindow(unittest.TestCase):
     def test_plugin_in_the_paraview_client(self):
-        if not shutil.which("xvfb-run"):
-            self.skipTest("no display server can be started: xvfb-run is not installed")
+        self.assertTrue(shutil.which("xvfb-run"), "xvfb-run is not installed (Debian package xvfb)")
         folder = tempfile.mkdtemp(prefix="jitter-gui-")
         result_path = os.path.join(folder, "result.json")
         state = os.path.join(folder, "corrected.pvsm")
@@ -128,7 +164,7 @@ class GuiWindow(unittest.TestCase):
         try:
             output, _ = process.communicate(timeout=240)
         except subprocess.TimeoutExpired:
-            os.killpg(process.pid, signal.SIGKILL)
+            end_session(process)
             output, _ = process.communicate()
             self.fail("the ParaView client did not finish within 240 s:\n" + output[-2000:])
         self.assertTrue(os.path.exists(result_path), output)
@@ -160,12 +196,11 @@ class GuiWindow(unittest.TestCase):
                 xwd_to_png(os.path.join(folder, "Xvfb_screen0"), WINDOW_SCREENSHOT)
             output, _ = client.communicate(timeout=max(10, deadline - time.time()))
         except subprocess.TimeoutExpired:
-            os.killpg(client.pid, signal.SIGKILL)
+            end_session(client)
             output, _ = client.communicate()
             self.fail("the ParaView client did not finish within 240 s:\n" + output[-3000:])
         finally:
-            server.kill()
-            server.wait()
+            stop_x_server(server)
         problems = [line for line in output.splitlines()
                     if "critical" in line or "Couldn't find" in line or "ERR|" in line]
         self.assertEqual(client.returncode, 0, "\n".join(problems) or output[-3000:])
@@ -173,8 +208,7 @@ class GuiWindow(unittest.TestCase):
         return output
 
     def test_widgets_of_the_paraview_client(self):
-        if not shutil.which("Xvfb"):
-            self.skipTest("no display server can be started: Xvfb is not installed")
+        self.assertTrue(shutil.which("Xvfb"), "Xvfb is not installed (Debian package xvfb)")
         folder = tempfile.mkdtemp(prefix="jitter-qt-")
         state = os.path.join(folder, "session.pvsm")
         self.play("gui_panel_events.xml.in", {"@SAMPLE@": SAMPLE, "@STATE@": state}, state, folder)
@@ -184,8 +218,7 @@ class GuiWindow(unittest.TestCase):
         self.assertGreater(len(colours), 20, "the window screenshot is blank")
 
     def test_a_c3d_opened_corrected_and_saved_in_the_client(self):
-        if not shutil.which("Xvfb"):
-            self.skipTest("no display server can be started: Xvfb is not installed")
+        self.assertTrue(shutil.which("Xvfb"), "Xvfb is not installed (Debian package xvfb)")
         folder = tempfile.mkdtemp(prefix="jitter-qt-c3d-")
         c3d = os.path.join(os.path.dirname(os.path.abspath(SAMPLE)), "sample_recording.c3d")
         output = os.path.join(folder, "corrected.c3d")
@@ -212,8 +245,7 @@ class GuiWindow(unittest.TestCase):
         self.assertTrue(0 < changed <= 29, changed)
 
     def test_joints_chosen_and_given_parameters_in_the_panel(self):
-        if not shutil.which("Xvfb"):
-            self.skipTest("no display server can be started: Xvfb is not installed")
+        self.assertTrue(shutil.which("Xvfb"), "Xvfb is not installed (Debian package xvfb)")
         folder = tempfile.mkdtemp(prefix="jitter-qt-joints-")
         output = os.path.join(folder, "from-the-panel.tsv")
         self.play("gui_joints_events.xml.in", {"@SAMPLE@": SAMPLE, "@OUTPUT@": output}, output,
