@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace jitter
@@ -23,6 +24,78 @@ constexpr std::uint8_t TwitchLabel = static_cast<std::uint8_t>(Label::Twitch);
 constexpr std::uint8_t JumpLabel = static_cast<std::uint8_t>(Label::Jump);
 constexpr std::uint8_t HeldLabel = static_cast<std::uint8_t>(Label::Held);
 constexpr std::uint8_t DetectedLabel = static_cast<std::uint8_t>(Label::Detected);
+
+// The squared distance of a step into pose p below which its speed is certainly below a
+// threshold T, divided by T^2. Most steps are far slower than the threshold. A squared
+// distance below (T * dt / scale)^2, less a margin of 1e-12 (a thousand times the rounding
+// of either side), is certainly below the threshold once rounded as the speed is, so the
+// square root and the division are only computed near or above it: the same decisions to
+// the bit, without their latency at every sample.
+double PerSquaredThreshold(const double* times, std::size_t p, double scale)
+{
+  const double dt = times[p] - times[p - 1];
+  return (dt / scale) * (dt / scale) * (1.0 - 1e-12);
+}
+
+// The first joint of [j, end) whose step into this pose may exceed its threshold: not
+// corrected already, neither sample missing, and a squared distance not certainly below
+// the joint's limit (PerSquaredThreshold). A small loop of its own, so that the few values
+// it needs stay in registers: nearly every sample ends here.
+template<bool PerJointSettings>
+std::size_t NextCandidate(const double* previous, const double* current, const std::uint8_t* labels,
+  const std::uint8_t* missing, const std::uint8_t* missingBefore, std::size_t j, std::size_t end,
+  double globalLimit, const double* squaredThresholds, double perSquaredThreshold)
+{
+  for (; j < end; ++j)
+  {
+    if (IsInterpolated(labels[j]))
+    {
+      continue; // corrected once: never detected or corrected again
+    }
+    if (missing[j] | missingBefore[j])
+    {
+      continue; // nothing is detected against, or across, a missing sample
+    }
+    double limit = globalLimit;
+    if constexpr (PerJointSettings)
+    {
+      limit = squaredThresholds[j] * perSquaredThreshold;
+    }
+    if (!(SquaredDistance(previous + 3 * j, current + 3 * j) < limit))
+    {
+      return j;
+    }
+  }
+  return end;
+}
+
+// With the candidates of Prepare: the first joint of [j, end) that was a candidate in the
+// input, or whose previous sample has a label (a changed one may have moved it since).
+// Every other sample would be passed over by NextCandidate: its step is that of the input,
+// certainly below its limit, or it has a missing side. Eight joints are looked at in one go.
+std::size_t NextScreened(
+  const std::uint8_t* candidates, const std::uint8_t* labelsBefore, std::size_t j, std::size_t end)
+{
+  for (; j + 8 <= end; j += 8)
+  {
+    std::uint64_t marks = 0;
+    std::uint64_t labelled = 0;
+    std::memcpy(&marks, candidates + j, 8);
+    std::memcpy(&labelled, labelsBefore + j, 8);
+    if (marks | labelled)
+    {
+      break;
+    }
+  }
+  for (; j < end; ++j)
+  {
+    if (candidates[j] | labelsBefore[j])
+    {
+      return j;
+    }
+  }
+  return end;
+}
 
 // One run over a range of joints. Positions are corrected in place: the detection only
 // ever reads input samples that no correction has reached yet (the scan and the end
@@ -63,24 +136,36 @@ public:
   // Told how far the block is, every few thousand poses; its Stopped goes through.
   void SetProgress(const Progress* progress) { this->Reports = progress; }
 
+  // Prepare's marks for every pose, the labels and missing flags it wrote beside them.
+  void SetCandidates(const std::uint8_t* candidates) { this->Candidates = candidates; }
+
   Counts Correct(std::size_t begin, std::size_t end)
   {
-    // The loop is made twice: the recording's parameters for every joint (the reference's
-    // own case, kept as tight as it was), or each joint's.
-    return this->Joint.Thresholds ? this->CorrectRange<true>(begin, end)
-                                  : this->CorrectRange<false>(begin, end);
+    // The loop is made four times: the recording's parameters for every joint (the
+    // reference's own case, kept as tight as it was), or each joint's; every sample tested,
+    // or only Prepare's candidates.
+    if (this->Candidates)
+    {
+      return this->Joint.Thresholds ? this->CorrectRange<true, true>(begin, end)
+                                    : this->CorrectRange<false, true>(begin, end);
+    }
+    return this->Joint.Thresholds ? this->CorrectRange<true, false>(begin, end)
+                                  : this->CorrectRange<false, false>(begin, end);
   }
 
 private:
-  template<bool PerJointSettings>
+  template<bool PerJointSettings, bool Screened>
   Counts CorrectRange(std::size_t begin, std::size_t end)
   {
     Counts totals;
-    this->FindMissing(begin, end);
-    for (std::size_t p = 0; p < this->Poses; ++p)
+    if constexpr (!Screened)
     {
-      std::fill(
-        this->Labels + p * this->Joints + begin, this->Labels + p * this->Joints + end, None);
+      this->FindMissing(begin, end);
+      for (std::size_t p = 0; p < this->Poses; ++p)
+      {
+        std::fill(
+          this->Labels + p * this->Joints + begin, this->Labels + p * this->Joints + end, None);
+      }
     }
     if (this->Poses < 2 || begin >= end)
     {
@@ -116,19 +201,25 @@ private:
       }
       const double dt = this->Times[p] - this->Times[p - 1];
       const std::size_t window = this->Windows[p];
-      // Most steps are far slower than the threshold. A squared distance below
-      // (threshold * dt / scale)^2, less a margin of 1e-12 (a thousand times the rounding
-      // of either side), is certainly below the threshold once rounded as the speed is, so
-      // the square root and the division are only computed near or above it: the same
-      // decisions to the bit, without their latency at every sample.
-      const double perSquaredThreshold = (dt / scale) * (dt / scale) * (1.0 - 1e-12);
+      const double perSquaredThreshold = PerSquaredThreshold(this->Times, p, scale);
       const double globalLimit = globalThreshold * globalThreshold * perSquaredThreshold;
       const std::size_t row = p * joints;
       for (std::size_t j = begin;; ++j)
       {
-        j = NextCandidate<PerJointSettings>(this->At(p - 1, 0), this->At(p, 0), this->Labels + row,
-          this->Missing + row, this->Missing + row - joints, j, end, globalLimit, squaredThresholds,
-          perSquaredThreshold);
+        std::size_t last = end;
+        if constexpr (Screened)
+        {
+          j = NextScreened(this->Candidates + row, this->Labels + row - joints, j, end);
+          last = std::min(j + 1, end); // that sample alone is tested below
+        }
+        const std::size_t found = NextCandidate<PerJointSettings>(this->At(p - 1, 0),
+          this->At(p, 0), this->Labels + row, this->Missing + row, this->Missing + row - joints, j,
+          last, globalLimit, squaredThresholds, perSquaredThreshold);
+        if (Screened && found == last && last < end)
+        {
+          continue; // not a candidate after all
+        }
+        j = found;
         if (j >= end)
         {
           break;
@@ -187,39 +278,6 @@ private:
       this->Reinterpolate(begin, end);
     }
     return totals;
-  }
-
-  // The first joint of [j, end) whose step into this pose may exceed its threshold: not
-  // corrected already, neither sample missing, and a squared distance not certainly below
-  // the joint's limit (see CorrectRange). A small loop of its own, so that the few values
-  // it needs stay in registers: nearly every sample ends here.
-  template<bool PerJointSettings>
-  static std::size_t NextCandidate(const double* previous, const double* current,
-    const std::uint8_t* labels, const std::uint8_t* missing, const std::uint8_t* missingBefore,
-    std::size_t j, std::size_t end, double globalLimit, const double* squaredThresholds,
-    double perSquaredThreshold)
-  {
-    for (; j < end; ++j)
-    {
-      if (IsInterpolated(labels[j]))
-      {
-        continue; // corrected once: never detected or corrected again
-      }
-      if (missing[j] | missingBefore[j])
-      {
-        continue; // nothing is detected against, or across, a missing sample
-      }
-      double limit = globalLimit;
-      if constexpr (PerJointSettings)
-      {
-        limit = squaredThresholds[j] * perSquaredThreshold;
-      }
-      if (!(SquaredDistance(previous + 3 * j, current + 3 * j) < limit))
-      {
-        return j;
-      }
-    }
-    return end;
   }
 
   double* At(std::size_t p, std::size_t j) const
@@ -308,7 +366,7 @@ private:
       const double speed = this->Params.MetresPerUnit *
                            Distance(this->At(q - 1, j), this->At(q, j)) /
                            (this->Times[q] - this->Times[q - 1]);
-      peak = std::fmax(peak, speed);
+      peak = speed > peak ? speed : peak; // std::fmax: speeds are never NaN, peak is not
     }
     return peak;
   }
@@ -355,6 +413,7 @@ private:
   UndoLog* Log;
   std::vector<Event>* Events;
   const Progress* Reports = nullptr;
+  const std::uint8_t* Candidates = nullptr;
   std::size_t Begin = 0;
   std::vector<double> LastChanged;          // per joint of the range: original of its last change
   std::vector<std::uint8_t> HasCorrections; // per joint of the range
@@ -421,9 +480,57 @@ InPlaceCorrection::InPlaceCorrection(const double* times, std::size_t poses, std
   this->WindowOf = std::move(windowIndex);
 }
 
+void InPlaceCorrection::Prepare(const double* positions, std::uint8_t* labels,
+  std::uint8_t* missing, std::uint8_t* candidates, std::size_t first, std::size_t last) const
+{
+  last = std::min(last, this->PoseCount);
+  const std::size_t joints = this->JointCount;
+  const bool zeros = this->Params.TreatZerosAsMissing;
+  const double scale = this->Params.MetresPerUnit;
+  const double globalThreshold = this->Params.VelocityThreshold;
+  const bool perJoint = !this->SquaredThresholds.empty();
+  // The previous pose's flags, computed again for the first pose: another range's.
+  std::vector<std::uint8_t> before(first > 0 && first < last ? joints : 0);
+  for (std::size_t j = 0; j < before.size(); ++j)
+  {
+    before[j] = IsMissingSample(positions + ((first - 1) * joints + j) * 3, zeros);
+  }
+  for (std::size_t p = first; p < last; ++p)
+  {
+    const std::size_t row = p * joints;
+    for (std::size_t j = 0; j < joints; ++j)
+    {
+      missing[row + j] = IsMissingSample(positions + (row + j) * 3, zeros);
+    }
+    std::fill_n(labels + row, joints, None);
+    std::fill_n(candidates + row, joints, std::uint8_t{ 0 });
+    // As the scan tests them: poses 1 to the last but one.
+    if (p == 0 || p + 1 >= this->PoseCount)
+    {
+      continue;
+    }
+    const std::uint8_t* missingBefore = p == first ? before.data() : missing + row - joints;
+    const double* previous = positions + (row - joints) * 3;
+    const double* current = positions + row * 3;
+    const double perSquaredThreshold = PerSquaredThreshold(this->Times, p, scale);
+    const double globalLimit = globalThreshold * globalThreshold * perSquaredThreshold;
+    // NextCandidate's test of every sample (no label yet), without a branch: a missing
+    // side's distance is computed too, and masked.
+    for (std::size_t j = 0; j < joints; ++j)
+    {
+      const double limit =
+        perJoint ? this->SquaredThresholds[j] * perSquaredThreshold : globalLimit;
+      const bool below = SquaredDistance(previous + 3 * j, current + 3 * j) < limit;
+      candidates[row + j] = static_cast<std::uint8_t>(
+        static_cast<unsigned>((missing[row + j] | missingBefore[j]) == 0) &
+        static_cast<unsigned>(!below));
+    }
+  }
+}
+
 Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint8_t* missing,
   std::size_t begin, std::size_t end, UndoLog* undo, std::vector<Event>* events,
-  const Progress* progress) const
+  const Progress* progress, const std::uint8_t* candidates) const
 {
   end = std::min(end, this->JointCount);
   JointRangeCorrector::PerJoint perJoint;
@@ -439,6 +546,7 @@ Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint
   JointRangeCorrector corrector(this->Times, this->PoseCount, this->JointCount, this->Params,
     this->Windows, perJoint, positions, labels, missing, undo, events);
   corrector.SetProgress(progress);
+  corrector.SetCandidates(candidates);
   return corrector.Correct(begin, end);
 }
 

@@ -33,9 +33,23 @@ public:
   // joints of the recording: joints before the block, and the part of the block done), and
   // may stop it (Stopped, Progress.h): the block is then left part corrected, its changes
   // in `undo` (or known by their labels) to be put back.
+  //
+  // With `candidates` (from Prepare over every pose, with the labels and missing flags it
+  // wrote), only the samples Prepare marked, and those after a changed sample, are tested
+  // again: the same result, without reading every sample's position once more. Without,
+  // the block is prepared by Run itself.
   Counts Run(double* positions, std::uint8_t* labels, std::uint8_t* missing, std::size_t begin,
     std::size_t end, UndoLog* undo, std::vector<Event>* events = nullptr,
-    const Progress* progress = nullptr) const;
+    const Progress* progress = nullptr, const std::uint8_t* candidates = nullptr) const;
+
+  // Prepares poses [first, last) of every joint for Run: their missing flags, their labels
+  // cleared, and a mark (1 in `candidates`, one byte per sample, pose-major) on each sample
+  // whose step from the previous pose may exceed its joint's threshold. It reads only the
+  // input, pose by pose: disjoint ranges of poses may be prepared at once on different
+  // threads, each thread reading a contiguous part of the positions, where Run's blocks of
+  // joints each read a part of every pose.
+  void Prepare(const double* positions, std::uint8_t* labels, std::uint8_t* missing,
+    std::uint8_t* candidates, std::size_t first, std::size_t last) const;
 
   std::size_t Poses() const { return this->PoseCount; }
   std::size_t Joints() const { return this->JointCount; }

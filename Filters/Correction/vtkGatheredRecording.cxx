@@ -335,13 +335,18 @@ void vtkGatheredRecording::Restore(const std::vector<std::uint8_t>& labels)
     {
       for (auto p = static_cast<std::size_t>(first); p < static_cast<std::size_t>(last); ++p)
       {
+        const double* from = source + (p * this->SourceTotal + this->SourceFirst) * 3;
+        double* to = target + p * joints * 3;
+        const std::uint8_t* row = labels.data() + p * joints;
         for (std::size_t j = 0; j < joints; ++j)
         {
-          const std::size_t i = p * joints + j;
-          if (jitter::IsChanged(labels[i]))
+          if (jitter::IsChanged(row[j]))
           {
-            std::copy_n(
-              source + (p * this->SourceTotal + this->SourceFirst + j) * 3, 3, target + i * 3);
+            // Three stores, not a call to memmove for 24 bytes: a dirty recording has
+            // millions of them.
+            to[3 * j] = from[3 * j];
+            to[3 * j + 1] = from[3 * j + 1];
+            to[3 * j + 2] = from[3 * j + 2];
           }
         }
       }

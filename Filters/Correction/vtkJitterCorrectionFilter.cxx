@@ -246,6 +246,7 @@ struct vtkJitterCorrectionFilter::Internals
   std::string ResultError;
   std::vector<std::uint8_t> Labels;
   std::vector<std::uint8_t> Missing;
+  std::vector<std::uint8_t> Candidates; // the correction's own, rewritten by every execution
   double MetresPerUnit = 1.0;
 
   // What the output reports of the whole recording: when the input is distributed, the
@@ -284,6 +285,7 @@ struct vtkJitterCorrectionFilter::Internals
     this->SpeedCacheValid = false;
     this->Labels.clear();
     this->Missing.clear();
+    this->Candidates.clear();
     this->Settled = false;
     this->NoOriginals = false;
   }
@@ -622,14 +624,34 @@ bool vtkJitterCorrectionFilter::Correct()
     internal.Used = parameters;
     const jitter::InPlaceCorrection correction(
       internal.Times.data(), poses, static_cast<std::size_t>(joints), parameters, settings);
-    // A byte a sample each: in huge pages when new (HugePages.h). Cleared on the threads
-    // for a property change; when new, the zeros of resize() go into pages made present
-    // on the threads.
-    for (std::vector<std::uint8_t>* bytes : { &internal.Labels, &internal.Missing })
+    const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    // On one thread, each block's run reads every pose of its joints in memory order, and
+    // tests every sample as it goes. On more, the blocks of joints would each read a part
+    // of every pose, far slower than a contiguous part each (2 threads each reading half of
+    // every 1,536-byte row of 160 MB: 17.4 ms; each reading one half: 5.9 ms). So the
+    // samples are first prepared by contiguous ranges of poses (Prepare: missing flags,
+    // labels cleared, the steps that may be too fast marked), and the blocks only visit
+    // the marked ones: the same result, one fast reading of the positions.
+    const bool prepared = threads > 1;
+    if (!prepared)
     {
+      std::vector<std::uint8_t>().swap(internal.Candidates);
+    }
+    // A byte a sample each: in huge pages when new (HugePages.h), their pages made present
+    // on the threads. Without Prepare, the old labels and flags are cleared on the threads.
+    for (std::vector<std::uint8_t>* bytes :
+      { &internal.Labels, &internal.Missing, &internal.Candidates })
+    {
+      if (bytes == &internal.Candidates && !prepared)
+      {
+        continue;
+      }
       if (bytes->size() == samples)
       {
-        ClearOnThreads(bytes->data(), samples);
+        if (!prepared)
+        {
+          ClearOnThreads(bytes->data(), samples);
+        }
         continue;
       }
       if (bytes->capacity() < samples)
@@ -641,6 +663,16 @@ bool vtkJitterCorrectionFilter::Correct()
       bytes->clear();
       jitter::PopulatePagesInPieces(bytes->data(), samples, &jitter::RunOnSmpThreads);
       bytes->resize(samples);
+    }
+    if (prepared)
+    {
+      const auto ranges = static_cast<std::size_t>(threads) * 4;
+      jitter::RunOnSmpThreads(ranges,
+        [&](std::size_t r)
+        {
+          correction.Prepare(positions, internal.Labels.data(), internal.Missing.data(),
+            internal.Candidates.data(), poses * r / ranges, poses * (r + 1) / ranges);
+        });
     }
     internal.MetresPerUnit = parameters.MetresPerUnit;
     const bool summarize = this->SummarizeSpeeds != 0;
@@ -659,7 +691,6 @@ bool vtkJitterCorrectionFilter::Correct()
     // backend offers; the result is the same whatever the number of threads.
     vtkSMPThreadLocal<jitter::Counts> counts;
     vtkSMPThreadLocal<std::vector<EventRun>> events;
-    const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
     // One block of joints a thread, as wide as can be: a pose's row of the block's joints
     // is read in one go, and a narrower block reads the rows again for its part of them.
     // The correction is bound by that reading: a property change of 100,000 poses x 64
@@ -681,6 +712,7 @@ bool vtkJitterCorrectionFilter::Correct()
     {
       shares[b].store(0.0, std::memory_order_relaxed);
     }
+    const std::size_t eventsBefore = internal.Events.size();
     auto correctBlock = [&](vtkIdType begin, vtkIdType end)
     {
       std::atomic<double>* share =
@@ -741,10 +773,19 @@ bool vtkJitterCorrectionFilter::Correct()
       }
       EventRun& run = events.Local().emplace_back();
       run.FirstJoint = begin;
+      // Room for as many events as the last correction had in as many joints (a property
+      // change rarely moves that far): a dirty hour's millions are not copied as they grow.
+      if (this->ListArtifacts && eventsBefore > 0)
+      {
+        run.Events.reserve(std::min(poses * static_cast<std::size_t>(end - begin),
+          eventsBefore / static_cast<std::size_t>(joints) * static_cast<std::size_t>(end - begin) *
+              9 / 8 +
+            16));
+      }
       counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
         static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
         logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &run.Events : nullptr,
-        sequential ? &progress : &own);
+        sequential ? &progress : &own, prepared ? internal.Candidates.data() : nullptr);
     };
     if (sequential)
     {

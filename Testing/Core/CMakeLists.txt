@@ -4,6 +4,7 @@ add_executable(JitterCoreTests
   GoldenCasesTest.cxx
   InterpolantsTest.cxx
   JointSettingsTest.cxx
+  PreparedCorrectionTest.cxx
   Interp1dKindsTest.cxx
   MissingDataTest.cxx
   ProcessingStepsTest.cxx

@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Prepare, then Run over its candidates only, must give what Run gives on its own and what
+// the reference correction gives: the same positions, labels, missing flags, counts, events
+// and originals, to the bit, however the poses are split between Prepare's calls.
+#include "InPlaceCorrection.h"
+#include "ReferenceCorrection.h"
+#include "UndoLog.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace
+{
+
+// A recording with every kind of sample the correction meets: smooth motion, twitches
+// that return, jumps that stay, missing samples (NaN, and exact zeros), and poses whose
+// times are unevenly spaced, so that a window in seconds covers fewer than two poses at
+// places (a hold).
+struct Dirty
+{
+  std::size_t Poses;
+  std::size_t Joints;
+  std::vector<double> Times;
+  std::vector<double> Positions;
+
+  Dirty(std::size_t poses, std::size_t joints, unsigned seed)
+    : Poses(poses)
+    , Joints(joints)
+  {
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double t = 0.0;
+    for (std::size_t p = 0; p < poses; ++p)
+    {
+      Times.push_back(t);
+      t += unit(random) < 0.05 ? 0.2 : 1.0 / 120.0;
+    }
+    for (std::size_t j = 0; j < joints; ++j)
+    {
+      double offset = 0.0;
+      std::size_t twitchLeft = 0;
+      double twitch[3] = { 0.0, 0.0, 0.0 };
+      for (std::size_t p = 0; p < poses; ++p)
+      {
+        const double draw = unit(random);
+        if (twitchLeft == 0 && draw < 0.05)
+        {
+          twitchLeft = 1 + static_cast<std::size_t>(unit(random) * 3.0);
+          for (double& axis : twitch)
+          {
+            axis = (unit(random) - 0.5) * 0.6;
+          }
+        }
+        else if (draw < 0.06)
+        {
+          offset += (unit(random) - 0.5) * 0.8; // a jump: the joint stays there
+        }
+        double* xyz = nullptr;
+        if (Positions.size() < poses * joints * 3)
+        {
+          Positions.resize(poses * joints * 3);
+        }
+        xyz = Positions.data() + (p * joints + j) * 3;
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          xyz[axis] = std::sin(0.001 * static_cast<double>(p) + static_cast<double>(j + axis)) +
+                      offset + (twitchLeft > 0 ? twitch[axis] : 0.0);
+        }
+        twitchLeft -= twitchLeft > 0 ? 1 : 0;
+        const double gap = unit(random);
+        if (gap < 0.01)
+        {
+          xyz[static_cast<int>(unit(random) * 3.0) % 3] = std::numeric_limits<double>::quiet_NaN();
+        }
+        else if (gap < 0.02)
+        {
+          xyz[0] = xyz[1] = xyz[2] = 0.0;
+        }
+      }
+    }
+  }
+};
+
+struct Outcome
+{
+  std::vector<double> Positions;
+  std::vector<std::uint8_t> Labels;
+  std::vector<std::uint8_t> Missing;
+  jitter::Counts Totals;
+  std::vector<std::vector<jitter::Event>> Events; // per block
+  jitter::UndoLog Undo;
+};
+
+// Blocks of `width` joints, each run on its own; with `ranges` > 0, prepared first in that
+// many uneven ranges of poses (the first of them empty, one of a single pose).
+Outcome RunInBlocks(const Dirty& recording, const jitter::InPlaceCorrection& correction,
+  std::size_t width, std::size_t ranges)
+{
+  const std::size_t samples = recording.Poses * recording.Joints;
+  Outcome out;
+  out.Positions = recording.Positions;
+  // Whatever a previous correction left: Prepare and Run must overwrite it.
+  out.Labels.assign(samples, 3);
+  out.Missing.assign(samples, 1);
+  std::vector<std::uint8_t> candidates(samples, 1);
+  if (ranges > 0)
+  {
+    std::vector<std::size_t> bounds = { 0, 0, 1 };
+    for (std::size_t r = 1; r < ranges; ++r)
+    {
+      bounds.push_back(1 + (recording.Poses - 1) * r * r / (ranges * ranges));
+    }
+    bounds.push_back(recording.Poses);
+    // The last range first: a range must not read flags another has yet to write.
+    for (std::size_t b = bounds.size() - 1; b > 0; --b)
+    {
+      correction.Prepare(out.Positions.data(), out.Labels.data(), out.Missing.data(),
+        candidates.data(), bounds[b - 1], bounds[b]);
+    }
+  }
+  for (std::size_t begin = 0; begin < recording.Joints; begin += width)
+  {
+    std::vector<jitter::Event>& events = out.Events.emplace_back();
+    out.Totals += correction.Run(out.Positions.data(), out.Labels.data(), out.Missing.data(), begin,
+      begin + width, &out.Undo, &events, nullptr, ranges > 0 ? candidates.data() : nullptr);
+  }
+  return out;
+}
+
+// Every value the same to the bit, NaN included (NaN == NaN is false).
+void ExpectSameBits(const std::vector<double>& actual, const std::vector<double>& expected)
+{
+  ASSERT_EQ(actual.size(), expected.size());
+  for (std::size_t i = 0; i < actual.size(); ++i)
+  {
+    ASSERT_EQ(std::memcmp(&actual[i], &expected[i], sizeof(double)), 0)
+      << "value " << i << ": " << actual[i] << " and " << expected[i];
+  }
+}
+
+void ExpectSame(const Outcome& prepared, const Outcome& alone, const Dirty& recording)
+{
+  ExpectSameBits(prepared.Positions, alone.Positions);
+  EXPECT_EQ(prepared.Labels, alone.Labels);
+  EXPECT_EQ(prepared.Missing, alone.Missing);
+  EXPECT_EQ(prepared.Totals.Twitches, alone.Totals.Twitches);
+  EXPECT_EQ(prepared.Totals.Jumps, alone.Totals.Jumps);
+  EXPECT_EQ(prepared.Totals.CorrectedPoints, alone.Totals.CorrectedPoints);
+  ASSERT_EQ(prepared.Events.size(), alone.Events.size());
+  for (std::size_t b = 0; b < alone.Events.size(); ++b)
+  {
+    ASSERT_EQ(prepared.Events[b].size(), alone.Events[b].size()) << "block " << b;
+    for (std::size_t e = 0; e < alone.Events[b].size(); ++e)
+    {
+      const jitter::Event& x = prepared.Events[b][e];
+      const jitter::Event& y = alone.Events[b][e];
+      EXPECT_EQ(x.Joint, y.Joint);
+      EXPECT_EQ(x.Type, y.Type);
+      EXPECT_EQ(x.FirstPose, y.FirstPose);
+      EXPECT_EQ(x.LastPose, y.LastPose);
+      EXPECT_EQ(x.PeakSpeed, y.PeakSpeed);
+    }
+  }
+  // The originals kept are the input's: both logs put it back.
+  std::vector<double> first = prepared.Positions;
+  std::vector<double> second = alone.Positions;
+  jitter::UndoLog a = prepared.Undo;
+  jitter::UndoLog b = alone.Undo;
+  a.Restore(first.data());
+  b.Restore(second.data());
+  for (std::size_t i = 0; i < first.size(); ++i)
+  {
+    const double input = recording.Positions[i];
+    if (std::isnan(input))
+    {
+      EXPECT_TRUE(std::isnan(first[i]) && std::isnan(second[i])) << i;
+      continue;
+    }
+    ASSERT_EQ(first[i], input) << i;
+    ASSERT_EQ(second[i], input) << i;
+  }
+}
+
+} // namespace
+
+TEST(PreparedCorrection, CandidatesGiveTheSameCorrectionAsEverySampleTested)
+{
+  const Dirty recording(3000, 13, 20261218u);
+  for (const jitter::Method method :
+    { jitter::Method::Default, jitter::Method::Pchip, jitter::Method::Cubic })
+  {
+    for (const bool zeros : { false, true })
+    {
+      jitter::Parameters parameters;
+      parameters.VelocityThreshold = 2.0;
+      parameters.Window = 0.1;
+      parameters.Unit = jitter::WindowUnit::Seconds;
+      parameters.InterpolationMethod = method;
+      parameters.TreatZerosAsMissing = zeros;
+      const jitter::InPlaceCorrection correction(
+        recording.Times.data(), recording.Poses, recording.Joints, parameters);
+      const Outcome alone = RunInBlocks(recording, correction, 13, 0);
+      ASSERT_GT(alone.Totals.Twitches, 100u);
+      ASSERT_GT(alone.Totals.Jumps, 100u);
+      for (const std::size_t width : { std::size_t(1), std::size_t(5), std::size_t(13) })
+      {
+        SCOPED_TRACE(testing::Message() << "method " << static_cast<int>(method) << ", zeros "
+                                        << zeros << ", blocks of " << width);
+        const Outcome split = RunInBlocks(recording, correction, width, 0);
+        const Outcome prepared = RunInBlocks(recording, correction, width, 7);
+        ExpectSame(prepared, split, recording);
+      }
+      // And what the reference correction makes of the whole recording.
+      const jitter::Result reference = jitter::Correct(
+        { recording.Times.data(), recording.Positions.data(), recording.Poses, recording.Joints },
+        parameters);
+      const Outcome prepared = RunInBlocks(recording, correction, 4, 3);
+      EXPECT_EQ(prepared.Labels, reference.Labels);
+      ExpectSameBits(prepared.Positions, reference.Positions);
+      EXPECT_EQ(prepared.Totals.CorrectedPoints, reference.Totals.CorrectedPoints);
+    }
+  }
+}
+
+TEST(PreparedCorrection, EachJointsOwnThresholdWindowAndChoiceAreKept)
+{
+  const Dirty recording(2000, 9, 7u);
+  jitter::Parameters parameters;
+  parameters.VelocityThreshold = 2.0;
+  parameters.Window = 6.0;
+  std::vector<jitter::JointSetting> settings(recording.Joints);
+  settings[1].Corrected = false;       // left out: never a candidate
+  settings[2].VelocityThreshold = 0.5; // far more artifacts
+  settings[3].Window = 1.0;            // holds only
+  settings[4].VelocityThreshold = 40.0;
+  settings[4].Window = 12.0;
+  settings[7].Window = 2.0;
+  const jitter::InPlaceCorrection correction(
+    recording.Times.data(), recording.Poses, recording.Joints, parameters, settings);
+  const Outcome alone = RunInBlocks(recording, correction, 9, 0);
+  for (const std::size_t width : { std::size_t(1), std::size_t(4), std::size_t(9) })
+  {
+    SCOPED_TRACE(testing::Message() << "blocks of " << width);
+    ExpectSame(RunInBlocks(recording, correction, width, 5),
+      RunInBlocks(recording, correction, width, 0), recording);
+  }
+  // The joint left out is as it came, unlabelled.
+  for (std::size_t p = 0; p < recording.Poses; ++p)
+  {
+    EXPECT_EQ(alone.Labels[p * recording.Joints + 1], 0u);
+  }
+  EXPECT_GT(alone.Totals.CorrectedPoints, 1000u);
+}
