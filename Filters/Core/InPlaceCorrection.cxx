@@ -489,12 +489,6 @@ void InPlaceCorrection::Prepare(const double* positions, std::uint8_t* labels,
   const double scale = this->Params.MetresPerUnit;
   const double globalThreshold = this->Params.VelocityThreshold;
   const bool perJoint = !this->SquaredThresholds.empty();
-  // The previous pose's flags, computed again for the first pose: another range's.
-  std::vector<std::uint8_t> before(first > 0 && first < last ? joints : 0);
-  for (std::size_t j = 0; j < before.size(); ++j)
-  {
-    before[j] = IsMissingSample(positions + ((first - 1) * joints + j) * 3, zeros);
-  }
   for (std::size_t p = first; p < last; ++p)
   {
     const std::size_t row = p * joints;
@@ -509,21 +503,24 @@ void InPlaceCorrection::Prepare(const double* positions, std::uint8_t* labels,
     {
       continue;
     }
-    const std::uint8_t* missingBefore = p == first ? before.data() : missing + row - joints;
     const double* previous = positions + (row - joints) * 3;
     const double* current = positions + row * 3;
     const double perSquaredThreshold = PerSquaredThreshold(this->Times, p, scale);
     const double globalLimit = globalThreshold * globalThreshold * perSquaredThreshold;
     // NextCandidate's test of every sample (no label yet), without a branch: a missing
-    // side's distance is computed too, and masked.
+    // side's distance is computed too, and masked. The first pose's previous flags are
+    // another range's, perhaps not written yet: computed again.
+    const bool firstRow = p == first;
     for (std::size_t j = 0; j < joints; ++j)
     {
       const double limit =
         perJoint ? this->SquaredThresholds[j] * perSquaredThreshold : globalLimit;
       const bool below = SquaredDistance(previous + 3 * j, current + 3 * j) < limit;
-      candidates[row + j] = static_cast<std::uint8_t>(
-        static_cast<unsigned>((missing[row + j] | missingBefore[j]) == 0) &
-        static_cast<unsigned>(!below));
+      const bool missingBefore =
+        firstRow ? IsMissingSample(previous + 3 * j, zeros) : missing[row - joints + j] != 0;
+      candidates[row + j] =
+        static_cast<std::uint8_t>(static_cast<unsigned>(!(missing[row + j] != 0 || missingBefore)) &
+                                  static_cast<unsigned>(!below));
     }
   }
 }

@@ -320,37 +320,50 @@ void vtkGatheredRecording::Restore(const std::vector<std::uint8_t>& labels)
     this->UndoSorted = false;
     return;
   }
-  // A correction changes only the samples it labels so: they are copied back.
-  const auto joints = static_cast<std::size_t>(this->Joints);
-  if (labels.size() != this->Poses * joints)
+  if (!this->RestoresByPoses(labels))
   {
     return; // no correction has labelled anything yet
   }
   // Every label is read: on the SMP threads, a property change being mostly this and the
   // correction.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(this->Poses), 1 << 12,
+    [&](vtkIdType first, vtkIdType last) {
+      this->RestorePoses(labels, static_cast<std::size_t>(first), static_cast<std::size_t>(last));
+    });
+}
+
+//------------------------------------------------------------------------------
+bool vtkGatheredRecording::RestoresByPoses(const std::vector<std::uint8_t>& labels) const
+{
+  return this->Positions && this->Source &&
+         labels.size() == this->Poses * static_cast<std::size_t>(this->Joints);
+}
+
+//------------------------------------------------------------------------------
+void vtkGatheredRecording::RestorePoses(
+  const std::vector<std::uint8_t>& labels, std::size_t first, std::size_t last)
+{
+  // A correction changes only the samples it labels so: they are copied back.
+  const auto joints = static_cast<std::size_t>(this->Joints);
   const double* source = this->Source->GetPointer(0);
   double* target = this->GetPositions();
-  vtkSMPTools::For(0, static_cast<vtkIdType>(this->Poses), 1 << 12,
-    [&](vtkIdType first, vtkIdType last)
+  for (std::size_t p = first; p < last; ++p)
+  {
+    const double* from = source + (p * this->SourceTotal + this->SourceFirst) * 3;
+    double* to = target + p * joints * 3;
+    const std::uint8_t* row = labels.data() + p * joints;
+    for (std::size_t j = 0; j < joints; ++j)
     {
-      for (auto p = static_cast<std::size_t>(first); p < static_cast<std::size_t>(last); ++p)
+      if (jitter::IsChanged(row[j]))
       {
-        const double* from = source + (p * this->SourceTotal + this->SourceFirst) * 3;
-        double* to = target + p * joints * 3;
-        const std::uint8_t* row = labels.data() + p * joints;
-        for (std::size_t j = 0; j < joints; ++j)
-        {
-          if (jitter::IsChanged(row[j]))
-          {
-            // Three stores, not a call to memmove for 24 bytes: a dirty recording has
-            // millions of them.
-            to[3 * j] = from[3 * j];
-            to[3 * j + 1] = from[3 * j + 1];
-            to[3 * j + 2] = from[3 * j + 2];
-          }
-        }
+        // Three stores, not a call to memmove for 24 bytes: a dirty recording has
+        // millions of them.
+        to[3 * j] = from[3 * j];
+        to[3 * j + 1] = from[3 * j + 1];
+        to[3 * j + 2] = from[3 * j + 2];
       }
-    });
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

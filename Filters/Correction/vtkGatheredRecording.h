@@ -80,6 +80,12 @@ public:
   bool IsHandedOver() const { return this->HandedOver; }
   void KeepUndo(jitter::UndoLog& entries);
   void Restore(const std::vector<std::uint8_t>& labels);
+  /// Whether Restore() can be done a range of poses at a time (RestorePoses), on any
+  /// thread: when the originals are in the upstream array and `labels` are this
+  /// recording's.
+  bool RestoresByPoses(const std::vector<std::uint8_t>& labels) const;
+  /// Restore() for poses [first, last) only.
+  void RestorePoses(const std::vector<std::uint8_t>& labels, std::size_t first, std::size_t last);
   /// The input's positions at `step`, 3 per joint, as they were before the correction
   /// that gave `labels`: the corrected samples' originals, from where Restore() takes them.
   void CopyInputStep(

@@ -603,7 +603,16 @@ bool vtkJitterCorrectionFilter::Correct()
     return true;
   }
 
-  recording.Restore(internal.Labels); // a previous correction is undone first
+  // A previous correction is undone first. On several threads (see below), with the
+  // originals upstream, it is undone a range of poses at a time as they are prepared: the
+  // rows read once while in cache.
+  const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  const bool prepared = threads > 1;
+  const bool restoreWhilePreparing = prepared && recording.RestoresByPoses(internal.Labels);
+  if (!restoreWhilePreparing)
+  {
+    recording.Restore(internal.Labels);
+  }
   const std::size_t poses = internal.Times.size();
   const vtkIdType joints = recording.GetNumberOfJoints();
   const auto samples = poses * static_cast<std::size_t>(joints);
@@ -624,7 +633,6 @@ bool vtkJitterCorrectionFilter::Correct()
     internal.Used = parameters;
     const jitter::InPlaceCorrection correction(
       internal.Times.data(), poses, static_cast<std::size_t>(joints), parameters, settings);
-    const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
     // On one thread, each block's run reads every pose of its joints in memory order, and
     // tests every sample as it goes. On more, the blocks of joints would each read a part
     // of every pose, far slower than a contiguous part each (2 threads each reading half of
@@ -632,7 +640,6 @@ bool vtkJitterCorrectionFilter::Correct()
     // samples are first prepared by contiguous ranges of poses (Prepare: missing flags,
     // labels cleared, the steps that may be too fast marked), and the blocks only visit
     // the marked ones: the same result, one fast reading of the positions.
-    const bool prepared = threads > 1;
     if (!prepared)
     {
       std::vector<std::uint8_t>().swap(internal.Candidates);
@@ -666,13 +673,40 @@ bool vtkJitterCorrectionFilter::Correct()
     }
     if (prepared)
     {
+      auto prepare = [&](std::size_t first, std::size_t last)
+      {
+        correction.Prepare(positions, internal.Labels.data(), internal.Missing.data(),
+          internal.Candidates.data(), first, last);
+      };
       const auto ranges = static_cast<std::size_t>(threads) * 4;
+      auto rangeStart = [&](std::size_t r) { return poses * r / ranges; };
       jitter::RunOnSmpThreads(ranges,
         [&](std::size_t r)
         {
-          correction.Prepare(positions, internal.Labels.data(), internal.Missing.data(),
-            internal.Candidates.data(), poses * r / ranges, poses * (r + 1) / ranges);
+          const std::size_t first = rangeStart(r);
+          const std::size_t last = rangeStart(r + 1);
+          if (!restoreWhilePreparing)
+          {
+            prepare(first, last);
+            return;
+          }
+          // Put back, then prepared, in slices that stay in cache. A range's first pose
+          // is prepared once every range is put back: its test reads the pose before.
+          constexpr std::size_t Slice = 256;
+          for (std::size_t from = first; from < last; from += Slice)
+          {
+            const std::size_t to = std::min(last, from + Slice);
+            recording.RestorePoses(internal.Labels, from, to);
+            prepare(from == first && first > 0 ? from + 1 : from, to);
+          }
         });
+      for (std::size_t r = 1; restoreWhilePreparing && r < ranges; ++r)
+      {
+        if (rangeStart(r) < rangeStart(r + 1))
+        {
+          prepare(rangeStart(r), rangeStart(r) + 1);
+        }
+      }
     }
     internal.MetresPerUnit = parameters.MetresPerUnit;
     const bool summarize = this->SummarizeSpeeds != 0;
@@ -853,6 +887,10 @@ bool vtkJitterCorrectionFilter::Correct()
   }
   catch (const jitter::Error& error)
   {
+    if (restoreWhilePreparing)
+    {
+      recording.Restore(internal.Labels); // unless Prepare has been there already
+    }
     internal.ResultError = error.what();
   }
   catch (const jitter::Stopped&)

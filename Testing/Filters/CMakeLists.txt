@@ -11,6 +11,7 @@ add_executable(JitterFilterTests
   MetadataPipelineTest.cxx
   PiecesTest.cxx
   ProgressAndStopTest.cxx
+  PropertyChangeThreadsTest.cxx
   SmpThreadsTest.cxx
   SpeedPercentilesPipelineTest.cxx
   PipelineTestUtilities.cxx

@@ -1,0 +1,243 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A property change after a correction, on one thread and on several: the filter puts the
+// input back and corrects again, and must show what a new filter given the same
+// properties shows, to the bit: every pose's points, the totals, the artifact list and the
+// input positions kept beside. With originals upstream (a file's reader) and in the undo
+// log (a recording taken step by step).
+#include "FormatRegistry.h"
+#include "JointTable.h"
+#include "PipelineTestUtilities.h"
+#include "TemporaryFolder.h"
+#include "vtkJitterCorrectionFilter.h"
+#include "vtkJointArrays.h"
+#include "vtkJointSequenceReader.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+constexpr std::size_t Poses = 1500;
+constexpr std::size_t Joints = 24;
+
+// Joints drifting slowly, with twitches of one to three poses, jumps, and missing samples
+// (NaN coordinates, and exact zeros for TreatZerosAsMissing).
+jitter::JointTable MakeRecording()
+{
+  jitter::JointTable table;
+  for (std::size_t j = 0; j < Joints; ++j)
+  {
+    table.JointNames.push_back("Joint" + std::to_string(j));
+  }
+  table.Times.resize(Poses);
+  table.Positions.resize(Poses * Joints * 3);
+  for (std::size_t p = 0; p < Poses; ++p)
+  {
+    table.Times[p] = static_cast<double>(p) / 120.0;
+    for (std::size_t j = 0; j < Joints; ++j)
+    {
+      double* xyz = table.Positions.data() + (p * Joints + j) * 3;
+      const std::size_t phase = (p * 7 + j * 13) % 41;
+      const double twitch = phase < 1 + j % 3 ? 0.25 : 0.0;
+      const double jump = 0.3 * static_cast<double>((p + 11 * j) / 173);
+      xyz[0] = 0.001 * static_cast<double>(p) + twitch + jump;
+      xyz[1] = static_cast<double>(j) + 0.002 * std::sin(0.01 * static_cast<double>(p));
+      xyz[2] = 1.0 + (phase == 20 ? 0.05 : 0.0);
+      if ((p * 5 + j) % 211 == 3)
+      {
+        xyz[1] = std::numeric_limits<double>::quiet_NaN();
+      }
+      if ((p * 3 + j * 7) % 257 == 9)
+      {
+        xyz[0] = xyz[1] = xyz[2] = 0.0;
+      }
+    }
+  }
+  return table;
+}
+
+// What a filter shows: the points of every fifth pose (to the bit), the totals, and the
+// artifact rows; the input positions kept, when they are.
+struct Shown
+{
+  std::vector<double> Points;
+  std::vector<double> Inputs;
+  std::vector<long long> Totals;
+  std::vector<long long> Rows;
+};
+
+long long Total(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array ? static_cast<long long>(array->GetTuple1(0)) : -1;
+}
+
+Shown Show(vtkJitterCorrectionFilter* filter, const std::vector<double>& times)
+{
+  Shown shown;
+  for (std::size_t p = 0; p < times.size(); p += 5)
+  {
+    filter->UpdateTimeStep(times[p]);
+    vtkPolyData* output = filter->GetOutput();
+    auto* points = vtkDoubleArray::SafeDownCast(output->GetPoints()->GetData());
+    EXPECT_NE(points, nullptr);
+    if (!points)
+    {
+      return shown;
+    }
+    shown.Points.insert(shown.Points.end(), points->GetPointer(0),
+      points->GetPointer(0) + 3 * output->GetNumberOfPoints());
+    if (auto* inputs = vtkDoubleArray::SafeDownCast(
+          output->GetPointData()->GetArray(vtkJointArrays::InputPosition)))
+    {
+      shown.Inputs.insert(shown.Inputs.end(), inputs->GetPointer(0),
+        inputs->GetPointer(0) + 3 * output->GetNumberOfPoints());
+    }
+  }
+  vtkPolyData* output = filter->GetOutput();
+  for (const char* name : { "NumberOfTwitches", "NumberOfJumps", "NumberOfCorrectedPoints" })
+  {
+    shown.Totals.push_back(Total(output, name));
+  }
+  vtkTable* table = vtkTable::SafeDownCast(filter->GetOutputDataObject(1));
+  for (vtkIdType r = 0; table && r < table->GetNumberOfRows(); ++r)
+  {
+    for (const char* column : { "Joint", "FirstPose", "LastPose" })
+    {
+      shown.Rows.push_back(table->GetValueByName(r, column).ToLongLong());
+    }
+  }
+  return shown;
+}
+
+// The same values to the bit, NaN included.
+void ExpectSameBits(const std::vector<double>& a, const std::vector<double>& b, const char* what)
+{
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    ASSERT_EQ(std::memcmp(&a[i], &b[i], sizeof(double)), 0)
+      << what << " " << i << ": " << a[i] << " and " << b[i];
+  }
+}
+
+using Configure = std::function<void(vtkJitterCorrectionFilter*)>;
+
+// The properties changed one after the other, each on top of the ones before.
+const std::vector<Configure>& Changes()
+{
+  static const std::vector<Configure> changes = {
+    [](vtkJitterCorrectionFilter*) {},
+    [](vtkJitterCorrectionFilter* f) { f->SetVelocityThreshold(0.6); },
+    [](vtkJitterCorrectionFilter* f) { f->SetTreatZerosAsMissing(1); },
+    [](vtkJitterCorrectionFilter* f)
+    { f->SetInterpolationMethod(vtkJitterCorrectionFilter::PCHIP); },
+    [](vtkJitterCorrectionFilter* f) { f->SetKeepInputPositions(1); },
+    [](vtkJitterCorrectionFilter* f) { f->SetWindow(1.0); }, // holds
+    [](vtkJitterCorrectionFilter* f)
+    {
+      f->SetWindow(7.0);
+      f->SetInterpolationMethod(vtkJitterCorrectionFilter::DEFAULT);
+      f->AddJointParameters("Joint3", "0.3", "3");
+    },
+    [](vtkJitterCorrectionFilter* f) { f->SetVelocityThreshold(3.0); },
+  };
+  return changes;
+}
+
+class PropertyChangeOnThreads : public testing::TestWithParam<int>
+{
+protected:
+  void SetUp() override
+  {
+    this->Backend = vtkSMPTools::GetBackend();
+    ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+  }
+  void TearDown() override { vtkSMPTools::SetBackend(this->Backend.c_str()); }
+
+  // Each change on `corrected` (one filter, corrected again and again) against a new
+  // filter on `fresh()` given every change so far, on one thread.
+  void Check(vtkAlgorithm* upstream, const std::function<vtkSmartPointer<vtkAlgorithm>()>& fresh,
+    const std::vector<double>& times)
+  {
+    vtkNew<vtkJitterCorrectionFilter> corrected;
+    corrected->SetInputConnection(upstream->GetOutputPort());
+    for (std::size_t c = 0; c < Changes().size(); ++c)
+    {
+      SCOPED_TRACE(testing::Message() << GetParam() << " threads, change " << c);
+      vtkSMPTools::Initialize(GetParam());
+      Changes()[c](corrected);
+      const Shown again = Show(corrected, times);
+      vtkSMPTools::Initialize(1);
+      const vtkSmartPointer<vtkAlgorithm> source = fresh();
+      vtkNew<vtkJitterCorrectionFilter> anew;
+      anew->SetInputConnection(source->GetOutputPort());
+      for (std::size_t k = 0; k <= c; ++k)
+      {
+        Changes()[k](anew);
+      }
+      const Shown expected = Show(anew, times);
+      ExpectSameBits(again.Points, expected.Points, "point");
+      ExpectSameBits(again.Inputs, expected.Inputs, "input position");
+      EXPECT_EQ(again.Totals, expected.Totals);
+      EXPECT_EQ(again.Rows, expected.Rows);
+      EXPECT_GT(expected.Rows.size(), 3u * Joints);
+    }
+  }
+
+  std::string Backend;
+};
+
+TEST_P(PropertyChangeOnThreads, FromAFileGivesWhatANewFilterGives)
+{
+  jitter_testing::TemporaryFolder folder;
+  const std::string file = folder.File("dirty.tsv");
+  const jitter::JointTable table = MakeRecording();
+  jitter::WriteJointTableFile(file, table);
+  auto reader = [&file]
+  {
+    auto r = vtkSmartPointer<vtkJointSequenceReader>::New();
+    r->SetFileName(file.c_str());
+    return vtkSmartPointer<vtkAlgorithm>(r);
+  };
+  const vtkSmartPointer<vtkAlgorithm> upstream = reader();
+  this->Check(upstream, reader, table.Times);
+}
+
+TEST_P(PropertyChangeOnThreads, TakenStepByStepGivesWhatANewFilterGives)
+{
+  const jitter::JointTable table = MakeRecording();
+  auto source = [&table]
+  {
+    auto s = vtkSmartPointer<jitter_testing::CountingJointSource>::New();
+    s->Times = table.Times;
+    s->Positions = table.Positions;
+    s->Joints = Joints;
+    return vtkSmartPointer<vtkAlgorithm>(s);
+  };
+  const vtkSmartPointer<vtkAlgorithm> upstream = source();
+  this->Check(upstream, source, table.Times);
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, PropertyChangeOnThreads, testing::Values(1, 2, 3),
+  [](const testing::TestParamInfo<int>& threads) { return std::to_string(threads.param); });
+
+} // namespace
