@@ -97,6 +97,24 @@ std::size_t NextScreened(
   return end;
 }
 
+// The first j of [j, end) with a nonzero byte, eight at a time.
+std::size_t NextMarked(const std::uint8_t* bytes, std::size_t j, std::size_t end)
+{
+  for (; j + 8 <= end; j += 8)
+  {
+    std::uint64_t word = 0;
+    std::memcpy(&word, bytes + j, 8);
+    if (word)
+    {
+      break;
+    }
+  }
+  for (; j < end && !bytes[j]; ++j)
+  {
+  }
+  return j;
+}
+
 // One run over a range of joints. Positions are corrected in place: the detection only
 // ever reads input samples that no correction has reached yet (the scan and the end
 // anchor lie after everything written so far), except for a hold, which needs the
@@ -190,6 +208,7 @@ private:
     // With a re-interpolation to follow, the detection is reported as half the block.
     const double reported =
       FindMethod(this->Params.InterpolationMethod)->Reinterpolates ? 0.5 : 1.0;
+    std::size_t lastMarked = 0; // the last pose with a candidate in the block, plus one
     for (std::size_t p = 1; p + 1 < poses; ++p)
     {
       if (this->Reports && p % 4096 == 0)
@@ -204,6 +223,10 @@ private:
       const double perSquaredThreshold = PerSquaredThreshold(this->Times, p, scale);
       const double globalLimit = globalThreshold * globalThreshold * perSquaredThreshold;
       const std::size_t row = p * joints;
+      if constexpr (Screened)
+      {
+        this->PrefetchAhead(p, begin, end, lastMarked);
+      }
       for (std::size_t j = begin;; ++j)
       {
         std::size_t last = end;
@@ -278,6 +301,39 @@ private:
       this->Reinterpolate(begin, end);
     }
     return totals;
+  }
+
+  // Only the candidates are tested, but an artifact reads its joint's positions at the
+  // poses that follow (its window, its peak speed, the anchor), and a dirty recording has
+  // one nearly everywhere: without the block's positions read pose after pose, each of
+  // those would wait for memory. So while candidates are near, the block's part of the
+  // pose a few poses ahead is asked for; a clean stretch is not read at all.
+  static constexpr std::size_t PrefetchDistance = 8;
+  static constexpr std::size_t PrefetchSpan = 16; // poses after a candidate
+
+  void PrefetchAhead(
+    std::size_t p, std::size_t begin, std::size_t end, std::size_t& lastMarked) const
+  {
+    const std::size_t ahead = p + PrefetchDistance;
+    if (ahead >= this->Poses)
+    {
+      return;
+    }
+    const std::uint8_t* marks = this->Candidates + ahead * this->Joints;
+    if (NextMarked(marks, begin, end) < end)
+    {
+      lastMarked = ahead + 1;
+    }
+    if (lastMarked == 0 || ahead + 1 - lastMarked >= PrefetchSpan)
+    {
+      return;
+    }
+    const char* from = reinterpret_cast<const char*>(this->At(ahead, begin));
+    const char* to = reinterpret_cast<const char*>(this->At(ahead, end));
+    for (; from < to; from += 64)
+    {
+      __builtin_prefetch(from);
+    }
   }
 
   double* At(std::size_t p, std::size_t j) const

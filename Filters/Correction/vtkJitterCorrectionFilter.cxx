@@ -97,23 +97,21 @@ struct EventRun
   std::vector<jitter::Event> Events;
 };
 
-// Zeros in [data, data + bytes), written on the SMP threads.
-void ClearOnThreads(std::uint8_t* data, std::size_t bytes)
-{
-  constexpr std::size_t Piece = std::size_t(1) << 20;
-  jitter::RunOnSmpThreads((bytes + Piece - 1) / Piece,
-    [&](std::size_t p)
-    {
-      const std::size_t from = p * Piece;
-      std::fill(data + from, data + std::min(bytes, from + Piece), std::uint8_t(0));
-    });
-}
-
-// `array`, named and sized for `rows` rows, as a new column of `table`.
+// `array`, named and sized for `rows` rows, as a new column of `table`. Or, when `reused`
+// has a column of that name and type that nothing else holds (no consumer downstream kept
+// it), that column: its memory, and a string column's strings, are written again rather
+// than let go and made anew, which for a dirty recording's million strings is serial work.
 template<typename Array>
-vtkSmartPointer<Array> AddColumn(
-  vtkTable* table, vtkSmartPointer<Array> array, const char* name, vtkIdType rows)
+vtkSmartPointer<Array> AddColumn(vtkTable* table, vtkSmartPointer<Array> array, const char* name,
+  vtkIdType rows, vtkTable* reused = nullptr)
 {
+  if (Array* kept = reused ? Array::SafeDownCast(reused->GetColumnByName(name)) : nullptr)
+  {
+    if (kept->GetReferenceCount() == 1 && kept->GetNumberOfComponents() == 1)
+    {
+      array = kept;
+    }
+  }
   array->SetName(name);
   array->SetNumberOfTuples(rows);
   if (vtkDataArray::SafeDownCast(array))
@@ -544,11 +542,12 @@ int vtkJitterCorrectionFilter::RequestData(
     internal.Settled = true;
     internal.SettledMTime = this->GetMTime();
     // The tables do not change with time: made once, then handed out by reference.
+    const vtkSmartPointer<vtkTable> lastEvents = internal.EventTable;
     internal.EventTable = vtkSmartPointer<vtkTable>::New();
     internal.SpeedTable = vtkSmartPointer<vtkTable>::New();
     if (recording.Error().empty() && internal.ResultError.empty())
     {
-      this->FillEvents(internal.EventTable);
+      this->FillEvents(internal.EventTable, lastEvents);
       this->FillSpeeds(internal.SpeedTable);
     }
   }
@@ -603,12 +602,9 @@ bool vtkJitterCorrectionFilter::Correct()
     return true;
   }
 
-  // A previous correction is undone first. On several threads (see below), with the
-  // originals upstream, it is undone a range of poses at a time as they are prepared: the
-  // rows read once while in cache.
-  const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  const bool prepared = threads > 1;
-  const bool restoreWhilePreparing = prepared && recording.RestoresByPoses(internal.Labels);
+  // A previous correction is undone first: with the originals upstream, a range of poses
+  // at a time as they are prepared (below), the rows read once while in cache.
+  const bool restoreWhilePreparing = recording.RestoresByPoses(internal.Labels);
   if (!restoreWhilePreparing)
   {
     recording.Restore(internal.Labels);
@@ -633,32 +629,20 @@ bool vtkJitterCorrectionFilter::Correct()
     internal.Used = parameters;
     const jitter::InPlaceCorrection correction(
       internal.Times.data(), poses, static_cast<std::size_t>(joints), parameters, settings);
-    // On one thread, each block's run reads every pose of its joints in memory order, and
-    // tests every sample as it goes. On more, the blocks of joints would each read a part
-    // of every pose, far slower than a contiguous part each (2 threads each reading half of
-    // every 1,536-byte row of 160 MB: 17.4 ms; each reading one half: 5.9 ms). So the
-    // samples are first prepared by contiguous ranges of poses (Prepare: missing flags,
-    // labels cleared, the steps that may be too fast marked), and the blocks only visit
-    // the marked ones: the same result, one fast reading of the positions.
-    if (!prepared)
-    {
-      std::vector<std::uint8_t>().swap(internal.Candidates);
-    }
+    const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    // The samples are first prepared by contiguous ranges of poses on the threads (Prepare:
+    // missing flags, labels cleared, the steps that may be too fast marked), then each block
+    // of joints visits only the marked ones. Read by blocks of joints, every position would
+    // be read in a part of every pose: far slower on two threads than a contiguous part each
+    // (2 threads each reading half of every 1,536-byte row of 160 MB: 17.4 ms; each
+    // reading one half: 5.9 ms).
     // A byte a sample each: in huge pages when new (HugePages.h), their pages made present
-    // on the threads. Without Prepare, the old labels and flags are cleared on the threads.
+    // on the threads; Prepare writes every byte of them.
     for (std::vector<std::uint8_t>* bytes :
       { &internal.Labels, &internal.Missing, &internal.Candidates })
     {
-      if (bytes == &internal.Candidates && !prepared)
-      {
-        continue;
-      }
       if (bytes->size() == samples)
       {
-        if (!prepared)
-        {
-          ClearOnThreads(bytes->data(), samples);
-        }
         continue;
       }
       if (bytes->capacity() < samples)
@@ -671,7 +655,6 @@ bool vtkJitterCorrectionFilter::Correct()
       jitter::PopulatePagesInPieces(bytes->data(), samples, &jitter::RunOnSmpThreads);
       bytes->resize(samples);
     }
-    if (prepared)
     {
       auto prepare = [&](std::size_t first, std::size_t last)
       {
@@ -725,10 +708,9 @@ bool vtkJitterCorrectionFilter::Correct()
     // backend offers; the result is the same whatever the number of threads.
     vtkSMPThreadLocal<jitter::Counts> counts;
     vtkSMPThreadLocal<std::vector<EventRun>> events;
-    // One block of joints a thread, as wide as can be: a pose's row of the block's joints
-    // is read in one go, and a narrower block reads the rows again for its part of them.
-    // The correction is bound by that reading: a property change of 100,000 poses x 64
-    // joints took 208 ms on one thread with two blocks of 32, 129 ms with one of 64.
+    // One block of joints a thread, as wide as can be: near artifacts, a block reads its
+    // part of the poses ahead (InPlaceCorrection.cxx), and a narrower block reads the same
+    // memory again for its part of it.
     const vtkIdType grain = std::max<vtkIdType>(1, (joints + threads - 1) / threads);
     // VTK's progress events are the calling thread's to send. With the sequential backend
     // (VTK's default) it runs every block, reports by poses, and a stop leaves the block by
@@ -819,7 +801,7 @@ bool vtkJitterCorrectionFilter::Correct()
       counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
         static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
         logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &run.Events : nullptr,
-        sequential ? &progress : &own, prepared ? internal.Candidates.data() : nullptr);
+        sequential ? &progress : &own, internal.Candidates.data());
     };
     if (sequential)
     {
@@ -1176,7 +1158,7 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
 }
 
 //------------------------------------------------------------------------------
-void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
+void vtkJitterCorrectionFilter::FillEvents(vtkTable* table, vtkTable* last)
 {
   Internals& internal = *this->Internal;
   if (!table)
@@ -1185,7 +1167,8 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
   }
   table->Initialize();
   const auto rows = static_cast<vtkIdType>(internal.Events.size());
-  auto column = [&](auto array, const char* name) { return AddColumn(table, array, name, rows); };
+  auto column = [&](auto array, const char* name)
+  { return AddColumn(table, array, name, rows, last); };
   auto joint = column(vtkSmartPointer<vtkIdTypeArray>::New(), "Joint");
   auto jointName = column(vtkSmartPointer<vtkStringArray>::New(), vtkJointArrays::JointName);
   auto type = column(vtkSmartPointer<vtkStringArray>::New(), "Type");
@@ -1238,8 +1221,13 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table)
         windowValues[r] = known ? windows[e.Joint] : internal.Used.Window;
       }
     });
-  jointName->DataChanged();
-  type->DataChanged();
+  // Written through their pointers, perhaps over a last table's values: what any cache of
+  // theirs (a lookup, a range) holds is out of date.
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+  {
+    table->GetColumn(c)->DataChanged();
+    table->GetColumn(c)->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -12,6 +12,7 @@
 #include "vtkJointArrays.h"
 #include "vtkJointSequenceReader.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -22,6 +23,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
+#include "vtkVariant.h"
 
 #include <gtest/gtest.h>
 
@@ -82,6 +84,8 @@ struct Shown
   std::vector<double> Inputs;
   std::vector<long long> Totals;
   std::vector<long long> Rows;
+  std::vector<std::string> Names; // the artifact rows' joint names and types
+  std::vector<double> Peaks;
 };
 
 long long Total(vtkPolyData* data, const char* name)
@@ -123,6 +127,14 @@ Shown Show(vtkJitterCorrectionFilter* filter, const std::vector<double>& times)
     for (const char* column : { "Joint", "FirstPose", "LastPose" })
     {
       shown.Rows.push_back(table->GetValueByName(r, column).ToLongLong());
+    }
+    for (const char* column : { vtkJointArrays::JointName, "Type" })
+    {
+      shown.Names.push_back(table->GetValueByName(r, column).ToString());
+    }
+    for (const char* column : { "PeakSpeed", "StartTime", "EndTime", "VelocityThreshold" })
+    {
+      shown.Peaks.push_back(table->GetValueByName(r, column).ToDouble());
     }
   }
   return shown;
@@ -185,7 +197,30 @@ protected:
       SCOPED_TRACE(testing::Message() << GetParam() << " threads, change " << c);
       vtkSMPTools::Initialize(GetParam());
       Changes()[c](corrected);
+      // Every other change, a consumer holds the last artifact list's columns: they must
+      // stay as they were (the filter writes new ones); otherwise the filter may write
+      // the new list into them.
+      std::vector<vtkSmartPointer<vtkAbstractArray>> held;
+      std::vector<std::string> heldValues;
+      vtkTable* last = vtkTable::SafeDownCast(corrected->GetOutputDataObject(1));
+      for (vtkIdType k = 0; c % 2 == 1 && last && k < last->GetNumberOfColumns(); ++k)
+      {
+        held.emplace_back(last->GetColumn(k));
+        for (vtkIdType r = 0; r < held.back()->GetNumberOfValues(); ++r)
+        {
+          heldValues.push_back(held.back()->GetVariantValue(r).ToString());
+        }
+      }
       const Shown again = Show(corrected, times);
+      std::size_t v = 0;
+      for (const auto& array : held)
+      {
+        for (vtkIdType r = 0; r < array->GetNumberOfValues(); ++r, ++v)
+        {
+          ASSERT_EQ(array->GetVariantValue(r).ToString(), heldValues[v]) << array->GetName();
+        }
+      }
+      EXPECT_EQ(v, heldValues.size());
       vtkSMPTools::Initialize(1);
       const vtkSmartPointer<vtkAlgorithm> source = fresh();
       vtkNew<vtkJitterCorrectionFilter> anew;
@@ -199,6 +234,8 @@ protected:
       ExpectSameBits(again.Inputs, expected.Inputs, "input position");
       EXPECT_EQ(again.Totals, expected.Totals);
       EXPECT_EQ(again.Rows, expected.Rows);
+      EXPECT_EQ(again.Names, expected.Names);
+      ExpectSameBits(again.Peaks, expected.Peaks, "artifact value");
       EXPECT_GT(expected.Rows.size(), 3u * Joints);
     }
   }
