@@ -27,6 +27,9 @@ struct Event
 // in rank order): a stable merge by pose then keeps the joint order within a pose. In
 // O(events x log runs), where sorting the concatenation would be O(events x log events).
 std::vector<Event> MergeEventRuns(const std::vector<std::vector<Event>>& runs);
+// The same into `merged`, whose memory is used again when it has room (a property change
+// lists about as many events as the last correction).
+void MergeEventRuns(const std::vector<std::vector<Event>>& runs, std::vector<Event>& merged);
 
 } // namespace jitter
 

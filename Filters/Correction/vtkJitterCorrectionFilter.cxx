@@ -852,7 +852,7 @@ bool vtkJitterCorrectionFilter::Correct()
     {
       blocks.push_back(std::move(run.Events));
     }
-    internal.Events = jitter::MergeEventRuns(blocks);
+    jitter::MergeEventRuns(blocks, internal.Events);
     // Kept from before, or measured now; else not there.
     internal.SpeedCacheValid = speedsKept || summarize;
     internal.SpeedCacheScale = parameters.MetresPerUnit;

@@ -205,6 +205,35 @@ TEST(MergeEventRuns, ManyRunsAsAStableSortByPoseOfTheirConcatenation)
   EXPECT_EQ(PoseJoint(jitter::MergeEventRuns(runs)), PoseJoint(concatenated));
 }
 
+TEST(MergeEventRuns, IntoAListThatHeldEventsBefore)
+{
+  // One, two and three runs with events (a correction on one, two or three threads),
+  // merged into a list that held another correction's: only the merge is left in it.
+  std::mt19937 random(11);
+  std::vector<jitter::Event> merged(5000, At(3, 99));
+  for (const std::size_t count : { 1u, 2u, 3u })
+  {
+    std::vector<std::vector<jitter::Event>> runs(count + 1); // and an empty one
+    std::vector<jitter::Event> concatenated;
+    for (std::size_t r = 0; r < count; ++r)
+    {
+      std::size_t pose = random() % 3;
+      for (int k = 0; k < 700; ++k)
+      {
+        runs[r].push_back(At(pose, r));
+        pose += random() % 3; // several events of a run at a pose, now and then
+      }
+      concatenated.insert(concatenated.end(), runs[r].begin(), runs[r].end());
+    }
+    std::stable_sort(concatenated.begin(), concatenated.end(),
+      [](const jitter::Event& a, const jitter::Event& b) { return a.FirstPose < b.FirstPose; });
+    jitter::MergeEventRuns(runs, merged);
+    EXPECT_EQ(PoseJoint(merged), PoseJoint(concatenated)) << count << " runs";
+  }
+  jitter::MergeEventRuns({}, merged);
+  EXPECT_TRUE(merged.empty());
+}
+
 TEST(Counts, AddUp)
 {
   jitter::Counts total{ 1, 2, 3 };
