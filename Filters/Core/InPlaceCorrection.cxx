@@ -69,50 +69,28 @@ std::size_t NextCandidate(const double* previous, const double* current, const s
   return end;
 }
 
-// With the candidates of Prepare: the first joint of [j, end) that was a candidate in the
-// input, or whose previous sample has a label (a changed one may have moved it since).
-// Every other sample would be passed over by NextCandidate: its step is that of the input,
-// certainly below its limit, or it has a missing side. Eight joints are looked at in one go.
-std::size_t NextScreened(
-  const std::uint8_t* candidates, const std::uint8_t* labelsBefore, std::size_t j, std::size_t end)
+// The first j of [j, end) where `a` or `b` has a nonzero byte, eight bytes at a time.
+std::size_t FirstSet(const std::uint8_t* a, const std::uint8_t* b, std::size_t j, std::size_t end)
 {
   for (; j + 8 <= end; j += 8)
   {
-    std::uint64_t marks = 0;
-    std::uint64_t labelled = 0;
-    std::memcpy(&marks, candidates + j, 8);
-    std::memcpy(&labelled, labelsBefore + j, 8);
-    if (marks | labelled)
+    std::uint64_t left = 0;
+    std::uint64_t right = 0;
+    std::memcpy(&left, a + j, 8);
+    std::memcpy(&right, b + j, 8);
+    if (left | right)
     {
       break;
     }
   }
   for (; j < end; ++j)
   {
-    if (candidates[j] | labelsBefore[j])
+    if (a[j] | b[j])
     {
       return j;
     }
   }
   return end;
-}
-
-// The first j of [j, end) with a nonzero byte, eight at a time.
-std::size_t NextMarked(const std::uint8_t* bytes, std::size_t j, std::size_t end)
-{
-  for (; j + 8 <= end; j += 8)
-  {
-    std::uint64_t word = 0;
-    std::memcpy(&word, bytes + j, 8);
-    if (word)
-    {
-      break;
-    }
-  }
-  for (; j < end && !bytes[j]; ++j)
-  {
-  }
-  return j;
 }
 
 // One run over a range of joints. Positions are corrected in place: the detection only
@@ -232,7 +210,11 @@ private:
         std::size_t last = end;
         if constexpr (Screened)
         {
-          j = NextScreened(this->Candidates + row, this->Labels + row - joints, j, end);
+          // A candidate in the input, or a sample whose previous one has a label (a changed
+          // one may have moved it since). Every other sample would be passed over by
+          // NextCandidate: its step is that of the input, certainly below its limit, or it
+          // has a missing side.
+          j = FirstSet(this->Candidates + row, this->Labels + row - joints, j, end);
           last = std::min(j + 1, end); // that sample alone is tested below
         }
         const std::size_t found = NextCandidate<PerJointSettings>(this->At(p - 1, 0),
@@ -320,7 +302,7 @@ private:
       return;
     }
     const std::uint8_t* marks = this->Candidates + ahead * this->Joints;
-    if (NextMarked(marks, begin, end) < end)
+    if (FirstSet(marks, marks, begin, end) < end)
     {
       lastMarked = ahead + 1;
     }
