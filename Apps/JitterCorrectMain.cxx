@@ -2,6 +2,7 @@
 // jitter-correct INPUT OUTPUT [options]: reader -> filter -> writer, the same classes the
 // ParaView plugin uses, in a plain VTK pipeline.
 #include "AtomicFile.h"
+#include "HeapPages.h"
 #include "JitterCorrectOptions.h"
 #include "JitterError.h"
 #include "JointChoices.h"
@@ -163,6 +164,9 @@ std::string ChooseJoints(const JitterCorrectOptions& options, vtkJointSequenceRe
 
 int main(int argc, char* argv[])
 {
+  // The tool owns its process: the pipeline's buffers of a few megabytes come from a heap in
+  // huge pages rather than each from fresh 4 KB pages (HeapPages.h).
+  jitter::UseHugePagesForTheHeap();
   JitterCorrectOptions options;
   const std::string why =
     ParseJitterCorrectOptions(std::vector<std::string>(argv + 1, argv + argc), options);

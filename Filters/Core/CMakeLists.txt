@@ -4,6 +4,7 @@
 add_library(JitterCorrectionCore STATIC
   EffectiveWindow.cxx
   Events.cxx
+  HeapPages.cxx
   HugePages.cxx
   InPlaceCorrection.cxx
   Interpolants.cxx

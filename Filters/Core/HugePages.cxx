@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <mutex>
 #include <new>
 #include <utility>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -77,6 +79,106 @@ void PopulatePagesInPieces(const void* data, std::size_t bytes, const PieceRunne
 namespace
 {
 constexpr std::size_t MappedFrom = std::size_t(1) << 20;
+
+#if defined(__linux__)
+// Mappings of released buffers, kept for the next buffers to come: their pages are there
+// already, while every page of a new mapping is cleared by the kernel when it is first
+// touched, at about 1 GB/s on a virtual machine. A reader's buffers become the writer's
+// that way. A few of them only, and none too large, so that little is held for nothing.
+class KeptMappings
+{
+public:
+  static constexpr std::size_t MostKept = 4;
+  static constexpr std::size_t MostBytes = std::size_t(64) << 20;
+
+  // A kept mapping of at least `bytes` and at most twice that, the smallest; null if none.
+  char* Take(std::size_t bytes, std::size_t& mapped)
+  {
+    const std::lock_guard<std::mutex> lock(this->Mutex);
+    auto best = this->Kept.end();
+    for (auto k = this->Kept.begin(); k != this->Kept.end(); ++k)
+    {
+      if (k->Bytes >= bytes && k->Bytes / 2 <= bytes &&
+          (best == this->Kept.end() || k->Bytes < best->Bytes))
+      {
+        best = k;
+      }
+    }
+    if (best == this->Kept.end())
+    {
+      return nullptr;
+    }
+    char* const data = best->Data;
+    mapped = best->Bytes;
+    this->Total -= best->Bytes;
+    this->Kept.erase(best);
+    return data;
+  }
+
+  // Keeps the mapping, or returns false when there is no room for it.
+  bool Keep(char* data, std::size_t bytes)
+  {
+    const std::lock_guard<std::mutex> lock(this->Mutex);
+    if (this->Kept.size() >= MostKept || this->Total + bytes > MostBytes)
+    {
+      return false;
+    }
+    this->Kept.push_back({ data, bytes });
+    this->Total += bytes;
+    return true;
+  }
+
+  std::size_t Bytes()
+  {
+    const std::lock_guard<std::mutex> lock(this->Mutex);
+    return this->Total;
+  }
+
+  void Release()
+  {
+    const std::lock_guard<std::mutex> lock(this->Mutex);
+    for (const Mapping& mapping : this->Kept)
+    {
+      ::munmap(mapping.Data, mapping.Bytes);
+    }
+    this->Kept.clear();
+    this->Total = 0;
+  }
+
+private:
+  struct Mapping
+  {
+    char* Data;
+    std::size_t Bytes;
+  };
+  std::mutex Mutex;
+  std::vector<Mapping> Kept;
+  std::size_t Total = 0;
+};
+
+// Never destroyed: buffers may be released while the program ends.
+KeptMappings& Kept()
+{
+  static KeptMappings* const kept = new KeptMappings;
+  return *kept;
+}
+#endif
+}
+
+std::size_t KeptPageBufferBytes()
+{
+#if defined(__linux__)
+  return Kept().Bytes();
+#else
+  return 0;
+#endif
+}
+
+void ReleaseKeptPageBuffers()
+{
+#if defined(__linux__)
+  Kept().Release();
+#endif
 }
 
 PageBuffer::PageBuffer(std::size_t bytes)
@@ -85,8 +187,15 @@ PageBuffer::PageBuffer(std::size_t bytes)
 #if defined(__linux__)
   if (bytes >= MappedFrom)
   {
-    // Mapped with a huge page to spare, then trimmed to whole huge pages on both sides.
     const std::size_t rounded = (bytes + HugePageBytes - 1) / HugePageBytes * HugePageBytes;
+    std::size_t kept = 0;
+    if (char* const data = Kept().Take(rounded, kept))
+    {
+      this->Data = data;
+      this->Mapped = kept;
+      return;
+    }
+    // Mapped with a huge page to spare, then trimmed to whole huge pages on both sides.
     void* mapped = ::mmap(
       nullptr, rounded + HugePageBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (mapped == MAP_FAILED)
@@ -144,7 +253,10 @@ void PageBuffer::Release()
 #if defined(__linux__)
   if (this->Mapped > 0)
   {
-    ::munmap(this->Data, this->Mapped);
+    if (!Kept().Keep(this->Data, this->Mapped))
+    {
+      ::munmap(this->Data, this->Mapped);
+    }
     this->Data = nullptr;
     return;
   }

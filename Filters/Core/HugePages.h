@@ -40,7 +40,15 @@ void PopulatePagesInPieces(const void* data, std::size_t bytes, const PieceRunne
 // file's text as it is read, rows as they are formatted). From a megabyte up they are
 // mapped on their own, aligned to whole huge pages and advised as such, so that the kernel
 // gives them in 2 MB pages: where every page fault is costly (a virtual machine's, about
-// 10 us each here) a buffer of 4 KB pages costs more than what is done in it.
+// 10 us each here) a buffer of 4 KB pages costs more than what is done in it. A released
+// one is kept (four at most, 64 MB in all) for a later buffer of at least half its size,
+// which then finds its pages there, with whatever they held.
+// The bytes of released PageBuffers kept for later ones.
+std::size_t KeptPageBufferBytes();
+
+// Gives the kept ones back to the system.
+void ReleaseKeptPageBuffers();
+
 class PageBuffer
 {
 public:

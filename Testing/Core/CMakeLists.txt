@@ -2,6 +2,7 @@ add_executable(JitterCoreTests
   CorrectionRulesTest.cxx
   EffectiveWindowTest.cxx
   GoldenCasesTest.cxx
+  HeapPagesTest.cxx
   InterpolantsTest.cxx
   JointSettingsTest.cxx
   PreparedCorrectionTest.cxx

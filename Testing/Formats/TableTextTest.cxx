@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -166,4 +167,53 @@ TEST(PageBuffer, LargeBuffersStartOnAHugePage)
     EXPECT_EQ(assigned.data()[bytes - 1], 'z');
   }
   EXPECT_EQ(jitter::PageBuffer().data(), nullptr);
+}
+
+TEST(PageBuffer, ReleasedBuffersServeLaterOnes)
+{
+  constexpr std::size_t MB = std::size_t(1) << 20;
+  jitter::ReleaseKeptPageBuffers();
+  EXPECT_EQ(jitter::KeptPageBufferBytes(), 0u);
+  char* first = nullptr;
+  {
+    jitter::PageBuffer buffer(5 * MB);
+    first = buffer.data();
+    std::memcpy(first + 3 * MB, "kept", 4);
+  }
+  EXPECT_EQ(jitter::KeptPageBufferBytes(), 6 * MB); // whole huge pages
+  {
+    // Less than half of the kept mapping: a new one, the kept one left for a larger buffer.
+    jitter::PageBuffer small(2 * MB);
+    EXPECT_NE(small.data(), first);
+    EXPECT_EQ(jitter::KeptPageBufferBytes(), 6 * MB);
+    // At least half: the kept mapping, with its pages and what they held.
+    jitter::PageBuffer again(4 * MB);
+    ASSERT_EQ(again.data(), first);
+    EXPECT_EQ(again.size(), 4 * MB);
+    EXPECT_EQ(std::memcmp(again.data() + 3 * MB, "kept", 4), 0);
+    EXPECT_EQ(jitter::KeptPageBufferBytes(), 0u);
+  }
+  EXPECT_EQ(jitter::KeptPageBufferBytes(), 8 * MB); // both kept: 2 MB and 6 MB
+  jitter::ReleaseKeptPageBuffers();
+  // Four kept at most: of six released, the first four.
+  {
+    std::vector<jitter::PageBuffer> buffers;
+    for (int b = 0; b < 6; ++b)
+    {
+      buffers.emplace_back(10 * MB);
+    }
+  }
+  EXPECT_EQ(jitter::KeptPageBufferBytes(), 40 * MB);
+  // And 64 MB at most: of two 40 MB buffers, one is kept.
+  jitter::ReleaseKeptPageBuffers();
+  {
+    jitter::PageBuffer one(40 * MB);
+    jitter::PageBuffer two(40 * MB);
+  }
+  EXPECT_EQ(jitter::KeptPageBufferBytes(), 40 * MB);
+  // Taken again, none is left.
+  std::vector<jitter::PageBuffer> taken;
+  taken.emplace_back(30 * MB);
+  EXPECT_EQ(jitter::KeptPageBufferBytes(), 0u);
+  jitter::ReleaseKeptPageBuffers();
 }
