@@ -17,10 +17,12 @@ add_library(JitterCorrectionCore STATIC
   SpeedSummary.cxx
   Speeds.cxx
   UndoLog.cxx
-  Units.cxx)
+  Units.cxx
+  WorkerThreads.cxx)
 add_library(JitterCorrection::Core ALIAS JitterCorrectionCore)
 target_include_directories(JitterCorrectionCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_compile_features(JitterCorrectionCore PUBLIC cxx_std_17)
 set_target_properties(JitterCorrectionCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(JitterCorrectionCore PRIVATE jitter_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(JitterCorrectionCore PUBLIC Threads::Threads PRIVATE jitter_warnings)

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SmpThreads.h"
 
+#include "WorkerThreads.h"
+
 #include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <thread>
 
@@ -84,6 +87,13 @@ SmpThreadsScope::~SmpThreadsScope()
 
 void RunOnSmpThreads(std::size_t pieces, const std::function<void(std::size_t)>& work)
 {
+  // VTK 9.2's STDThread starts its threads at every For: the same number of threads, kept
+  // waiting between rounds, do the same work (WorkerThreads.h).
+  if (std::strcmp(vtkSMPTools::GetBackend(), "STDThread") == 0)
+  {
+    WorkerThreads::Shared().Run(pieces, work, vtkSMPTools::GetEstimatedNumberOfThreads());
+    return;
+  }
   vtkSMPTools::For(0, static_cast<vtkIdType>(pieces), 1,
     [&work](vtkIdType first, vtkIdType last)
     {

@@ -38,9 +38,10 @@ private:
   std::string Saved; // the backend to go back to; empty when nothing was changed
 };
 
-// Runs work(p) for every piece p in [0, pieces) with vtkSMPTools::For, a piece at a time:
-// how the module's classes hand their pieces of work (a new buffer's pages, a table's
-// blocks of lines) to the threads of whatever SMP backend is in use.
+// Runs work(p) for every piece p in [0, pieces) on the threads of the SMP backend in use, a
+// piece at a time: how the module's classes hand their pieces of work (a new buffer's
+// pages, a table's blocks of lines) to the threads. With STDThread, on as many threads
+// kept between rounds (WorkerThreads.h); with any other backend, through vtkSMPTools::For.
 JITTERCORRECTIONFILTERS_EXPORT void RunOnSmpThreads(
   std::size_t pieces, const std::function<void(std::size_t)>& work);
 

@@ -12,6 +12,7 @@ add_executable(JitterCoreTests
   ReinterpolationTest.cxx
   SpeedSummaryTest.cxx
   TablesTest.cxx
+  WorkerThreadsTest.cxx
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
 target_link_libraries(JitterCoreTests PRIVATE
   # The reference cases are tables: read with the formats library.
