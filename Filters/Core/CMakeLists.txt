@@ -2,6 +2,7 @@
 # interpolants, in plain C++17, with no file I/O. Static and position-independent so that
 # the formats library, the VTK modules, the tests and the tools all link the same code.
 add_library(JitterCorrectionCore STATIC
+  BackgroundThread.cxx
   EffectiveWindow.cxx
   Events.cxx
   HeapPages.cxx

@@ -23,18 +23,20 @@ WorkerThreads& WorkerThreads::Shared()
 
 WorkerThreads::~WorkerThreads()
 {
+  const long owner = this->Owner;
+  if (owner != 0 && owner != static_cast<long>(::getpid()))
+  {
+    // A child of a fork has the objects but not the threads, and perhaps the mutex as one
+    // of them held it: nothing to wait for, and a thread object never joined cannot be
+    // destroyed.
+    new std::vector<std::thread>(std::move(this->Threads));
+    return;
+  }
   {
     const std::lock_guard<std::mutex> lock(this->Mutex);
     this->Ending = true;
   }
   this->Wake.notify_all();
-  if (this->Owner != 0 && this->Owner != static_cast<long>(::getpid()))
-  {
-    // A child of a fork has the objects but not the threads: nothing to wait for, and a
-    // thread object that was never joined cannot be destroyed.
-    new std::vector<std::thread>(std::move(this->Threads));
-    return;
-  }
   for (std::thread& thread : this->Threads)
   {
     thread.join();
@@ -56,9 +58,15 @@ void WorkerThreads::Run(
     alone();
     return;
   }
-  std::unique_lock<std::mutex> lock(this->Mutex);
   const long process = static_cast<long>(::getpid());
-  if (this->Busy || this->Ending || (this->Owner != 0 && this->Owner != process))
+  const long owner = this->Owner;
+  if (owner != 0 && owner != process) // a child of a fork
+  {
+    alone();
+    return;
+  }
+  std::unique_lock<std::mutex> lock(this->Mutex);
+  if (this->Busy || this->Ending)
   {
     lock.unlock();
     alone();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "TableText.h"
 
+#include "BackgroundThread.h"
 #include "JitterError.h"
 #include "Units.h"
 
@@ -132,8 +133,10 @@ void TableText::StartReadAhead(std::size_t bytes)
   this->AheadBytes = bytes;
   try
   {
-    this->Ahead = std::async(std::launch::async, &TableText::ReadBlock, this->File,
-      this->Spare.data() + ReadAheadRoom, bytes);
+    std::FILE* const file = this->File;
+    char* const into = this->Spare.data() + ReadAheadRoom;
+    this->Ahead = BackgroundThread::Shared().Start(
+      [file, into, bytes] { return ReadBlock(file, into, bytes); });
   }
   catch (const std::system_error&)
   {

@@ -3,6 +3,7 @@
 // `key<TAB>value` metadata lines, a `Timestamp <Joint>_X <Joint>_Y <Joint>_Z ...` header
 // (tab or comma separated), then one row per pose.
 #include "AtomicFile.h"
+#include "BackgroundThread.h"
 #include "Blocks.h"
 #include "Format.h"
 #include "FormatRegistry.h"
@@ -775,7 +776,7 @@ public:
       };
       try
       {
-        this->Writing = std::async(std::launch::async, write);
+        this->Writing = BackgroundThread::Shared().Start(write);
       }
       catch (const std::system_error&)
       {
@@ -797,7 +798,7 @@ private:
   double PerSecond;
   TextBlocks Sets[2]; // formatted rows, the two used in turn
   std::size_t NextSet = 0;
-  std::future<void> Writing; // of the last batch; last, so that it ends before the rest goes
+  std::future<void> Writing; // of the last batch, waited for before anything else goes
 
   void FinishWriting()
   {

@@ -1,4 +1,5 @@
 add_executable(JitterCoreTests
+  BackgroundThreadTest.cxx
   CorrectionRulesTest.cxx
   EffectiveWindowTest.cxx
   GoldenCasesTest.cxx
