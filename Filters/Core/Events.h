@@ -2,6 +2,7 @@
 #ifndef JitterEvents_h
 #define JitterEvents_h
 
+#include "HugePages.h"
 #include "JitterTypes.h"
 
 #include <cstddef>
@@ -30,6 +31,10 @@ std::vector<Event> MergeEventRuns(const std::vector<std::vector<Event>>& runs);
 // The same into `merged`, whose memory is used again when it has room (a property change
 // lists about as many events as the last correction).
 void MergeEventRuns(const std::vector<std::vector<Event>>& runs, std::vector<Event>& merged);
+// The same, one or two runs merged in pieces that `run` may run at once (the events of one
+// block of joints a thread, on two threads); more runs are merged on the calling thread.
+void MergeEventRuns(
+  const std::vector<std::vector<Event>>& runs, std::vector<Event>& merged, const PieceRunner* run);
 
 } // namespace jitter
 

@@ -714,9 +714,10 @@ bool vtkJitterCorrectionFilter::Correct()
     const vtkIdType grain = std::max<vtkIdType>(1, (joints + threads - 1) / threads);
     // VTK's progress events are the calling thread's to send. With the sequential backend
     // (VTK's default) it runs every block, reports by poses, and a stop leaves the block by
-    // an exception. With threads (STDThread runs the blocks on threads of its own while the
-    // caller waits), every block keeps its own fraction, the calling thread reports their
-    // sum while they run, and a stop takes effect once every block has returned.
+    // an exception. With threads (the blocks run on a thread started for them and the
+    // threads RunOnSmpThreads gives, while the caller reports), every block keeps its own
+    // fraction, the calling thread reports their sum while they run, and a stop takes effect
+    // once every block has returned.
     const jitter::Progress progress =
       internal.Execution.Stage("Correcting jitter", recording.StepsTaken() > 1 ? 0.25 : 0.0, 1.0);
     progress.Report(0.0, 1.0);
@@ -809,20 +810,28 @@ bool vtkJitterCorrectionFilter::Correct()
     }
     else
     {
-      const bool stopAsked =
-        RunWhileReporting([&] { vtkSMPTools::For(0, joints, grain, correctBlock); },
-          [&]
-          {
-            double done = 0.0;
-            for (std::size_t b = 0; b < blockCount; ++b)
+      const bool stopAsked = RunWhileReporting(
+        [&]
+        {
+          jitter::RunOnSmpThreads(blockCount,
+            [&](std::size_t b)
             {
-              const auto width =
-                std::min<vtkIdType>(grain, joints - static_cast<vtkIdType>(b) * grain);
-              done += shares[b].load(std::memory_order_relaxed) * static_cast<double>(width);
-            }
-            return done / static_cast<double>(joints);
-          },
-          progress);
+              const auto begin = static_cast<vtkIdType>(b) * grain;
+              correctBlock(begin, std::min<vtkIdType>(joints, begin + grain));
+            });
+        },
+        [&]
+        {
+          double done = 0.0;
+          for (std::size_t b = 0; b < blockCount; ++b)
+          {
+            const auto width =
+              std::min<vtkIdType>(grain, joints - static_cast<vtkIdType>(b) * grain);
+            done += shares[b].load(std::memory_order_relaxed) * static_cast<double>(width);
+          }
+          return done / static_cast<double>(joints);
+        },
+        progress);
       if (stopAsked)
       {
         throw jitter::Stopped();
@@ -852,7 +861,8 @@ bool vtkJitterCorrectionFilter::Correct()
     {
       blocks.push_back(std::move(run.Events));
     }
-    jitter::MergeEventRuns(blocks, internal.Events);
+    const jitter::PieceRunner onThreads = &jitter::RunOnSmpThreads;
+    jitter::MergeEventRuns(blocks, internal.Events, &onThreads);
     // Kept from before, or measured now; else not there.
     internal.SpeedCacheValid = speedsKept || summarize;
     internal.SpeedCacheScale = parameters.MetresPerUnit;
@@ -1199,9 +1209,12 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table, vtkTable* last)
   double* peaks = peakSpeed->GetPointer(0);
   double* thresholdValues = threshold->GetPointer(0);
   double* windowValues = window->GetPointer(0);
-  vtkSMPTools::For(0, rows, 1 << 14,
-    [&](vtkIdType begin, vtkIdType end)
+  constexpr vtkIdType RowsAPiece = 1 << 14;
+  jitter::RunOnSmpThreads(static_cast<std::size_t>((rows + RowsAPiece - 1) / RowsAPiece),
+    [&](std::size_t piece)
     {
+      const vtkIdType begin = static_cast<vtkIdType>(piece) * RowsAPiece;
+      const vtkIdType end = std::min(rows, begin + RowsAPiece);
       for (vtkIdType r = begin; r < end; ++r)
       {
         const jitter::Event& e = internal.Events[static_cast<std::size_t>(r)];

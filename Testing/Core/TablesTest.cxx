@@ -6,10 +6,12 @@
 #include "Labels.h"
 #include "Methods.h"
 #include "Units.h"
+#include "WorkerThreads.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 
 #include <random>
 
@@ -232,6 +234,56 @@ TEST(MergeEventRuns, IntoAListThatHeldEventsBefore)
   }
   jitter::MergeEventRuns({}, merged);
   EXPECT_TRUE(merged.empty());
+}
+
+TEST(MergeEventRuns, InPiecesRunInAnyOrderOrAtOnce)
+{
+  // Two long runs with many events of the same poses in both (the first run's first), and
+  // one: merged in pieces by a runner that takes them last first, and by threads, into
+  // lists that held more and fewer events before; always the stable sort by pose.
+  std::mt19937 random(5);
+  const jitter::PieceRunner backwards =
+    [](std::size_t pieces, const std::function<void(std::size_t)>& work)
+  {
+    for (std::size_t p = pieces; p-- > 0;)
+    {
+      work(p);
+    }
+  };
+  jitter::WorkerThreads threads;
+  const jitter::PieceRunner atOnce =
+    [&threads](std::size_t pieces, const std::function<void(std::size_t)>& work)
+  { threads.Run(pieces, work, 3); };
+  for (const std::size_t count : { 1u, 2u })
+  {
+    for (const std::size_t length : { 40000u, 100001u })
+    {
+      std::vector<std::vector<jitter::Event>> runs(count);
+      std::vector<jitter::Event> concatenated;
+      for (std::size_t r = 0; r < count; ++r)
+      {
+        std::size_t pose = random() % 3;
+        for (std::size_t k = 0; k < length + r * 777; ++k)
+        {
+          runs[r].push_back(At(pose, r));
+          pose += random() % 3;
+        }
+        concatenated.insert(concatenated.end(), runs[r].begin(), runs[r].end());
+      }
+      std::stable_sort(concatenated.begin(), concatenated.end(),
+        [](const jitter::Event& a, const jitter::Event& b) { return a.FirstPose < b.FirstPose; });
+      for (const jitter::PieceRunner* runner : { &backwards, &atOnce })
+      {
+        for (const std::size_t before : { std::size_t(0), std::size_t(3000), 3 * length })
+        {
+          std::vector<jitter::Event> merged(before, At(3, 99));
+          jitter::MergeEventRuns(runs, merged, runner);
+          ASSERT_EQ(PoseJoint(merged), PoseJoint(concatenated))
+            << count << " runs of " << length << ", " << before << " events before";
+        }
+      }
+    }
+  }
 }
 
 TEST(Counts, AddUp)
