@@ -163,20 +163,31 @@ TEST(WorkerThreads, TwoCallersAtOnceEachGetTheirPiecesDone)
 TEST(WorkerThreads, AThrowingPieceStopsTheRoundAndThrowsToTheCaller)
 {
   jitter::WorkerThreads threads;
+  constexpr std::size_t Pieces = 20000;
   std::atomic<int> ran{ 0 };
+  std::atomic<bool> throwing{ false };
+  // Once piece 10 throws, every piece takes a millisecond: the 20 s the rest would take
+  // if they were not dropped is far longer than the throw takes to be caught, however slow
+  // the build (a sanitizer's unwinding takes milliseconds).
   EXPECT_THROW(threads.Run(
-                 100000,
+                 Pieces,
                  [&](std::size_t p)
                  {
                    ran.fetch_add(1);
                    if (p == 10)
                    {
+                     throwing = true;
                      throw std::runtime_error("piece 10");
+                   }
+                   if (throwing)
+                   {
+                     std::this_thread::sleep_for(std::chrono::milliseconds(1));
                    }
                  },
                  2),
     std::runtime_error);
-  EXPECT_LT(ran.load(), 100000); // the pieces after the failure were dropped
+  EXPECT_GE(ran.load(), 11);
+  EXPECT_LT(ran.load(), 1000); // the pieces not begun by then were dropped
   // The threads serve the next round.
   std::atomic<int> next{ 0 };
   threads.Run(
