@@ -33,7 +33,7 @@ if (NOT JITTER_VALGRIND)
 elseif (NOT JITTER_SANITIZE)
   set(memcheck "${JITTER_VALGRIND}" --tool=memcheck --error-exitcode=99 --leak-check=full
     --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
-    --track-origins=yes --quiet)
+    --track-origins=yes --quiet --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/memcheck.supp)
   add_test(NAME memcheck.core COMMAND ${memcheck} $<TARGET_FILE:JitterCoreTests>)
   set_tests_properties(memcheck.core PROPERTIES TIMEOUT 1200 LABELS memcheck)
   add_test(NAME memcheck.formats COMMAND ${memcheck} $<TARGET_FILE:JitterFormatsTests>)
