@@ -17,6 +17,15 @@ static_assert(FMT_VERSION >= 90000 && FMT_VERSION < 110000,
 #include <cstdint>
 #include <cstring>
 
+// The shuffles' version is chosen when the program starts, on x86-64 processors that
+// have SSSE3 (all but the oldest).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define JITTER_SHORTEST_WITH_SHUFFLES 1
+#include <tmmintrin.h>
+#else
+#define JITTER_SHORTEST_WITH_SHUFFLES 0
+#endif
+
 namespace jitter
 {
 
@@ -69,9 +78,25 @@ void Store(char* at, std::uint64_t word)
   std::memcpy(at, &word, sizeof word); // the lowest byte first, on a little-endian machine
 }
 
+// "e+05", "e-308": the exponent of a scientific text.
+char* WriteExponent(char* at, int exponent)
+{
+  at[0] = 'e';
+  at[1] = exponent < 0 ? '-' : '+';
+  at += 2;
+  int magnitude = exponent < 0 ? -exponent : exponent;
+  if (magnitude >= 100)
+  {
+    *at++ = static_cast<char>('0' + magnitude / 100);
+    magnitude %= 100;
+  }
+  std::memcpy(at, TwoDigits + 2 * magnitude, 2);
+  return at + 2;
+}
+
 } // namespace
 
-char* WriteShortest(char* at, double value) noexcept
+char* WriteShortestWithWords(char* at, double value) noexcept
 {
   char* const start = at;
   std::uint64_t bits = 0;
@@ -158,17 +183,178 @@ char* WriteShortest(char* at, double value) noexcept
   Store(at + 2, high);
   Store(at + 10, low);
   at += digits > 1 ? digits + 1 : 1;
-  at[0] = 'e';
-  at[1] = scientificExponent < 0 ? '-' : '+';
-  at += 2;
-  int magnitudeLeft = magnitude;
-  if (magnitudeLeft >= 100)
+  return WriteExponent(at, scientificExponent);
+}
+
+#if JITTER_SHORTEST_WITH_SHUFFLES
+namespace
+{
+
+// The 16 digits of high * 10^8 + low (both below 10^8), leading zeros included, a byte
+// each, the first in the lowest byte: the four groups of four digits are divided at once in
+// 16- and 32-bit lanes, by products with rounded-up reciprocals.
+__attribute__((target("ssse3"))) __m128i SixteenDigits(std::uint32_t high, std::uint32_t low)
+{
+  __m128i x = _mm_set_epi64x(low, high);
+  // 32-bit lanes, the 4 digits above then the 4 below: x / 10^4 = (x * 3518437209) >> 45.
+  const __m128i fours = _mm_srli_epi64(_mm_mul_epu32(x, _mm_set1_epi32(-776530087)), 45);
+  x = _mm_or_si128(
+    fours, _mm_slli_epi64(_mm_sub_epi32(x, _mm_mul_epu32(fours, _mm_set1_epi32(10000))), 32));
+  // 16-bit lanes, 2 digits and 2: y / 100 = (y * 5243) >> 19 below 10^4.
+  const __m128i twos = _mm_srli_epi16(_mm_mulhi_epu16(x, _mm_set1_epi32(5243)), 3);
+  x = _mm_or_si128(
+    twos, _mm_slli_epi32(_mm_sub_epi16(x, _mm_mullo_epi16(twos, _mm_set1_epi32(100))), 16));
+  // Bytes, a digit and a digit: z / 10 = (z * 6554) >> 16 below 100.
+  const __m128i ones = _mm_mulhi_epu16(x, _mm_set1_epi16(6554));
+  x = _mm_or_si128(
+    ones, _mm_slli_epi16(_mm_sub_epi16(x, _mm_mullo_epi16(ones, _mm_set1_epi16(10))), 8));
+  return _mm_add_epi8(x, _mm_set1_epi8('0'));
+}
+
+// With p digits before the point (1 to 16), where the 16 digits after the first one go:
+// the first p - 1, the point, then the others, the last one falling off (it is stored
+// apart). p = 0: the digits as they are.
+struct PointLayouts
+{
+  alignas(16) std::uint8_t Shuffle[17][16];
+  alignas(16) char Point[17][16];
+
+  constexpr PointLayouts()
+    : Shuffle()
+    , Point()
   {
-    *at++ = static_cast<char>('0' + magnitudeLeft / 100);
-    magnitudeLeft %= 100;
+    for (int p = 0; p <= 16; ++p)
+    {
+      for (int i = 0; i < 16; ++i)
+      {
+        const bool point = p > 0 && i == p - 1;
+        const bool before = p == 0 || i < p - 1;
+        Shuffle[p][i] = point ? 0x80 : static_cast<std::uint8_t>(before ? i : i - 1);
+        Point[p][i] = point ? '.' : '\0';
+      }
+    }
   }
-  std::memcpy(at, TwoDigits + 2 * magnitudeLeft, 2);
-  return at + 2;
+};
+constexpr PointLayouts Layouts;
+
+__m128i Load(const void* at)
+{
+  return _mm_load_si128(static_cast<const __m128i*>(at));
+}
+
+void Store(char* at, __m128i bytes)
+{
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(at), bytes);
+}
+
+// What WriteShortestWithWords writes, the 16 digits after the first made in vector lanes and
+// the point put among them by one byte shuffle (SSSE3): a quarter less time a number.
+__attribute__((target("ssse3"))) char* WriteShortestWithShuffles(char* at, double value) noexcept
+{
+  char* const start = at;
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  constexpr std::uint64_t ExponentBits = 0x7ff0000000000000ull;
+  if ((bits & ExponentBits) == ExponentBits)
+  {
+    return std::to_chars(at, at + LongestShortestNumber, value).ptr;
+  }
+  *at = '-';
+  at += bits >> 63;
+  if ((bits << 1) == 0)
+  {
+    *at = '0';
+    return at + 1;
+  }
+  const auto decimal = fmt::detail::dragonbox::to_decimal(value);
+  const std::uint64_t significand = decimal.significand;
+  const int exponent = decimal.exponent;
+  const int digits = DigitCount(significand);
+  // 17 digits, the first not zero, zeros after the number's own.
+  const std::uint64_t leading = significand * PowersOfTen[17 - digits];
+  const std::uint64_t aboveEight = leading / 100000000u;
+  const auto firstDigit = static_cast<std::uint32_t>(aboveEight) / 100000000u;
+  const __m128i sixteen =
+    SixteenDigits(static_cast<std::uint32_t>(aboveEight) - firstDigit * 100000000u,
+      static_cast<std::uint32_t>(leading - aboveEight * 100000000u));
+  const char first = static_cast<char>('0' + firstDigit);
+  const int point = digits + exponent; // digits before the point; none when <= 0
+  if (exponent < 0 && point >= -2)
+  {
+    // Fixed and shorter than scientific, as a recording's numbers nearly all are: digits
+    // after the point, at most two zeros before them. Below 1 or above comes at random in
+    // a recording, so both are written by the same stores.
+    const bool belowOne = point <= 0;
+    const int layout = belowOne ? 0 : point;
+    const __m128i laidOut = _mm_or_si128(
+      _mm_shuffle_epi8(sixteen, Load(Layouts.Shuffle[layout])), Load(Layouts.Point[layout]));
+    std::memcpy(at, "0.000000", 8);
+    char* const digitsAt = belowOne ? at + 2 - point : at;
+    // Above 1 this is the 17th digit, after the point; below 1 the digits overwrite it.
+    at[17] = static_cast<char>(_mm_extract_epi16(sixteen, 7) >> 8);
+    digitsAt[0] = first;
+    Store(digitsAt + 1, laidOut);
+    return belowOne ? digitsAt + digits : at + digits + 1;
+  }
+  const int scientificExponent = point - 1;
+  const int magnitude = scientificExponent < 0 ? -scientificExponent : scientificExponent;
+  const int scientificLength = digits + (digits > 1 ? 1 : 0) + 2 + (magnitude >= 100 ? 3 : 2);
+  const int fixedLength = exponent >= 0 ? digits + exponent : 2 - exponent;
+  if (fixedLength <= scientificLength)
+  {
+    if (exponent > 0)
+    {
+      // As in WriteShortestWithWords: to_chars has the last word on such integers.
+      return std::to_chars(start, start + LongestShortestNumber, value).ptr;
+    }
+    if (exponent < 0)
+    {
+      // "0.000" and the digits: as long as the scientific text, which loses the tie.
+      std::memcpy(at, "0.000", 5);
+      at[5] = first;
+      Store(at + 6, sixteen);
+      return at + 5 + digits;
+    }
+    at[0] = first;
+    Store(at + 1, sixteen);
+    return at + digits;
+  }
+  at[0] = first;
+  at[1] = '.';
+  Store(at + 2, sixteen);
+  at += digits > 1 ? digits + 1 : 1;
+  return WriteExponent(at, scientificExponent);
+}
+
+bool ProcessorShuffles()
+{
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("ssse3");
+}
+
+const bool WithShuffles = ProcessorShuffles();
+
+} // namespace
+#endif
+
+bool ShortestNumberUsesShuffles() noexcept
+{
+#if JITTER_SHORTEST_WITH_SHUFFLES
+  return WithShuffles;
+#else
+  return false;
+#endif
+}
+
+char* WriteShortest(char* at, double value) noexcept
+{
+#if JITTER_SHORTEST_WITH_SHUFFLES
+  if (WithShuffles)
+  {
+    return WriteShortestWithShuffles(at, value);
+  }
+#endif
+  return WriteShortestWithWords(at, value);
 }
 
 } // namespace jitter

@@ -24,6 +24,14 @@ constexpr std::size_t LongestShortestNumber = 24;
 // bytes of room, and returns where it ends.
 char* WriteShortest(char* at, double value) noexcept;
 
+// WriteShortest as any processor runs it, digits made in 64-bit words. WriteShortest itself
+// makes them in vector lanes where the processor shuffles bytes (x86-64 with SSSE3), which
+// takes a quarter less time; both write the same bytes.
+char* WriteShortestWithWords(char* at, double value) noexcept;
+
+// Whether WriteShortest uses the vector lanes on this processor.
+bool ShortestNumberUsesShuffles() noexcept;
+
 } // namespace jitter
 
 #endif

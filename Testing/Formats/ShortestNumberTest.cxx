@@ -23,14 +23,24 @@ std::string Library(double value)
   return std::string(text, std::to_chars(text, text + sizeof text, value).ptr);
 }
 
-std::string Ours(double value)
+using Writer = char* (*)(char*, double) noexcept;
+
+std::string Written(Writer write, double value)
 {
   // Poisoned room, so that a byte the text relies on but never writes shows.
   char text[jitter::ShortestNumberRoom + 8];
   std::memset(text, '#', sizeof text);
-  char* const end = jitter::WriteShortest(text, value);
+  char* const end = write(text, value);
   EXPECT_LE(end - text, static_cast<std::ptrdiff_t>(jitter::LongestShortestNumber));
   return std::string(text, end);
+}
+
+// What WriteShortest writes, once the portable version has been found to write the same.
+std::string Ours(double value)
+{
+  const std::string text = Written(jitter::WriteShortest, value);
+  EXPECT_EQ(Written(jitter::WriteShortestWithWords, value), text) << "for " << text;
+  return text;
 }
 
 double FromBits(std::uint64_t bits)
@@ -48,15 +58,27 @@ public:
   {
     ++this->Checked;
     const std::string expected = Library(value);
-    const std::string actual = Ours(value);
-    if (expected != actual && ++this->Count <= 5)
+    const std::string actual = Written(jitter::WriteShortest, value);
+    const std::string portable = Written(jitter::WriteShortestWithWords, value);
+    if ((expected != actual || expected != portable) && ++this->Count <= 5)
     {
-      ADD_FAILURE() << "to_chars gives " << expected << ", WriteShortest " << actual;
+      ADD_FAILURE() << "to_chars gives " << expected << ", WriteShortest " << actual
+                    << ", WriteShortestWithWords " << portable;
     }
   }
   long Count = 0;
   long Checked = 0;
 };
+
+TEST(ShortestNumber, UsesTheVectorLanesWhereTheProcessorHasThem)
+{
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+  EXPECT_EQ(jitter::ShortestNumberUsesShuffles(), __builtin_cpu_supports("ssse3") != 0);
+#else
+  EXPECT_FALSE(jitter::ShortestNumberUsesShuffles());
+#endif
+}
 
 TEST(ShortestNumber, HandWrittenCasesOfEveryLayout)
 {
@@ -81,6 +103,11 @@ TEST(ShortestNumber, HandWrittenCasesOfEveryLayout)
   EXPECT_EQ(Ours(12345678.25), "12345678.25");   // 8 digits before the point
   EXPECT_EQ(Ours(123456789.25), "123456789.25"); // 9: the rarer layout
   EXPECT_EQ(Ours(1234567890123456.8), "1234567890123456.8");
+  EXPECT_EQ(Ours(123456789012345.67), "123456789012345.67");       // 17 digits, 15 before the point
+  EXPECT_EQ(Ours(0.0012345678901234567), "0.0012345678901234567"); // two zeros, 17 digits
+  EXPECT_EQ(Ours(0.00012345678901234567), "0.00012345678901234567"); // three: fixed on a tie
+  EXPECT_EQ(Ours(0.005), "0.005");
+  EXPECT_EQ(Ours(-12.0), "-12");
   EXPECT_EQ(Ours(std::ldexp(1.0, 70)), "1180591620717411303424"); // exact, as to_chars
   EXPECT_EQ(Ours(std::numeric_limits<double>::infinity()), "inf");
   EXPECT_EQ(Ours(-std::numeric_limits<double>::infinity()), "-inf");

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for the writers' numbers (ShortestNumber.h): every 8 bytes of the input
 // are a double, whose text must be byte for byte what std::to_chars writes without a
-// format, and must read back as the same double.
+// format (from both versions of it), and must read back as the same double.
 #include "ShortestNumber.h"
 
 #include <charconv>
@@ -19,14 +19,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::memcpy(&value, data + at, sizeof value);
     char expected[64];
     char actual[jitter::ShortestNumberRoom];
+    char portable[jitter::ShortestNumberRoom];
     const char* const expectedEnd = std::to_chars(expected, expected + sizeof expected, value).ptr;
     const char* const actualEnd = jitter::WriteShortest(actual, value);
+    const char* const portableEnd = jitter::WriteShortestWithWords(portable, value);
     const auto length = static_cast<std::size_t>(actualEnd - actual);
-    if (length != static_cast<std::size_t>(expectedEnd - expected) ||
-        std::memcmp(actual, expected, length) != 0)
+    const auto expectedLength = static_cast<std::size_t>(expectedEnd - expected);
+    if (length != expectedLength || std::memcmp(actual, expected, length) != 0 ||
+        static_cast<std::size_t>(portableEnd - portable) != expectedLength ||
+        std::memcmp(portable, expected, expectedLength) != 0)
     {
-      std::fprintf(stderr, "to_chars gives %.*s, WriteShortest %.*s\n",
-        static_cast<int>(expectedEnd - expected), expected, static_cast<int>(length), actual);
+      std::fprintf(stderr, "to_chars gives %.*s, WriteShortest %.*s, WriteShortestWithWords %.*s\n",
+        static_cast<int>(expectedLength), expected, static_cast<int>(length), actual,
+        static_cast<int>(portableEnd - portable), portable);
       std::abort();
     }
     if (std::isfinite(value))
