@@ -2,6 +2,7 @@
 #include "InPlaceCorrection.h"
 
 #include "EffectiveWindow.h"
+#include "HugePages.h"
 #include "JitterError.h"
 #include "Labels.h"
 #include "Methods.h"
@@ -93,6 +94,68 @@ std::size_t FirstSet(const std::uint8_t* a, const std::uint8_t* b, std::size_t j
   return end;
 }
 
+// Where a block of joints writes its labels while it runs: the caller's (a row of every
+// joint a pose), or a buffer of the block's own, copied into the caller's when the block
+// ends, however it ends. Blocks run at once on different threads each write a part of
+// every pose's labels, 64 joints being one cache line a pose: written there, each store
+// takes the line from the other core (the blocks of a 100,000-pose, 64-joint recording
+// took 37 ms instead of 33 on two threads). The block's own rows are its joints only.
+class BlockLabels
+{
+public:
+  BlockLabels(std::uint8_t* shared, std::size_t poses, std::size_t joints, std::size_t begin,
+    std::size_t end, bool own)
+    : Shared(shared)
+    , Poses(poses)
+    , Joints(joints)
+    , Begin(begin)
+    , Width(end - begin)
+  {
+    if (!own || this->Width == 0 || this->Width == joints)
+    {
+      return;
+    }
+    // Row p at p * Width, indexed by joint: the rows begin `begin` bytes into the buffer.
+    this->Own = PageBuffer(begin + poses * this->Width);
+    std::memset(this->OwnRows() + begin, None, poses * this->Width);
+  }
+
+  ~BlockLabels() { this->CopyBack(); }
+  BlockLabels(const BlockLabels&) = delete;
+  BlockLabels& operator=(const BlockLabels&) = delete;
+
+  // The label of sample (p, j) of the block is at Rows()[p * Stride() + j].
+  std::uint8_t* Rows() const { return this->Own.data() ? this->OwnRows() : this->Shared; }
+  std::size_t Stride() const { return this->Own.data() ? this->Width : this->Joints; }
+  std::uint8_t* SharedRows() const { return this->Shared; }
+
+  // The block's labels into the caller's, once.
+  void CopyBack() noexcept
+  {
+    if (!this->Own.data() || this->CopiedBack)
+    {
+      return;
+    }
+    for (std::size_t p = 0; p < this->Poses; ++p)
+    {
+      std::memcpy(this->Shared + p * this->Joints + this->Begin,
+        this->OwnRows() + this->Begin + p * this->Width, this->Width);
+    }
+    this->CopiedBack = true;
+  }
+
+private:
+  std::uint8_t* OwnRows() const { return reinterpret_cast<std::uint8_t*>(this->Own.data()); }
+
+  std::uint8_t* Shared;
+  std::size_t Poses;
+  std::size_t Joints;
+  std::size_t Begin;
+  std::size_t Width;
+  PageBuffer Own;
+  bool CopiedBack = false;
+};
+
 // One run over a range of joints. Positions are corrected in place: the detection only
 // ever reads input samples that no correction has reached yet (the scan and the end
 // anchor lie after everything written so far), except for a hold, which needs the
@@ -113,7 +176,7 @@ public:
 
   JointRangeCorrector(const double* times, std::size_t poses, std::size_t joints,
     const Parameters& parameters, const std::vector<std::size_t>& windows, PerJoint perJoint,
-    double* positions, std::uint8_t* labels, std::uint8_t* missing, UndoLog* undo,
+    double* positions, BlockLabels& labels, std::uint8_t* missing, UndoLog* undo,
     std::vector<Event>* events)
     : Times(times)
     , Poses(poses)
@@ -122,7 +185,9 @@ public:
     , Windows(windows)
     , Joint(perJoint)
     , Positions(positions)
-    , Labels(labels)
+    , Block(labels)
+    , Labels(labels.Rows())
+    , LabelStride(labels.Stride())
     , Missing(missing)
     , Log(undo)
     , Events(events)
@@ -159,8 +224,7 @@ private:
       this->FindMissing(begin, end);
       for (std::size_t p = 0; p < this->Poses; ++p)
       {
-        std::fill(
-          this->Labels + p * this->Joints + begin, this->Labels + p * this->Joints + end, None);
+        std::fill(this->LabelRow(p) + begin, this->LabelRow(p) + end, None);
       }
     }
     if (this->Poses < 2 || begin >= end)
@@ -179,6 +243,8 @@ private:
     // memory order and gives the same result as one joint at a time.
     // Locals, not members: the stores into the labels (bytes, which may alias anything)
     // would otherwise have every member read again at every sample.
+    std::uint8_t* const labels = this->Labels;
+    const std::size_t labelStride = this->LabelStride;
     const double* const thresholds = this->Joint.Thresholds;
     const double* const squaredThresholds = this->Joint.SquaredThresholds;
     const std::size_t* const* const jointWindows = this->Joint.Windows;
@@ -201,6 +267,7 @@ private:
       const double perSquaredThreshold = PerSquaredThreshold(this->Times, p, scale);
       const double globalLimit = globalThreshold * globalThreshold * perSquaredThreshold;
       const std::size_t row = p * joints;
+      std::uint8_t* const labelRow = labels + p * labelStride;
       if constexpr (Screened)
       {
         this->PrefetchAhead(p, begin, end, lastMarked);
@@ -214,12 +281,12 @@ private:
           // one may have moved it since). Every other sample would be passed over by
           // NextCandidate: its step is that of the input, certainly below its limit, or it
           // has a missing side.
-          j = FirstSet(this->Candidates + row, this->Labels + row - joints, j, end);
+          j = FirstSet(this->Candidates + row, labelRow - labelStride, j, end);
           last = std::min(j + 1, end); // that sample alone is tested below
         }
         const std::size_t found = NextCandidate<PerJointSettings>(this->At(p - 1, 0),
-          this->At(p, 0), this->Labels + row, this->Missing + row, this->Missing + row - joints, j,
-          last, globalLimit, squaredThresholds, perSquaredThreshold);
+          this->At(p, 0), labelRow, this->Missing + row, this->Missing + row - joints, j, last,
+          globalLimit, squaredThresholds, perSquaredThreshold);
         if (Screened && found == last && last < end)
         {
           continue; // not a candidate after all
@@ -230,7 +297,6 @@ private:
           break;
         }
         const double threshold = PerJointSettings ? thresholds[j] : globalThreshold;
-        const std::size_t i = row + j;
         const double* reference = this->At(p - 1, j);
         const double speed = scale * Distance(reference, this->At(p, j)) / dt;
         if (!(speed > threshold))
@@ -258,7 +324,7 @@ private:
           if (this->Missing[k * joints + j])
           {
             // A gap cuts the window: the artifact cannot be bounded, so it is left.
-            this->Labels[i] = DetectedLabel;
+            labelRow[j] = DetectedLabel;
             this->Record(j, Label::Detected, p, k - 1, this->PeakSpeed(p, j, k - 1, speed));
             break;
           }
@@ -280,6 +346,7 @@ private:
     }
     if (FindMethod(this->Params.InterpolationMethod)->Reinterpolates)
     {
+      this->Block.CopyBack(); // read by the re-interpolation where they are shared
       this->Reinterpolate(begin, end);
     }
     return totals;
@@ -318,6 +385,9 @@ private:
     }
   }
 
+  // The labels of pose p, indexed by joint (the block's joints only, when they are its own).
+  std::uint8_t* LabelRow(std::size_t p) const { return this->Labels + p * this->LabelStride; }
+
   double* At(std::size_t p, std::size_t j) const
   {
     return this->Positions + (p * this->Joints + j) * 3;
@@ -326,7 +396,7 @@ private:
   // The input value of a sample, even if the correction has changed it already.
   void OriginalAt(std::size_t p, std::size_t j, double* out) const
   {
-    const bool changed = IsChanged(this->Labels[p * this->Joints + j]);
+    const bool changed = IsChanged(this->LabelRow(p)[j]);
     const double* source =
       changed ? this->LastChanged.data() + (j - this->Begin) * 3 : this->At(p, j);
     std::copy_n(source, 3, out);
@@ -342,7 +412,7 @@ private:
       this->Log->Add(p * this->Joints + j, target);
     }
     std::copy_n(value, 3, target);
-    this->Labels[p * this->Joints + j] = label;
+    this->LabelRow(p)[j] = label;
   }
 
   // An artifact starting at pose p ends at pose b: interpolate it, or leave the event as
@@ -353,7 +423,7 @@ private:
     const double peak = this->Events ? this->PeakSpeed(p, j, b, 0.0) : 0.0;
     if (!enabled)
     {
-      this->Labels[p * this->Joints + j] = DetectedLabel;
+      this->LabelRow(p)[j] = DetectedLabel;
       this->Record(j, Label::Detected, p, b - 1, peak);
       return;
     }
@@ -436,7 +506,7 @@ private:
       }
     }
     jitter::Reinterpolate(kind, this->Times, this->Poses, this->Joints, this->Positions,
-      this->Labels, this->Missing, corrected);
+      this->Block.SharedRows(), this->Missing, corrected);
   }
 
   const double* Times;
@@ -446,7 +516,9 @@ private:
   const std::vector<std::size_t>& Windows;
   PerJoint Joint;
   double* Positions;
+  BlockLabels& Block;
   std::uint8_t* Labels;
+  std::size_t LabelStride;
   std::uint8_t* Missing;
   UndoLog* Log;
   std::vector<Event>* Events;
@@ -578,8 +650,11 @@ Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint
     }
     perJoint = { this->Thresholds.data(), this->SquaredThresholds.data(), windows.data() };
   }
+  // Its own labels for a block beside others, which may be run at once on other threads.
+  BlockLabels blockLabels(labels, this->PoseCount, this->JointCount, begin, std::max(begin, end),
+    begin > 0 || end < this->JointCount);
   JointRangeCorrector corrector(this->Times, this->PoseCount, this->JointCount, this->Params,
-    this->Windows, perJoint, positions, labels, missing, undo, events);
+    this->Windows, perJoint, positions, blockLabels, missing, undo, events);
   corrector.SetProgress(progress);
   corrector.SetCandidates(candidates);
   return corrector.Correct(begin, end);

@@ -3,6 +3,8 @@
 // the reference correction gives: the same positions, labels, missing flags, counts, events
 // and originals, to the bit, however the poses are split between Prepare's calls.
 #include "InPlaceCorrection.h"
+#include "Labels.h"
+#include "Progress.h"
 #include "ReferenceCorrection.h"
 #include "UndoLog.h"
 
@@ -255,4 +257,74 @@ TEST(PreparedCorrection, EachJointsOwnThresholdWindowAndChoiceAreKept)
     EXPECT_EQ(alone.Labels[p * recording.Joints + 1], 0u);
   }
   EXPECT_GT(alone.Totals.CorrectedPoints, 1000u);
+}
+
+TEST(PreparedCorrection, ABlockStoppedPartWayLeavesItsLabelsWhereTheCallerReadsThem)
+{
+  // A block beside others writes its labels apart while it runs (InPlaceCorrection.cxx):
+  // stopped, what it changed must still be known by the caller's labels and log.
+  const Dirty recording(20000, 6, 99u);
+  jitter::Parameters parameters;
+  parameters.VelocityThreshold = 2.0;
+  parameters.Window = 6.0;
+  const jitter::InPlaceCorrection correction(
+    recording.Times.data(), recording.Poses, recording.Joints, parameters);
+  const std::size_t samples = recording.Poses * recording.Joints;
+  std::vector<double> positions = recording.Positions;
+  std::vector<std::uint8_t> labels(samples, 3);
+  std::vector<std::uint8_t> missing(samples, 1);
+  std::vector<std::uint8_t> candidates(samples, 1);
+  correction.Prepare(
+    positions.data(), labels.data(), missing.data(), candidates.data(), 0, recording.Poses);
+  int reports = 0;
+  const jitter::Progress stopSoon([&reports](double) { return ++reports < 3; });
+  jitter::UndoLog undo;
+  EXPECT_THROW(correction.Run(positions.data(), labels.data(), missing.data(), 2, 5, &undo, nullptr,
+                 &stopSoon, candidates.data()),
+    jitter::Stopped);
+  EXPECT_EQ(reports, 3);
+  std::size_t changed = 0;
+  std::size_t labelled = 0;
+  for (std::size_t p = 0; p < recording.Poses; ++p)
+  {
+    for (std::size_t j = 0; j < recording.Joints; ++j)
+    {
+      const std::size_t i = p * recording.Joints + j;
+      const bool moved = std::memcmp(&positions[3 * i], &recording.Positions[3 * i], 24) != 0;
+      changed += moved ? 1 : 0;
+      labelled += jitter::IsChanged(labels[i]) ? 1 : 0;
+      if (j < 2 || j >= 5)
+      {
+        ASSERT_EQ(labels[i], 0u) << "outside the block, pose " << p << " joint " << j;
+        ASSERT_FALSE(moved);
+      }
+      else if (moved)
+      {
+        ASSERT_TRUE(jitter::IsChanged(labels[i])) << "pose " << p << " joint " << j;
+      }
+    }
+  }
+  // Stopped part way: some of the block corrected, not all of what it would be.
+  std::vector<double> whole = recording.Positions;
+  std::vector<std::uint8_t> wholeLabels(samples, 3);
+  std::vector<std::uint8_t> wholeMissing(samples, 1);
+  correction.Prepare(
+    whole.data(), wholeLabels.data(), wholeMissing.data(), candidates.data(), 0, recording.Poses);
+  jitter::UndoLog wholeUndo;
+  correction.Run(whole.data(), wholeLabels.data(), wholeMissing.data(), 2, 5, &wholeUndo, nullptr,
+    nullptr, candidates.data());
+  std::size_t wholeLabelled = 0;
+  for (const std::uint8_t label : wholeLabels)
+  {
+    wholeLabelled += jitter::IsChanged(label) ? 1 : 0;
+  }
+  EXPECT_GT(changed, 100u);
+  EXPECT_GE(labelled, changed);
+  EXPECT_LT(labelled, wholeLabelled);
+  // And the log puts the input back.
+  undo.Restore(positions.data());
+  for (std::size_t i = 0; i < positions.size(); ++i)
+  {
+    ASSERT_EQ(std::memcmp(&positions[i], &recording.Positions[i], sizeof(double)), 0) << i;
+  }
 }
