@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "BackgroundThread.h"
 
-#include <unistd.h>
-
 namespace jitter
 {
 
@@ -14,12 +12,9 @@ BackgroundThread& BackgroundThread::Shared()
 
 BackgroundThread::~BackgroundThread()
 {
-  const long owner = this->Owner;
-  if (owner != 0 && owner != static_cast<long>(::getpid()))
+  if (this->Owner.IsForkedChild())
   {
-    // A child of a fork has the object but not the thread, and perhaps the mutex as the
-    // thread held it: nothing to wait for, and a thread object never joined cannot be
-    // destroyed.
+    // Nothing to wait for, and a thread object never joined cannot be destroyed.
     new std::thread(std::move(this->Thread));
     return;
   }
@@ -36,18 +31,15 @@ BackgroundThread::~BackgroundThread()
 
 void BackgroundThread::Queue(std::function<void()> job)
 {
-  const long process = static_cast<long>(::getpid());
-  const long owner = this->Owner;
-  if (owner != 0 && owner != process)
+  if (!this->Owner.Claim())
   {
-    job(); // a child of a fork
+    job();
     return;
   }
   std::unique_lock<std::mutex> lock(this->Mutex);
   if (!this->Thread.joinable())
   {
     this->Thread = std::thread(&BackgroundThread::Work, this); // std::system_error if none
-    this->Owner = process;
   }
   this->Jobs.push_back(std::move(job));
   lock.unlock();

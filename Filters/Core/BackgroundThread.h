@@ -17,6 +17,8 @@
 #include <thread>
 #include <utility>
 
+#include "OwningProcess.h"
+
 namespace jitter
 {
 
@@ -52,9 +54,7 @@ private:
   std::condition_variable Wake;
   std::deque<std::function<void()>> Jobs;
   std::thread Thread;
-  // The process that started it: read before the mutex is taken, which a fork may have
-  // copied while the thread held it.
-  std::atomic<long> Owner{ 0 };
+  OwningProcess Owner; // the process that started it (OwningProcess.h)
   bool Ending = false;
 };
 

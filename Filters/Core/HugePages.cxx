@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HugePages.h"
 
+#include "OwningProcess.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <mutex>
@@ -94,6 +96,10 @@ public:
   // A kept mapping of at least `bytes` and at most twice that, the smallest; null if none.
   char* Take(std::size_t bytes, std::size_t& mapped)
   {
+    if (!this->Owner.Claim())
+    {
+      return nullptr; // the kept ones are the parent's (OwningProcess.h)
+    }
     const std::lock_guard<std::mutex> lock(this->Mutex);
     auto best = this->Kept.end();
     for (auto k = this->Kept.begin(); k != this->Kept.end(); ++k)
@@ -118,6 +124,10 @@ public:
   // Keeps the mapping, or returns false when there is no room for it.
   bool Keep(char* data, std::size_t bytes)
   {
+    if (!this->Owner.Claim())
+    {
+      return false;
+    }
     const std::lock_guard<std::mutex> lock(this->Mutex);
     if (this->Kept.size() >= MostKept || this->Total + bytes > MostBytes)
     {
@@ -130,12 +140,20 @@ public:
 
   std::size_t Bytes()
   {
+    if (!this->Owner.Claim())
+    {
+      return 0;
+    }
     const std::lock_guard<std::mutex> lock(this->Mutex);
     return this->Total;
   }
 
   void Release()
   {
+    if (!this->Owner.Claim())
+    {
+      return;
+    }
     const std::lock_guard<std::mutex> lock(this->Mutex);
     for (const Mapping& mapping : this->Kept)
     {
@@ -152,6 +170,7 @@ private:
     std::size_t Bytes;
   };
   std::mutex Mutex;
+  OwningProcess Owner; // a fork may copy the mutex held by another thread
   std::vector<Mapping> Kept;
   std::size_t Total = 0;
 };

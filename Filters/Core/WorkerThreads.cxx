@@ -5,8 +5,6 @@
 #include <system_error>
 #include <utility>
 
-#include <unistd.h>
-
 namespace jitter
 {
 namespace
@@ -23,12 +21,9 @@ WorkerThreads& WorkerThreads::Shared()
 
 WorkerThreads::~WorkerThreads()
 {
-  const long owner = this->Owner;
-  if (owner != 0 && owner != static_cast<long>(::getpid()))
+  if (this->Owner.IsForkedChild())
   {
-    // A child of a fork has the objects but not the threads, and perhaps the mutex as one
-    // of them held it: nothing to wait for, and a thread object never joined cannot be
-    // destroyed.
+    // Nothing to wait for, and a thread object never joined cannot be destroyed.
     new std::vector<std::thread>(std::move(this->Threads));
     return;
   }
@@ -58,9 +53,7 @@ void WorkerThreads::Run(
     alone();
     return;
   }
-  const long process = static_cast<long>(::getpid());
-  const long owner = this->Owner;
-  if (owner != 0 && owner != process) // a child of a fork
+  if (!this->Owner.Claim())
   {
     alone();
     return;
@@ -72,9 +65,7 @@ void WorkerThreads::Run(
     alone();
     return;
   }
-  this->Owner = process;
-  const auto wanted = static_cast<std::size_t>(
-    std::min<std::size_t>(static_cast<std::size_t>(threads) - 1, pieces - 1));
+  const std::size_t wanted = std::min(static_cast<std::size_t>(threads) - 1, pieces - 1);
   while (this->Threads.size() < wanted)
   {
     try

@@ -18,6 +18,8 @@
 #include <thread>
 #include <vector>
 
+#include "OwningProcess.h"
+
 namespace jitter
 {
 
@@ -50,9 +52,7 @@ private:
   std::condition_variable Wake; // a round to join, or the end
   std::condition_variable Done; // the last helper of a round has finished
   std::vector<std::thread> Threads;
-  // The process that started them: read before the mutex is taken, which a fork may have
-  // copied while a thread held it.
-  std::atomic<long> Owner{ 0 };
+  OwningProcess Owner; // the process that started them (OwningProcess.h)
   bool Busy = false;
   bool Ending = false;
   // The round under way, set under the mutex before the helpers are woken.

@@ -17,6 +17,9 @@
 #include <string_view>
 #include <vector>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace
 {
 
@@ -215,5 +218,41 @@ TEST(PageBuffer, ReleasedBuffersServeLaterOnes)
   std::vector<jitter::PageBuffer> taken;
   taken.emplace_back(30 * MB);
   EXPECT_EQ(jitter::KeptPageBufferBytes(), 0u);
+  jitter::ReleaseKeptPageBuffers();
+}
+
+TEST(PageBuffer, AForkedChildNeitherTakesNorKeepsTheParentsBuffers)
+{
+  // A fork may copy the mutex of the kept buffers held by a thread the child does not
+  // have: the child leaves them alone, and its own buffers are given back, not kept.
+  constexpr std::size_t MB = std::size_t(1) << 20;
+  jitter::ReleaseKeptPageBuffers();
+  char* kept = nullptr;
+  {
+    jitter::PageBuffer buffer(4 * MB);
+    kept = buffer.data();
+  }
+  ASSERT_EQ(jitter::KeptPageBufferBytes(), 4 * MB);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0)
+  {
+    int failures = jitter::KeptPageBufferBytes() == 0 ? 0 : 1;
+    {
+      jitter::PageBuffer own(4 * MB);
+      failures += own.data() != kept && own.data() != nullptr ? 0 : 2;
+      own.data()[4 * MB - 1] = 'x';
+    }
+    failures += jitter::KeptPageBufferBytes() == 0 ? 0 : 4;
+    ::_exit(failures);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  // The parent's are as they were.
+  EXPECT_EQ(jitter::KeptPageBufferBytes(), 4 * MB);
+  jitter::PageBuffer again(4 * MB);
+  EXPECT_EQ(again.data(), kept);
   jitter::ReleaseKeptPageBuffers();
 }
