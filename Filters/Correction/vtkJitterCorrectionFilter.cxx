@@ -45,14 +45,11 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <functional>
 #include <iterator>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -175,46 +172,6 @@ jitter::Parameters ParametersOf(vtkJitterCorrectionFilter* filter)
   parameters.CorrectJumps = filter->GetCorrectJumps() != 0;
   parameters.TreatZerosAsMissing = filter->GetTreatZerosAsMissing() != 0;
   return parameters;
-}
-
-// Runs `work` on a thread of its own while this thread reports `fraction()` to `progress`
-// every 50 ms, so that progress events come from the thread that may send them. Returns
-// whether a report asked to stop (the work is not cut short: it has no way to stop).
-bool RunWhileReporting(const std::function<void()>& work, const std::function<double()>& fraction,
-  const jitter::Progress& progress)
-{
-  std::mutex mutex;
-  std::condition_variable done;
-  bool finished = false;
-  std::thread runner(
-    [&]
-    {
-      work();
-      const std::lock_guard<std::mutex> lock(mutex);
-      finished = true;
-      done.notify_one();
-    });
-  bool stopAsked = false;
-  std::unique_lock<std::mutex> lock(mutex);
-  while (!done.wait_for(lock, std::chrono::milliseconds(50), [&finished] { return finished; }))
-  {
-    lock.unlock();
-    try
-    {
-      if (!stopAsked)
-      {
-        progress.Report(fraction(), 1.0);
-      }
-    }
-    catch (const jitter::Stopped&)
-    {
-      stopAsked = true;
-    }
-    lock.lock();
-  }
-  lock.unlock();
-  runner.join();
-  return stopAsked;
 }
 
 } // namespace
@@ -714,10 +671,11 @@ bool vtkJitterCorrectionFilter::Correct()
     const vtkIdType grain = std::max<vtkIdType>(1, (joints + threads - 1) / threads);
     // VTK's progress events are the calling thread's to send. With the sequential backend
     // (VTK's default) it runs every block, reports by poses, and a stop leaves the block by
-    // an exception. With threads (the blocks run on a thread started for them and the
-    // threads RunOnSmpThreads gives, while the caller reports), every block keeps its own
-    // fraction, the calling thread reports their sum while they run, and a stop takes effect
-    // once every block has returned.
+    // an exception. With threads, the calling thread corrects blocks beside the others (no
+    // thread is started for it: one started for each correction cost 0.4 ms, and its blocks
+    // often waited milliseconds for a core); every block keeps its own fraction, the calling
+    // thread reports their sum from inside its blocks, and a stop asked there is seen by
+    // every block at its next report: each returns part corrected, and all is put back.
     const jitter::Progress progress =
       internal.Execution.Stage("Correcting jitter", recording.StepsTaken() > 1 ? 0.25 : 0.0, 1.0);
     progress.Report(0.0, 1.0);
@@ -730,14 +688,49 @@ bool vtkJitterCorrectionFilter::Correct()
       shares[b].store(0.0, std::memory_order_relaxed);
     }
     const std::size_t eventsBefore = internal.Events.size();
+    const std::thread::id caller = std::this_thread::get_id();
+    std::atomic<bool> stopping{ false };
+    auto overall = [&]
+    {
+      double done = 0.0;
+      for (std::size_t b = 0; b < blockCount; ++b)
+      {
+        const auto width = std::min<vtkIdType>(grain, joints - static_cast<vtkIdType>(b) * grain);
+        done += shares[b].load(std::memory_order_relaxed) * static_cast<double>(width);
+      }
+      return done / static_cast<double>(joints);
+    };
     auto correctBlock = [&](vtkIdType begin, vtkIdType end)
     {
+      if (stopping.load())
+      {
+        return; // a block not begun when the stop came
+      }
       std::atomic<double>* share =
         sequential ? nullptr : &shares[static_cast<std::size_t>(begin / grain)];
+      // Told the fraction of the recording's joints done, the block keeps its own part.
       const jitter::Progress own(
-        [share](double fraction)
+        [&, share, begin, end](double fraction)
         {
-          share->store(fraction, std::memory_order_relaxed);
+          share->store((fraction * static_cast<double>(joints) - static_cast<double>(begin)) /
+                         static_cast<double>(end - begin),
+            std::memory_order_relaxed);
+          if (stopping.load())
+          {
+            return false; // stopped: nothing more is reported
+          }
+          if (std::this_thread::get_id() == caller)
+          {
+            try
+            {
+              progress.Report(overall(), 1.0);
+            }
+            catch (const jitter::Stopped&)
+            {
+              stopping.store(true);
+              throw;
+            }
+          }
           return true;
         });
       // The speeds of the input, while the block is as it came.
@@ -799,10 +792,27 @@ bool vtkJitterCorrectionFilter::Correct()
               9 / 8 +
             16));
       }
-      counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
-        static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-        logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &run.Events : nullptr,
-        sequential ? &progress : &own, internal.Candidates.data());
+      if (sequential)
+      {
+        counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
+          static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+          logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &run.Events : nullptr, &progress,
+          internal.Candidates.data());
+        return;
+      }
+      try
+      {
+        counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
+          static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
+          logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &run.Events : nullptr, &own,
+          internal.Candidates.data());
+      }
+      catch (const jitter::Stopped&)
+      {
+        // Left part corrected, what it changed in its undo log and the labels: every
+        // backend's threads return, and the caller stops below.
+        stopping.store(true);
+      }
     };
     if (sequential)
     {
@@ -810,32 +820,17 @@ bool vtkJitterCorrectionFilter::Correct()
     }
     else
     {
-      const bool stopAsked = RunWhileReporting(
-        [&]
+      jitter::RunOnSmpThreads(blockCount,
+        [&](std::size_t b)
         {
-          jitter::RunOnSmpThreads(blockCount,
-            [&](std::size_t b)
-            {
-              const auto begin = static_cast<vtkIdType>(b) * grain;
-              correctBlock(begin, std::min<vtkIdType>(joints, begin + grain));
-            });
-        },
-        [&]
-        {
-          double done = 0.0;
-          for (std::size_t b = 0; b < blockCount; ++b)
-          {
-            const auto width =
-              std::min<vtkIdType>(grain, joints - static_cast<vtkIdType>(b) * grain);
-            done += shares[b].load(std::memory_order_relaxed) * static_cast<double>(width);
-          }
-          return done / static_cast<double>(joints);
-        },
-        progress);
-      if (stopAsked)
+          const auto begin = static_cast<vtkIdType>(b) * grain;
+          correctBlock(begin, std::min<vtkIdType>(joints, begin + grain));
+        });
+      if (stopping.load())
       {
         throw jitter::Stopped();
       }
+      progress.Report(overall(), 1.0); // the blocks done on the other threads
     }
     progress.Report(1.0, 1.0);
     internal.Totals = jitter::Counts{};

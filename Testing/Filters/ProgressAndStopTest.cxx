@@ -6,6 +6,7 @@
 // happened. Also the before-and-after array (KeepInputPositions).
 #include "FormatRegistry.h"
 #include "PipelineTestUtilities.h"
+#include "SmpThreads.h"
 #include "TemporaryFolder.h"
 #include "vtkJitterCorrectionFilter.h"
 #include "vtkJointSequenceReader.h"
@@ -30,11 +31,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace
@@ -89,6 +92,8 @@ public:
   static ProgressRecorder* New() { return new ProgressRecorder; }
   void Execute(vtkObject* caller, unsigned long, void* data) override
   {
+    // VTK's events come from the thread that updates the pipeline, whatever threads work.
+    this->OtherThreads += std::this_thread::get_id() == this->Thread ? 0 : 1;
     auto* algorithm = vtkAlgorithm::SafeDownCast(caller);
     const double value = *static_cast<double*>(data);
     const char* text = algorithm->GetProgressText();
@@ -118,6 +123,8 @@ public:
   }
   std::vector<double> Values;
   std::vector<std::string> Texts;
+  std::thread::id Thread = std::this_thread::get_id(); // the test's, which updates
+  int OtherThreads = 0;                                // reports from any other thread
   std::string StopIn;
   double StopAt = 0.5;
   bool Stopped = false;
@@ -392,7 +399,9 @@ TEST_F(ProgressAndStop, WithThreadsTheCallerReportsTheBlocksAndAStopWaitsForThem
   filter->AddObserver(vtkCommand::ProgressEvent, watching);
   ExpectSame(ResultOf(filter), expected);
   const std::vector<double> correcting = watching->ValuesOf("Correcting jitter");
-  ASSERT_GE(correcting.size(), 2u);
+  EXPECT_EQ(watching->OtherThreads, 0);
+  // Reports from inside the blocks, between the first and the last.
+  ASSERT_GE(correcting.size(), 4u);
   EXPECT_EQ(correcting.front(), 0.0);
   EXPECT_EQ(correcting.back(), 1.0);
   EXPECT_TRUE(std::is_sorted(correcting.begin(), correcting.end()));
@@ -404,6 +413,64 @@ TEST_F(ProgressAndStop, WithThreadsTheCallerReportsTheBlocksAndAStopWaitsForThem
   filter->AddObserver(vtkCommand::ProgressEvent, stopping);
   filter->UpdateTimeStep(PoseAt);
   EXPECT_TRUE(stopping->Stopped);
+  EXPECT_EQ(stopping->OtherThreads, 0);
+  // Stopped at once, from inside the blocks: nothing reported after the stop but the
+  // executive's own end.
+  ASSERT_EQ(stopping->Values.size(), stopping->StopIndex + 2);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  filter->RemoveAllObservers();
+  filter->SetVelocityThreshold(filter->GetVelocityThreshold() / 0.9);
+  ExpectSame(ResultOf(filter), expected);
+  vtkSMPTools::SetBackend(was.c_str());
+}
+
+// The threads all busy elsewhere, the calling thread corrects every block itself, one
+// after the other: a stop asked in the first leaves the others undone and unreported.
+TEST_F(ProgressAndStop, WithTheThreadsBusyAStopInTheFirstBlockEndsTheOthers)
+{
+  const Result expected = Uninterrupted(Recording);
+  const std::string was = vtkSMPTools::GetBackend();
+  ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+  vtkSMPTools::Initialize(2);
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(Recording.c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  ExpectSame(ResultOf(filter), expected);
+
+  // A round of two pieces that hold the kept threads until the update is over.
+  std::atomic<int> holding{ 0 };
+  std::atomic<bool> release{ false };
+  std::thread other(
+    [&]
+    {
+      jitter::RunOnSmpThreads(2,
+        [&](std::size_t)
+        {
+          holding.fetch_add(1);
+          while (!release.load())
+          {
+            std::this_thread::yield();
+          }
+        });
+    });
+  while (holding.load() < 2)
+  {
+    std::this_thread::yield();
+  }
+  filter->SetVelocityThreshold(filter->GetVelocityThreshold() * 0.9);
+  vtkNew<ProgressRecorder> stopping;
+  stopping->StopIn = "Correcting";
+  stopping->StopAt = 1e-9;
+  filter->AddObserver(vtkCommand::ProgressEvent, stopping);
+  filter->UpdateTimeStep(PoseAt);
+  release.store(true);
+  other.join();
+  EXPECT_TRUE(stopping->Stopped);
+  EXPECT_EQ(stopping->OtherThreads, 0);
+  EXPECT_LT(stopping->StopValue, 0.5); // in the first of the two blocks
+  ASSERT_EQ(stopping->Values.size(), stopping->StopIndex + 2);
+  EXPECT_EQ(stopping->Values.back(), 1.0);
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
   filter->RemoveAllObservers();
   filter->SetVelocityThreshold(filter->GetVelocityThreshold() / 0.9);
