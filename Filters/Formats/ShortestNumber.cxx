@@ -94,6 +94,27 @@ char* WriteExponent(char* at, int exponent)
   return at + 2;
 }
 
+// Writes the sign (without a branch: half the numbers of a recording are negative, at
+// random) and moves `at` past it; then the whole text of the values that have no digits to
+// make, infinities and NaNs ("inf", "-nan", ... as to_chars spells them) and zeros, and
+// returns its end; null for every other value.
+inline char* WriteSignOrDigitless(char*& at, double value, std::uint64_t bits) noexcept
+{
+  constexpr std::uint64_t ExponentBits = 0x7ff0000000000000ull;
+  if ((bits & ExponentBits) == ExponentBits)
+  {
+    return std::to_chars(at, at + LongestShortestNumber, value).ptr;
+  }
+  *at = '-';
+  at += bits >> 63;
+  if ((bits << 1) == 0)
+  {
+    *at = '0';
+    return at + 1;
+  }
+  return nullptr;
+}
+
 } // namespace
 
 char* WriteShortestWithWords(char* at, double value) noexcept
@@ -101,19 +122,9 @@ char* WriteShortestWithWords(char* at, double value) noexcept
   char* const start = at;
   std::uint64_t bits = 0;
   std::memcpy(&bits, &value, sizeof bits);
-  constexpr std::uint64_t ExponentBits = 0x7ff0000000000000ull;
-  // Infinities and NaNs ("inf", "-nan", ...) as to_chars spells them.
-  if ((bits & ExponentBits) == ExponentBits)
+  if (char* const end = WriteSignOrDigitless(at, value, bits))
   {
-    return std::to_chars(at, at + LongestShortestNumber, value).ptr;
-  }
-  // The sign without a branch: half the numbers of a recording are negative, at random.
-  *at = '-';
-  at += bits >> 63;
-  if ((bits << 1) == 0)
-  {
-    *at = '0';
-    return at + 1;
+    return end;
   }
   // value = significand x 10^exponent, the significand as short as reading back allows.
   const auto decimal = fmt::detail::dragonbox::to_decimal(value);
@@ -254,17 +265,9 @@ __attribute__((target("ssse3"))) char* WriteShortestWithShuffles(char* at, doubl
   char* const start = at;
   std::uint64_t bits = 0;
   std::memcpy(&bits, &value, sizeof bits);
-  constexpr std::uint64_t ExponentBits = 0x7ff0000000000000ull;
-  if ((bits & ExponentBits) == ExponentBits)
+  if (char* const end = WriteSignOrDigitless(at, value, bits))
   {
-    return std::to_chars(at, at + LongestShortestNumber, value).ptr;
-  }
-  *at = '-';
-  at += bits >> 63;
-  if ((bits << 1) == 0)
-  {
-    *at = '0';
-    return at + 1;
+    return end;
   }
   const auto decimal = fmt::detail::dragonbox::to_decimal(value);
   const std::uint64_t significand = decimal.significand;

@@ -34,6 +34,7 @@
 #include <atomic>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -296,6 +297,30 @@ void ExpectSame(const Result& a, const Result& b)
   EXPECT_EQ(a.Pose, b.Pose);
 }
 
+// A threshold change whose correction an observer stops at its first report, made by
+// `update`: stopped at once (below `stopBelow`, nothing reported after the stop but the
+// executive's own end, every report from the updating thread), then the whole correction
+// again once the observer is gone.
+void ExpectAStopAtOnceThenTheWholeAgain(vtkJitterCorrectionFilter* filter, const Result& expected,
+  const std::function<void()>& update, double stopBelow)
+{
+  filter->SetVelocityThreshold(filter->GetVelocityThreshold() * 0.9);
+  vtkNew<ProgressRecorder> stopping;
+  stopping->StopIn = "Correcting";
+  stopping->StopAt = 1e-9; // the first report after the start
+  filter->AddObserver(vtkCommand::ProgressEvent, stopping);
+  update();
+  EXPECT_TRUE(stopping->Stopped);
+  EXPECT_EQ(stopping->OtherThreads, 0);
+  EXPECT_LT(stopping->StopValue, stopBelow);
+  ASSERT_EQ(stopping->Values.size(), stopping->StopIndex + 2);
+  EXPECT_EQ(stopping->Values.back(), 1.0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  filter->RemoveAllObservers();
+  filter->SetVelocityThreshold(filter->GetVelocityThreshold() / 0.9);
+  ExpectSame(ResultOf(filter), expected);
+}
+
 // The correction reports and stops by poses from the blocks the calling thread runs: all of
 // them with the sequential backend, which these tests use whatever the VTK build's default
 // (a build whose default runs blocks on other threads reports the start and the end, and
@@ -406,21 +431,9 @@ TEST_F(ProgressAndStop, WithThreadsTheCallerReportsTheBlocksAndAStopWaitsForThem
   EXPECT_EQ(correcting.back(), 1.0);
   EXPECT_TRUE(std::is_sorted(correcting.begin(), correcting.end()));
 
-  filter->SetVelocityThreshold(filter->GetVelocityThreshold() * 0.9);
-  vtkNew<ProgressRecorder> stopping;
-  stopping->StopIn = "Correcting";
-  stopping->StopAt = 1e-9; // the first report after the start
-  filter->AddObserver(vtkCommand::ProgressEvent, stopping);
-  filter->UpdateTimeStep(PoseAt);
-  EXPECT_TRUE(stopping->Stopped);
-  EXPECT_EQ(stopping->OtherThreads, 0);
-  // Stopped at once, from inside the blocks: nothing reported after the stop but the
-  // executive's own end.
-  ASSERT_EQ(stopping->Values.size(), stopping->StopIndex + 2);
-  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  filter->RemoveAllObservers();
-  filter->SetVelocityThreshold(filter->GetVelocityThreshold() / 0.9);
-  ExpectSame(ResultOf(filter), expected);
+  // Stopped from inside the blocks.
+  ExpectAStopAtOnceThenTheWholeAgain(
+    filter, expected, [&] { filter->UpdateTimeStep(PoseAt); }, 1.0);
   vtkSMPTools::SetBackend(was.c_str());
 }
 
@@ -458,23 +471,16 @@ TEST_F(ProgressAndStop, WithTheThreadsBusyAStopInTheFirstBlockEndsTheOthers)
   {
     std::this_thread::yield();
   }
-  filter->SetVelocityThreshold(filter->GetVelocityThreshold() * 0.9);
-  vtkNew<ProgressRecorder> stopping;
-  stopping->StopIn = "Correcting";
-  stopping->StopAt = 1e-9;
-  filter->AddObserver(vtkCommand::ProgressEvent, stopping);
-  filter->UpdateTimeStep(PoseAt);
-  release.store(true);
-  other.join();
-  EXPECT_TRUE(stopping->Stopped);
-  EXPECT_EQ(stopping->OtherThreads, 0);
-  EXPECT_LT(stopping->StopValue, 0.5); // in the first of the two blocks
-  ASSERT_EQ(stopping->Values.size(), stopping->StopIndex + 2);
-  EXPECT_EQ(stopping->Values.back(), 1.0);
-  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  filter->RemoveAllObservers();
-  filter->SetVelocityThreshold(filter->GetVelocityThreshold() / 0.9);
-  ExpectSame(ResultOf(filter), expected);
+  // In the first of the two blocks.
+  ExpectAStopAtOnceThenTheWholeAgain(
+    filter, expected,
+    [&]
+    {
+      filter->UpdateTimeStep(PoseAt);
+      release.store(true);
+      other.join();
+    },
+    0.5);
   vtkSMPTools::SetBackend(was.c_str());
 }
 
