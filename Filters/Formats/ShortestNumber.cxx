@@ -94,12 +94,23 @@ char* WriteExponent(char* at, int exponent)
   return at + 2;
 }
 
-// Writes the sign (without a branch: half the numbers of a recording are negative, at
-// random) and moves `at` past it; then the whole text of the values that have no digits to
-// make, infinities and NaNs ("inf", "-nan", ... as to_chars spells them) and zeros, and
-// returns its end; null for every other value.
-inline char* WriteSignOrDigitless(char*& at, double value, std::uint64_t bits) noexcept
+// value = Significand x 10^Exponent, the significand as short as reading back allows, of
+// Digits digits.
+struct ShortestDecimal
 {
+  std::uint64_t Significand = 0;
+  int Exponent = 0;
+  int Digits = 0;
+};
+
+// What both versions do first. Writes the sign (without a branch: half the numbers of a
+// recording are negative, at random) and moves `at` past it; then the whole text of the
+// values that have no digits to make, infinities and NaNs ("inf", "-nan", ... as to_chars
+// spells them) and zeros, and returns its end. For every other value, its digits, and null.
+inline char* StartNumber(char*& at, double value, ShortestDecimal& decimal) noexcept
+{
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
   constexpr std::uint64_t ExponentBits = 0x7ff0000000000000ull;
   if ((bits & ExponentBits) == ExponentBits)
   {
@@ -112,6 +123,10 @@ inline char* WriteSignOrDigitless(char*& at, double value, std::uint64_t bits) n
     *at = '0';
     return at + 1;
   }
+  const auto shortest = fmt::detail::dragonbox::to_decimal(value);
+  decimal.Significand = shortest.significand;
+  decimal.Exponent = shortest.exponent;
+  decimal.Digits = DigitCount(decimal.Significand);
   return nullptr;
 }
 
@@ -120,17 +135,12 @@ inline char* WriteSignOrDigitless(char*& at, double value, std::uint64_t bits) n
 char* WriteShortestWithWords(char* at, double value) noexcept
 {
   char* const start = at;
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &value, sizeof bits);
-  if (char* const end = WriteSignOrDigitless(at, value, bits))
+  ShortestDecimal decimal;
+  if (char* const end = StartNumber(at, value, decimal))
   {
     return end;
   }
-  // value = significand x 10^exponent, the significand as short as reading back allows.
-  const auto decimal = fmt::detail::dragonbox::to_decimal(value);
-  const std::uint64_t significand = decimal.significand;
-  const int exponent = decimal.exponent;
-  const int digits = DigitCount(significand);
+  const auto [significand, exponent, digits] = decimal;
   const int scientificExponent = exponent + digits - 1;
   const int magnitude = scientificExponent < 0 ? -scientificExponent : scientificExponent;
   // d.ddde+XX, or one digit without the point.
@@ -263,16 +273,12 @@ void Store(char* at, __m128i bytes)
 __attribute__((target("ssse3"))) char* WriteShortestWithShuffles(char* at, double value) noexcept
 {
   char* const start = at;
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &value, sizeof bits);
-  if (char* const end = WriteSignOrDigitless(at, value, bits))
+  ShortestDecimal decimal;
+  if (char* const end = StartNumber(at, value, decimal))
   {
     return end;
   }
-  const auto decimal = fmt::detail::dragonbox::to_decimal(value);
-  const std::uint64_t significand = decimal.significand;
-  const int exponent = decimal.exponent;
-  const int digits = DigitCount(significand);
+  const auto [significand, exponent, digits] = decimal;
   // 17 digits, the first not zero, zeros after the number's own.
   const std::uint64_t leading = significand * PowersOfTen[17 - digits];
   const std::uint64_t aboveEight = leading / 100000000u;

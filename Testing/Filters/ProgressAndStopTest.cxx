@@ -25,6 +25,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 
@@ -297,6 +298,18 @@ void ExpectSame(const Result& a, const Result& b)
   EXPECT_EQ(a.Pose, b.Pose);
 }
 
+// STDThread on two threads, and a filter of the recording read.
+vtkSmartPointer<vtkJitterCorrectionFilter> OnTwoThreads(const std::string& recording)
+{
+  EXPECT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+  vtkSMPTools::Initialize(2);
+  vtkNew<vtkJointSequenceReader> reader; // kept by the filter's input
+  reader->SetFileName(recording.c_str());
+  auto filter = vtkSmartPointer<vtkJitterCorrectionFilter>::New();
+  filter->SetInputConnection(reader->GetOutputPort());
+  return filter;
+}
+
 // A threshold change whose correction an observer stops at its first report, made by
 // `update`: stopped at once (below `stopBelow`, nothing reported after the stop but the
 // executive's own end, every report from the updating thread), then the whole correction
@@ -414,12 +427,7 @@ TEST_F(ProgressAndStop, WithThreadsTheCallerReportsTheBlocksAndAStopWaitsForThem
 {
   const Result expected = Uninterrupted(Recording);
   const std::string was = vtkSMPTools::GetBackend();
-  ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
-  vtkSMPTools::Initialize(2);
-  vtkNew<vtkJointSequenceReader> reader;
-  reader->SetFileName(Recording.c_str());
-  vtkNew<vtkJitterCorrectionFilter> filter;
-  filter->SetInputConnection(reader->GetOutputPort());
+  const vtkSmartPointer<vtkJitterCorrectionFilter> filter = OnTwoThreads(Recording);
   vtkNew<ProgressRecorder> watching;
   filter->AddObserver(vtkCommand::ProgressEvent, watching);
   ExpectSame(ResultOf(filter), expected);
@@ -443,12 +451,7 @@ TEST_F(ProgressAndStop, WithTheThreadsBusyAStopInTheFirstBlockEndsTheOthers)
 {
   const Result expected = Uninterrupted(Recording);
   const std::string was = vtkSMPTools::GetBackend();
-  ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
-  vtkSMPTools::Initialize(2);
-  vtkNew<vtkJointSequenceReader> reader;
-  reader->SetFileName(Recording.c_str());
-  vtkNew<vtkJitterCorrectionFilter> filter;
-  filter->SetInputConnection(reader->GetOutputPort());
+  const vtkSmartPointer<vtkJitterCorrectionFilter> filter = OnTwoThreads(Recording);
   ExpectSame(ResultOf(filter), expected);
 
   // A round of two pieces that hold the kept threads until the update is over.
