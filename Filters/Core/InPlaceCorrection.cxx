@@ -96,22 +96,23 @@ std::size_t FirstSet(const std::uint8_t* a, const std::uint8_t* b, std::size_t j
 
 // Where a block of joints writes its labels while it runs: the caller's (a row of every
 // joint a pose), or a buffer of the block's own, copied into the caller's when the block
-// ends, however it ends. Blocks run at once on different threads each write a part of
-// every pose's labels, 64 joints being one cache line a pose: written there, each store
-// takes the line from the other core (the blocks of a 100,000-pose, 64-joint recording
-// took 37 ms instead of 33 on two threads). The block's own rows are its joints only.
+// ends, however it ends: a block narrower than the recording has its own, since blocks
+// run at once on different threads each write a part of every pose's labels, 64 joints
+// being one cache line a pose: written there, each store takes the line from the other
+// core (the blocks of a 100,000-pose, 64-joint recording took 37 ms instead of 33 on two
+// threads). The block's own rows are its joints only.
 class BlockLabels
 {
 public:
-  BlockLabels(std::uint8_t* shared, std::size_t poses, std::size_t joints, std::size_t begin,
-    std::size_t end, bool own)
+  BlockLabels(
+    std::uint8_t* shared, std::size_t poses, std::size_t joints, std::size_t begin, std::size_t end)
     : Shared(shared)
     , Poses(poses)
     , Joints(joints)
     , Begin(begin)
     , Width(end - begin)
   {
-    if (!own || this->Width == 0 || this->Width == joints)
+    if (this->Width == 0 || this->Width == joints)
     {
       return;
     }
@@ -650,9 +651,7 @@ Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint
     }
     perJoint = { this->Thresholds.data(), this->SquaredThresholds.data(), windows.data() };
   }
-  // Its own labels for a block beside others, which may be run at once on other threads.
-  BlockLabels blockLabels(labels, this->PoseCount, this->JointCount, begin, std::max(begin, end),
-    begin > 0 || end < this->JointCount);
+  BlockLabels blockLabels(labels, this->PoseCount, this->JointCount, begin, std::max(begin, end));
   JointRangeCorrector corrector(this->Times, this->PoseCount, this->JointCount, this->Params,
     this->Windows, perJoint, positions, blockLabels, missing, undo, events);
   corrector.SetProgress(progress);
