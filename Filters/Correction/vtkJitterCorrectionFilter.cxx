@@ -792,23 +792,19 @@ bool vtkJitterCorrectionFilter::Correct()
               9 / 8 +
             16));
       }
-      if (sequential)
-      {
-        counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
-          static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-          logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &run.Events : nullptr, &progress,
-          internal.Candidates.data());
-        return;
-      }
       try
       {
         counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
           static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-          logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &run.Events : nullptr, &own,
-          internal.Candidates.data());
+          logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &run.Events : nullptr,
+          sequential ? &progress : &own, internal.Candidates.data());
       }
       catch (const jitter::Stopped&)
       {
+        if (sequential)
+        {
+          throw; // the block runs on the calling thread, which stops now
+        }
         // Left part corrected, what it changed in its undo log and the labels: every
         // backend's threads return, and the caller stops below.
         stopping.store(true);
@@ -830,7 +826,6 @@ bool vtkJitterCorrectionFilter::Correct()
       {
         throw jitter::Stopped();
       }
-      progress.Report(overall(), 1.0); // the blocks done on the other threads
     }
     progress.Report(1.0, 1.0);
     internal.Totals = jitter::Counts{};
