@@ -567,6 +567,40 @@ void CheckJointNamesReadBack(
   }
 }
 
+// Another format's signature in the header would have the file read as that format: a
+// first key that opens a TRC or Qualisys export, or a first line that opens a zip archive
+// with a later line that looks like a workbook part. The key refused is the one whose line
+// completes the claim; the first key when only the whole header makes it.
+void CheckReadAsATable(std::string_view header, const JointTable& table, const std::string& name)
+{
+  const Format* claimed = FormatOfContent(header);
+  if (claimed == &WideTableFormat() || table.Metadata.empty())
+  {
+    return;
+  }
+  std::size_t blamed = 0;
+  std::size_t end = 0;
+  for (std::size_t i = 0; i < table.Metadata.size(); ++i)
+  {
+    end = header.find('\n', end) + 1;
+    const Format* early = FormatOfContent(header.substr(0, end));
+    if (early && early != &WideTableFormat())
+    {
+      blamed = i;
+      claimed = early;
+      break;
+    }
+  }
+  std::string readAs = "of no format the reader knows";
+  if (claimed)
+  {
+    const bool vowel = std::strchr("AEIOUaeiou", claimed->Description[0]) != nullptr;
+    readAs = std::string(vowel ? "read as an " : "read as a ") + claimed->Description;
+  }
+  throw Error(name + ": cannot write the metadata key " +
+              detail::Quote(table.Metadata[blamed].first) + ": it would make the file " + readAs);
+}
+
 // Metadata lines, in their order, then the header. Each line is `key<sep>value` with the
 // table's own separator, as the reference toolbox writes and reads them; the length-unit
 // key says the table's unit, and is added after the others when the unit is not metres.
@@ -574,6 +608,7 @@ void CheckJointNamesReadBack(
 void AppendHeader(
   std::string& out, const JointTable& table, char delimiter, const std::string& name)
 {
+  const std::size_t start = out.size();
   bool unitWritten = false;
   std::string line;
   for (const auto& [key, given] : table.Metadata)
@@ -589,12 +624,10 @@ void AppendHeader(
     line += value;
     std::string problem = UnwritableMetadata(key, value, line, delimiter);
     // The first line is where the formats are told apart: the reader drops a UTF-8
-    // byte-order mark that opens a file, a control character is a C3D's first byte, and
-    // another export's signature would be read as that export.
-    if (problem.empty() && out.empty())
+    // byte-order mark that opens a file, and a control character is a C3D's first byte.
+    if (problem.empty() && out.size() == start)
     {
       const auto first = static_cast<unsigned char>(line[0]);
-      const Format* claimed = FormatOfContent(line + '\n');
       if (line.rfind("\xEF\xBB\xBF", 0) == 0)
       {
         problem = "starts with a byte-order mark, which the reader drops at the start of a file";
@@ -602,10 +635,6 @@ void AppendHeader(
       else if (first < 0x20 && first != '\t')
       {
         problem = "starts with a control character, which would read as a C3D file's first byte";
-      }
-      else if (claimed && claimed != &WideTableFormat())
-      {
-        problem = std::string("would make the file read as a ") + claimed->Description;
       }
     }
     if (!problem.empty())
@@ -636,6 +665,7 @@ void AppendHeader(
     }
   }
   out += '\n';
+  CheckReadAsATable(std::string_view(out).substr(start), table, name);
 }
 
 // The file's own time unit: timestamps are written back as they were read.

@@ -224,6 +224,39 @@ TEST(Metadata, AFirstKeyAnotherFormatWouldClaimIsRefused)
   }
 }
 
+// A workbook is told by a zip signature first and a part under xl/ among the first bytes:
+// a key on a later line can complete what the first line began.
+TEST(Metadata, ALaterKeyThatMakesTheHeaderAWorkbookIsRefused)
+{
+  const std::string zipStart("PK\x03\x04", 4);
+  // A local header whose name, 30 bytes on, is a workbook part of 4 bytes.
+  const std::string workbookPart =
+    zipStart + std::string(22, '\0') + std::string("\x04\x00\0\0", 4) + "xl/s";
+  jitter::JointTable table = OnePose({ { zipStart + "Subject", "anna" }, { "Trial", "2" } });
+  EXPECT_EQ(
+    jitter::ParseJointTable(jitter::FormatJointTable(table, '\t'), "tsv").Metadata, table.Metadata);
+
+  table.Metadata.push_back({ "Session " + workbookPart, "3" });
+  try
+  {
+    jitter::FormatJointTable(table, '\t');
+    ADD_FAILURE() << "written";
+  }
+  catch (const jitter::Error& error)
+  {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("the table: cannot write the metadata key 'Session PK", 0), 0u)
+      << message;
+    EXPECT_NE(
+      message.find("it would make the file read as an Excel workbook (XLSX)"), std::string::npos)
+      << message;
+  }
+  // Without the signature that opens the file, the same line is only a key.
+  table.Metadata.front().first = "Subject";
+  EXPECT_EQ(
+    jitter::ParseJointTable(jitter::FormatJointTable(table, '\t'), "tsv").Metadata, table.Metadata);
+}
+
 // Joint names a header cannot give back, as C3D labels may be, are refused by name.
 TEST(WideTableWriter, AJointNameTheHeaderCannotGiveBackIsRefused)
 {

@@ -26,6 +26,9 @@ WIDE = {
     "bom_dots.tsv": "\ufeffTimestamp\tHead.x\tHead.y\tHead.z\n0\t0\t0\t0\n",
     "ragged.tsv": "Timestamp\tA_X\tA_Y\tA_Z\n0\t1\t2\n",
     "header_only.tsv": "Timestamp\tA_X\tA_Y\tA_Z\n",
+    # A zip signature opening the first line, and a later one naming a workbook part.
+    "zip_signatures.tsv": b"PK\x03\x04Subject\tS1\nTrial PK\x03\x04" + bytes(22) + b"\x04\x00\0\0"
+                          b"xl/s\t2\nTimestamp\tA X\tA Y\tA Z\n0\t1\t2\t3\n",
 }
 QTM = {
     "sample_head.tsv": head("sample_recording_qtm.tsv", 16),
