@@ -204,14 +204,14 @@ def main():
     for method, label, per_joint in ((0, "Default", 0), (0, "Default, every joint with its own "
                                       "threshold and window (the same values)", 1),
                                      (3, "PCHIP", 0), (2, "Cubic", 0)):
-        times = [runs.get("FilterCorrectsAgain/method:%d/threads:%d/per_joint:%d/real_time"
-                          % (method, t, per_joint)) for t in (1, 2)]
-        if all(times):
+        run = runs.get("FilterCorrectsAgain/method:%d/per_joint:%d/iterations:15/manual_time"
+                       % (method, per_joint))
+        if run:
             rows.append("| filter, a property change (input put back, correction, figures, artifact "
                         "and speed tables), %s, 100,000 poses x 64, dirty: 1 thread, 2 threads "
-                        "(`STDThread`) | %.0f ms, %.0f ms (%.2fx faster) |"
-                        % (label, times[0]["real_time"], times[1]["real_time"],
-                           times[0]["real_time"] / times[1]["real_time"]))
+                        "(`STDThread`), timed pair by pair, medians of 15 pairs | %.0f ms, %.0f ms "
+                        "(%.2fx faster) |" % (label, run["one_thread_ms"], run["two_threads_ms"],
+                                              run["ratio_median"]))
     folder = tempfile.mkdtemp(prefix="jitter-hour-")
     hour = make_hour(folder)
     # Before pvpython runs: the children's peak is the largest of any child's.
@@ -230,12 +230,26 @@ def main():
     rows.append("| peak memory, `jitter-correct` on the hour (%.0f MB of text; raw positions %.0f MB) "
                 "| %.0f MB = %.2fx raw |" % (size / 1e6, RAW / 1e6, peak / 1e6, peak / RAW))
 
+    machine_rows = []
+    for number, when in ((1, "before the end-to-end runs"), (2, "before the property changes"),
+                         (3, "after them")):
+        probe = runs.get("jitter_benchmarks::MachineState/round:%d/iterations:5/real_time" % number)
+        if probe:
+            cores = sorted((k for k in probe if k.startswith("core") and k.endswith("_speed")),
+                           key=lambda k: int(k[4:-6]))
+            machine_rows.append("| the machine %s: each core's speed at integer work (fastest "
+                                "= 1); two such loops at once / one (2 = two full cores); memory "
+                                "new to the process made present in huge pages, fresh and just "
+                                "given back | %s; %.2fx; %.1f GB/s, %.1f GB/s |"
+                                % (when, ", ".join("%.2f" % probe[k] for k in cores),
+                                   probe["two_at_once"], probe["fresh_memory_GBps"],
+                                   probe["reused_memory_GBps"]))
     table = "\n".join(
         ["Measured on: %s." % machine(),
          "Command: `bash Utilities/run-benchmarks.sh` (Release build, single-threaded unless noted).",
          "",
          "| what | figure |",
-         "|---|---|"] + rows)
+         "|---|---|"] + machine_rows + rows)
     print(table)
     with open(README) as handle:
         text = handle.read()

@@ -7,6 +7,7 @@ add_executable(jitter-benchmarks
   CoreBenchmarks.cxx
   EndToEndBenchmarks.cxx
   IOBenchmarks.cxx
+  MachineProbe.cxx
   PipelineBenchmarks.cxx
   SyntheticRecording.cxx)
 target_link_libraries(jitter-benchmarks PRIVATE

@@ -4,6 +4,7 @@
 // and 64 joints, and on the hour of 64 joints; the output on /dev/shm when there is one, so
 // that no disk is in the figures. The fastest of three runs, as the machine allows.
 #include "FormatRegistry.h"
+#include "MachineProbe.h"
 #include "SyntheticRecording.h"
 
 #include <benchmark/benchmark.h>
@@ -92,6 +93,12 @@ void EndToEnd(benchmark::State& state)
   state.counters["input_MB"] = bytes / 1e6;
   state.counters["MB_per_s"] = bytes / 1e6 / fastest;
 }
+BENCHMARK(jitter_benchmarks::MachineState)
+  ->ArgName("round")
+  ->Arg(1)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->Iterations(5);
 BENCHMARK(EndToEnd)
   ->Args({ 7200, 20 })
   ->Args({ 72000, 20 })

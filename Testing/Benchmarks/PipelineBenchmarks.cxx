@@ -4,6 +4,7 @@
 // one more time request once the result is kept; what progress reporting costs; and the
 // filter correcting again after a property change on 1 and 2 threads.
 #include "FormatRegistry.h"
+#include "MachineProbe.h"
 #include "SyntheticRecording.h"
 #include "vtkJitterCorrectionFilter.h"
 #include "vtkJointSequenceReader.h"
@@ -22,6 +23,8 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <sys/resource.h>
+#include <vector>
 
 namespace
 {
@@ -195,17 +198,27 @@ void PipelineLaterTimeRequest(benchmark::State& state)
 }
 BENCHMARK(PipelineLaterTimeRequest)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
+// The page faults of this process so far: on a virtual machine, the first touch of a page
+// costs microseconds.
+long MinorFaults()
+{
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
 // What a property change costs in the filter (the input put back, the correction, the
-// figures and the artifact table) on a dirty 100k-pose recording, with the joints spread
-// over as many threads as asked (vtkSMPTools' STDThread backend).
+// figures and the artifact table) on a dirty 100k-pose recording, with the joints on one
+// thread and on two (vtkSMPTools' STDThread backend). The two are timed pair by pair, one
+// filter kept on each thread count, so that both see the machine of the same moment: the
+// figures are the medians, and the ratio the median of the pairs' ratios.
 void FilterCorrectsAgain(benchmark::State& state)
 {
   constexpr std::size_t Poses = 100000;
   const auto method = static_cast<int>(state.range(0));
-  const auto threads = static_cast<int>(state.range(1));
   // Every joint given a threshold and window of its own (the filter's own values, so that
   // the work is the same): what per-joint parameters cost.
-  const bool perJoint = state.range(2) != 0;
+  const bool perJoint = state.range(1) != 0;
   static const std::string path = []
   {
     const std::string file = "/tmp/jitter-benchmark-filter-100k.tsv";
@@ -219,45 +232,84 @@ void FilterCorrectsAgain(benchmark::State& state)
     state.SkipWithError("VTK has no STDThread backend");
     return;
   }
-  vtkSMPTools::Initialize(threads);
-  vtkNew<vtkJointSequenceReader> reader;
-  reader->SetFileName(path.c_str());
-  vtkNew<vtkJitterCorrectionFilter> filter;
-  filter->SetInputConnection(reader->GetOutputPort());
-  filter->SetInterpolationMethod(method);
-  filter->UpdateTimeStep(0.0);
-  for (int j = 0; perJoint && j < filter->GetNumberOfJoints(); ++j)
+  vtkNew<vtkJointSequenceReader> readers[2];
+  vtkNew<vtkJitterCorrectionFilter> filters[2];
+  for (int t = 0; t < 2; ++t)
   {
-    filter->AddJointParameters(filter->GetJointName(j), "1", "5");
+    vtkSMPTools::Initialize(t + 1);
+    readers[t]->SetFileName(path.c_str());
+    vtkJitterCorrectionFilter* filter = filters[t];
+    filter->SetInputConnection(readers[t]->GetOutputPort());
+    filter->SetInterpolationMethod(method);
+    filter->UpdateTimeStep(0.0);
+    for (int j = 0; perJoint && j < filter->GetNumberOfJoints(); ++j)
+    {
+      filter->AddJointParameters(filter->GetJointName(j), "1", "5");
+    }
+    filter->UpdateTimeStep(0.0);
   }
-  filter->UpdateTimeStep(0.0);
+  std::vector<double> seconds[2];
+  std::vector<double> faults[2];
+  std::vector<double> ratios;
   bool other = false;
   for (auto _ : state)
   {
     // A threshold change too small to change the result, but a new correction.
     other = !other;
-    filter->SetVelocityThreshold(other ? 1.0 + 1e-12 : 1.0);
-    filter->UpdateTimeStep(0.0);
-    benchmark::DoNotOptimize(filter->GetOutput()->GetPoints());
+    double pair[2] = { 0.0, 0.0 };
+    for (int t = 0; t < 2; ++t)
+    {
+      vtkSMPTools::Initialize(t + 1);
+      const long faultsBefore = MinorFaults();
+      const auto start = std::chrono::steady_clock::now();
+      filters[t]->SetVelocityThreshold(other ? 1.0 + 1e-12 : 1.0);
+      filters[t]->UpdateTimeStep(0.0);
+      benchmark::DoNotOptimize(filters[t]->GetOutput()->GetPoints());
+      pair[t] = Seconds(start);
+      seconds[t].push_back(pair[t]);
+      faults[t].push_back(static_cast<double>(MinorFaults() - faultsBefore));
+    }
+    ratios.push_back(pair[0] / pair[1]);
+    state.SetIterationTime(pair[0] + pair[1]);
   }
-  state.counters["threads"] = threads;
+  auto median = [](std::vector<double> values)
+  {
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+  };
+  state.counters["one_thread_ms"] = median(seconds[0]) * 1e3;
+  state.counters["two_threads_ms"] = median(seconds[1]) * 1e3;
+  state.counters["ratio_median"] = median(ratios);
+  state.counters["one_thread_faults"] = median(faults[0]);
+  state.counters["two_threads_faults"] = median(faults[1]);
   state.counters["per_joint"] = perJoint ? 1 : 0;
-  state.counters["corrections"] = filter->GetNumberOfCorrections();
-  state.SetItemsProcessed(
-    static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(Poses * Joints));
+  state.counters["corrections"] = filters[1]->GetNumberOfCorrections();
+  if (filters[0]->GetNumberOfCorrections() != filters[1]->GetNumberOfCorrections())
+  {
+    state.SkipWithError("the two filters did not correct as often");
+  }
   vtkSMPTools::SetBackend(backend.c_str());
 }
-BENCHMARK(FilterCorrectsAgain)
-  ->ArgNames({ "method", "threads", "per_joint" })
-  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 1, 0 })
-  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 2, 0 })
-  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 1, 1 })
-  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 2, 1 })
-  ->Args({ vtkJitterCorrectionFilter::PCHIP, 1, 0 })
-  ->Args({ vtkJitterCorrectionFilter::PCHIP, 2, 0 })
-  ->Args({ vtkJitterCorrectionFilter::CUBIC, 1, 0 })
-  ->Args({ vtkJitterCorrectionFilter::CUBIC, 2, 0 })
+BENCHMARK(jitter_benchmarks::MachineState)
+  ->ArgName("round")
+  ->Arg(2)
   ->Unit(benchmark::kMillisecond)
-  ->UseRealTime();
+  ->UseRealTime()
+  ->Iterations(5);
+BENCHMARK(FilterCorrectsAgain)
+  ->ArgNames({ "method", "per_joint" })
+  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 0 })
+  ->Args({ vtkJitterCorrectionFilter::DEFAULT, 1 })
+  ->Args({ vtkJitterCorrectionFilter::PCHIP, 0 })
+  ->Args({ vtkJitterCorrectionFilter::CUBIC, 0 })
+  ->Unit(benchmark::kMillisecond)
+  ->UseManualTime()
+  ->Iterations(15);
+BENCHMARK(jitter_benchmarks::MachineState)
+  ->ArgName("round")
+  ->Arg(3)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->Iterations(5);
 
 } // namespace
