@@ -100,19 +100,76 @@ double Median(std::vector<double> values)
 
 } // namespace
 
-void MachineState(benchmark::State& state)
+std::vector<int> AllowedCpus()
 {
-  cpu_set_t allowed;
-  CPU_ZERO(&allowed);
-  ::sched_getaffinity(0, sizeof(allowed), &allowed);
-  std::vector<int> cpus;
-  for (int cpu = 0; cpu < CPU_SETSIZE && cpus.size() < 8; ++cpu)
+  // Read once, before any thread of the benchmarks is kept on a core.
+  static const std::vector<int> cpus = []
   {
-    if (CPU_ISSET(cpu, &allowed))
+    std::vector<int> found;
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    if (::sched_getaffinity(0, sizeof(allowed), &allowed) != 0)
     {
-      cpus.push_back(cpu);
+      return found;
+    }
+    for (int cpu = 0; cpu < CPU_SETSIZE && found.size() < 8; ++cpu)
+    {
+      if (CPU_ISSET(cpu, &allowed))
+      {
+        found.push_back(cpu);
+      }
+    }
+    return found;
+  }();
+  return cpus;
+}
+
+int FastestCpu()
+{
+  int fastest = -1;
+  double best = 0.0;
+  for (const int cpu : AllowedCpus())
+  {
+    const double seconds = TimeOnCpu(cpu);
+    if (seconds > 0.0 && (fastest < 0 || seconds < best))
+    {
+      fastest = cpu;
+      best = seconds;
     }
   }
+  return fastest;
+}
+
+KeptOnCpu::KeptOnCpu(int cpu)
+{
+  if (cpu < 0)
+  {
+    return;
+  }
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  this->Kept = ::pthread_setaffinity_np(::pthread_self(), sizeof(set), &set) == 0;
+}
+
+KeptOnCpu::~KeptOnCpu()
+{
+  if (!this->Kept)
+  {
+    return;
+  }
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (const int cpu : AllowedCpus())
+  {
+    CPU_SET(cpu, &set);
+  }
+  ::pthread_setaffinity_np(::pthread_self(), sizeof(set), &set);
+}
+
+void MachineState(benchmark::State& state)
+{
+  const std::vector<int> cpus = AllowedCpus();
   std::vector<std::vector<double>> speeds(cpus.size());
   std::vector<double> together, fresh, reused;
   std::vector<std::pair<void*, std::size_t>> held;

@@ -10,6 +10,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <vector>
+
 namespace jitter_benchmarks
 {
 
@@ -19,6 +21,25 @@ namespace jitter_benchmarks
 // pages, fresh and just given back by the process (fresh_memory_GBps,
 // reused_memory_GBps). Registered with an argument that only tells the rounds apart.
 void MachineState(benchmark::State& state);
+
+// The processors this process may run on, and the fastest of them at integer work just
+// now (-1 when none can be told).
+std::vector<int> AllowedCpus();
+int FastestCpu();
+
+// Keeps the calling thread on `cpu` (or, for -1, lets it run on any allowed one again)
+// while it lives: a figure on 1 thread taken on the faster core.
+class KeptOnCpu
+{
+public:
+  explicit KeptOnCpu(int cpu);
+  ~KeptOnCpu();
+  KeptOnCpu(const KeptOnCpu&) = delete;
+  KeptOnCpu& operator=(const KeptOnCpu&) = delete;
+
+private:
+  bool Kept = false;
+};
 
 } // namespace jitter_benchmarks
 

@@ -248,6 +248,10 @@ void FilterCorrectsAgain(benchmark::State& state)
     }
     filter->UpdateTimeStep(0.0);
   }
+  // The thread of the 1-thread updates kept on the core that is the faster when they begin:
+  // the second core of a virtual machine may run slower than the first for minutes, and
+  // the ratio is then what two threads give against the better of one.
+  const int fastest = jitter_benchmarks::FastestCpu();
   std::vector<double> seconds[2];
   std::vector<double> faults[2];
   std::vector<double> ratios;
@@ -260,6 +264,7 @@ void FilterCorrectsAgain(benchmark::State& state)
     for (int t = 0; t < 2; ++t)
     {
       vtkSMPTools::Initialize(t + 1);
+      const jitter_benchmarks::KeptOnCpu kept(t == 0 ? fastest : -1);
       const long faultsBefore = MinorFaults();
       const auto start = std::chrono::steady_clock::now();
       filters[t]->SetVelocityThreshold(other ? 1.0 + 1e-12 : 1.0);
@@ -283,6 +288,7 @@ void FilterCorrectsAgain(benchmark::State& state)
   state.counters["one_thread_faults"] = median(faults[0]);
   state.counters["two_threads_faults"] = median(faults[1]);
   state.counters["per_joint"] = perJoint ? 1 : 0;
+  state.counters["one_thread_cpu"] = fastest;
   state.counters["corrections"] = filters[1]->GetNumberOfCorrections();
   if (filters[0]->GetNumberOfCorrections() != filters[1]->GetNumberOfCorrections())
   {
