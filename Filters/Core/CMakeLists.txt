@@ -17,6 +17,7 @@ add_library(JitterCorrectionCore STATIC
   Reinterpolation.cxx
   SpeedSummary.cxx
   Speeds.cxx
+  ThreadPace.cxx
   UndoLog.cxx
   Units.cxx
   WorkerThreads.cxx)

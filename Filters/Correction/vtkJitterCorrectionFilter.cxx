@@ -14,6 +14,7 @@
 #include "SmpThreads.h"
 #include "SpeedSummary.h"
 #include "Speeds.h"
+#include "ThreadPace.h"
 #include "TimeSteps.h"
 #include "Units.h"
 #include "vtkGatheredRecording.h"
@@ -45,6 +46,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <iterator>
@@ -85,6 +87,19 @@ static_assert(
 
 namespace
 {
+
+// Adds, when a range of poses is done, its poses and time to the threads' pace.
+struct RangeTimer
+{
+  jitter::ThreadPace& Pace;
+  std::size_t Poses;
+  std::chrono::steady_clock::time_point Start;
+  ~RangeTimer()
+  {
+    this->Pace.Add(this->Poses,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count());
+  }
+};
 
 // The events of one block of joints, in pose then joint order, as a correction run lists
 // them.
@@ -612,6 +627,10 @@ bool vtkJitterCorrectionFilter::Correct()
       jitter::PopulatePagesInPieces(bytes->data(), samples, &jitter::RunOnSmpThreads);
       bytes->resize(samples);
     }
+    // The ranges of poses go to the threads as they come: how much each did, and how fast,
+    // sizes the blocks of joints below (ThreadPace.h).
+    const std::thread::id caller = std::this_thread::get_id();
+    jitter::ThreadPace pace(caller);
     {
       auto prepare = [&](std::size_t first, std::size_t last)
       {
@@ -625,6 +644,7 @@ bool vtkJitterCorrectionFilter::Correct()
         {
           const std::size_t first = rangeStart(r);
           const std::size_t last = rangeStart(r + 1);
+          const RangeTimer timer{ pace, last - first, std::chrono::steady_clock::now() };
           if (!restoreWhilePreparing)
           {
             prepare(first, last);
@@ -667,7 +687,9 @@ bool vtkJitterCorrectionFilter::Correct()
     vtkSMPThreadLocal<std::vector<EventRun>> events;
     // One block of joints a thread, as wide as can be: near artifacts, a block reads its
     // part of the poses ahead (InPlaceCorrection.cxx), and a narrower block reads the same
-    // memory again for its part of it.
+    // memory again for its part of it. With threads, the calling thread's block is as wide
+    // as its pace in Prepare says (the others share the rest), so that a slower core does
+    // not keep the others waiting.
     const vtkIdType grain = std::max<vtkIdType>(1, (joints + threads - 1) / threads);
     // VTK's progress events are the calling thread's to send. With the sequential backend
     // (VTK's default) it runs every block, reports by poses, and a stop leaves the block by
@@ -680,7 +702,10 @@ bool vtkJitterCorrectionFilter::Correct()
       internal.Execution.Stage("Correcting jitter", recording.StepsTaken() > 1 ? 0.25 : 0.0, 1.0);
     progress.Report(0.0, 1.0);
     const bool sequential = std::string(vtkSMPTools::GetBackend()) == "Sequential";
-    const auto blockCount = static_cast<std::size_t>((joints + grain - 1) / grain);
+    const std::size_t blockCount =
+      std::min(static_cast<std::size_t>(threads), static_cast<std::size_t>(joints));
+    const std::vector<std::size_t> bounds = jitter::BlockBounds(
+      static_cast<std::size_t>(joints), blockCount, pace.CallerShare(blockCount));
     const std::unique_ptr<std::atomic<double>[]> shares(
       new std::atomic<double>[sequential ? 0 : blockCount]);
     for (std::size_t b = 0; !sequential && b < blockCount; ++b)
@@ -688,26 +713,24 @@ bool vtkJitterCorrectionFilter::Correct()
       shares[b].store(0.0, std::memory_order_relaxed);
     }
     const std::size_t eventsBefore = internal.Events.size();
-    const std::thread::id caller = std::this_thread::get_id();
     std::atomic<bool> stopping{ false };
     auto overall = [&]
     {
       double done = 0.0;
       for (std::size_t b = 0; b < blockCount; ++b)
       {
-        const auto width = std::min<vtkIdType>(grain, joints - static_cast<vtkIdType>(b) * grain);
-        done += shares[b].load(std::memory_order_relaxed) * static_cast<double>(width);
+        done += shares[b].load(std::memory_order_relaxed) *
+                static_cast<double>(bounds[b + 1] - bounds[b]);
       }
       return done / static_cast<double>(joints);
     };
-    auto correctBlock = [&](vtkIdType begin, vtkIdType end)
+    // `share`: where the block keeps its fraction done (threads only).
+    auto correctBlock = [&](vtkIdType begin, vtkIdType end, std::atomic<double>* share)
     {
       if (stopping.load())
       {
         return; // a block not begun when the stop came
       }
-      std::atomic<double>* share =
-        sequential ? nullptr : &shares[static_cast<std::size_t>(begin / grain)];
       // Told the fraction of the recording's joints done, the block keeps its own part.
       const jitter::Progress own(
         [&, share, begin, end](double fraction)
@@ -812,15 +835,23 @@ bool vtkJitterCorrectionFilter::Correct()
     };
     if (sequential)
     {
-      vtkSMPTools::For(0, joints, grain, correctBlock);
+      vtkSMPTools::For(0, joints, grain,
+        [&](vtkIdType begin, vtkIdType end) { correctBlock(begin, end, nullptr); });
     }
     else
     {
+      // As many pieces as blocks, each taking a block: the calling thread the first, sized
+      // for it, unless another thread came to it first.
+      jitter::BlockHandout handout(blockCount, caller);
       jitter::RunOnSmpThreads(blockCount,
-        [&](std::size_t b)
+        [&](std::size_t)
         {
-          const auto begin = static_cast<vtkIdType>(b) * grain;
-          correctBlock(begin, std::min<vtkIdType>(joints, begin + grain));
+          const std::size_t b = handout.Take();
+          if (b < blockCount)
+          {
+            correctBlock(
+              static_cast<vtkIdType>(bounds[b]), static_cast<vtkIdType>(bounds[b + 1]), &shares[b]);
+          }
         });
       if (stopping.load())
       {

@@ -13,6 +13,7 @@ add_executable(JitterCoreTests
   ReinterpolationTest.cxx
   SpeedSummaryTest.cxx
   TablesTest.cxx
+  ThreadPaceTest.cxx
   WorkerThreadsTest.cxx
   "${PROJECT_SOURCE_DIR}/Testing/Common/ReferenceDataTest.cxx")
 target_link_libraries(JitterCoreTests PRIVATE
