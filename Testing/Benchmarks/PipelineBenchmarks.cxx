@@ -207,6 +207,33 @@ long MinorFaults()
   return usage.ru_minflt;
 }
 
+// The fraction of this process's anonymous memory in huge pages (smaps_rollup), or -1:
+// when the machine's free memory is fragmented, new buffers get 4 KB pages instead.
+double HugePageFraction()
+{
+  std::FILE* file = std::fopen("/proc/self/smaps_rollup", "r");
+  if (!file)
+  {
+    return -1.0;
+  }
+  char line[256];
+  double anonymous = 0.0, huge = 0.0;
+  while (std::fgets(line, sizeof(line), file))
+  {
+    double kilobytes = 0.0;
+    if (std::sscanf(line, "Anonymous: %lf kB", &kilobytes) == 1)
+    {
+      anonymous = kilobytes;
+    }
+    else if (std::sscanf(line, "AnonHugePages: %lf kB", &kilobytes) == 1)
+    {
+      huge = kilobytes;
+    }
+  }
+  std::fclose(file);
+  return anonymous > 0.0 ? huge / anonymous : -1.0;
+}
+
 // What a property change costs in the filter (the input put back, the correction, the
 // figures and the artifact table) on a dirty 100k-pose recording, with the joints on one
 // thread and on two (vtkSMPTools' STDThread backend). The two are timed pair by pair, one
@@ -289,6 +316,7 @@ void FilterCorrectsAgain(benchmark::State& state)
   state.counters["two_threads_faults"] = median(faults[1]);
   state.counters["per_joint"] = perJoint ? 1 : 0;
   state.counters["one_thread_cpu"] = fastest;
+  state.counters["huge_page_fraction"] = HugePageFraction();
   state.counters["corrections"] = filters[1]->GetNumberOfCorrections();
   if (filters[0]->GetNumberOfCorrections() != filters[1]->GetNumberOfCorrections())
   {
