@@ -20,6 +20,23 @@ void AddFromAnotherThread(jitter::ThreadPace& pace, std::size_t work, double sec
   other.join();
 }
 
+// The calling thread's share once it did `work` in `seconds` and another thread
+// `otherWork` in `otherSeconds` (nothing added for a side without work).
+double ShareAfter(
+  std::size_t work, double seconds, std::size_t otherWork, double otherSeconds, std::size_t threads)
+{
+  jitter::ThreadPace pace;
+  if (work > 0)
+  {
+    pace.Add(work, seconds);
+  }
+  if (otherWork > 0)
+  {
+    AddFromAnotherThread(pace, otherWork, otherSeconds);
+  }
+  return pace.CallerShare(threads);
+}
+
 TEST(ThreadPace, TheCallersShareIsItsRateAgainstTheOthers)
 {
   jitter::ThreadPace pace;
@@ -43,32 +60,18 @@ TEST(ThreadPace, EqualPacesGiveEqualShares)
 
 TEST(ThreadPace, WithoutWorkOnEitherSideTheShareIsEqual)
 {
-  jitter::ThreadPace none;
-  EXPECT_DOUBLE_EQ(none.CallerShare(2), 0.5);
-  jitter::ThreadPace callerOnly;
-  callerOnly.Add(100, 1.0);
-  EXPECT_DOUBLE_EQ(callerOnly.CallerShare(2), 0.5);
-  jitter::ThreadPace othersOnly;
-  AddFromAnotherThread(othersOnly, 100, 1.0);
-  EXPECT_DOUBLE_EQ(othersOnly.CallerShare(4), 0.25);
-  jitter::ThreadPace untimed;
-  untimed.Add(100, 0.0);
-  AddFromAnotherThread(untimed, 100, 1.0);
-  EXPECT_DOUBLE_EQ(untimed.CallerShare(2), 0.5);
-  EXPECT_DOUBLE_EQ(untimed.CallerShare(1), 1.0);
+  EXPECT_DOUBLE_EQ(ShareAfter(0, 0.0, 0, 0.0, 2), 0.5);
+  EXPECT_DOUBLE_EQ(ShareAfter(100, 1.0, 0, 0.0, 2), 0.5);
+  EXPECT_DOUBLE_EQ(ShareAfter(0, 0.0, 100, 1.0, 4), 0.25);
+  EXPECT_DOUBLE_EQ(ShareAfter(100, 0.0, 100, 1.0, 2), 0.5); // no time measured
+  EXPECT_DOUBLE_EQ(ShareAfter(100, 1.0, 100, 1.0, 1), 1.0);
 }
 
 TEST(ThreadPace, TheShareStaysWithinHalfAndOneAndAHalfEqualShares)
 {
-  jitter::ThreadPace fast;
-  fast.Add(1000, 1.0);
-  AddFromAnotherThread(fast, 10, 1.0);
-  EXPECT_DOUBLE_EQ(fast.CallerShare(2), 0.75);
-  jitter::ThreadPace slow;
-  slow.Add(10, 1.0);
-  AddFromAnotherThread(slow, 1000, 1.0);
-  EXPECT_DOUBLE_EQ(slow.CallerShare(2), 0.25);
-  EXPECT_DOUBLE_EQ(slow.CallerShare(4), 0.125);
+  EXPECT_DOUBLE_EQ(ShareAfter(1000, 1.0, 10, 1.0, 2), 0.75);
+  EXPECT_DOUBLE_EQ(ShareAfter(10, 1.0, 1000, 1.0, 2), 0.25);
+  EXPECT_DOUBLE_EQ(ShareAfter(10, 1.0, 1000, 1.0, 4), 0.125);
 }
 
 // Every joint in exactly one block, in order, each block at least a joint wide.
