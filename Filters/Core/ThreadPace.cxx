@@ -52,11 +52,12 @@ std::size_t BlockHandout::Take()
     return 0;
   }
   const std::size_t next = this->NextOther.fetch_add(1);
-  if (next < this->Count)
-  {
-    return next;
-  }
-  return this->Count > 0 && !this->FirstTaken.exchange(true) ? 0 : this->Count;
+  return next < this->Count ? next : this->Count;
+}
+
+bool BlockHandout::TakeFirstIfLeft()
+{
+  return this->Count > 0 && !this->FirstTaken.exchange(true);
 }
 
 std::vector<std::size_t> BlockBounds(std::size_t joints, std::size_t blocks, double firstShare)

@@ -41,13 +41,17 @@ private:
 };
 
 // Hands out blocks 0 to count - 1, each once: the first, sized for the calling thread, to
-// it unless every other block is gone before it asks; the others in order.
+// it alone (it reports the progress from inside it, and sees a stop there), the others in
+// order to whoever asks.
 class BlockHandout
 {
 public:
   explicit BlockHandout(std::size_t count, std::thread::id caller = std::this_thread::get_id());
-  // The block the asking thread is to correct; `count` when none is left.
+  // The block the asking thread is to correct; `count` when none is left for it.
   std::size_t Take();
+  // For the calling thread once the round is over: whether the first block is still to do
+  // (the other threads took every piece of the round), and then its from now on.
+  bool TakeFirstIfLeft();
 
 private:
   std::size_t Count;

@@ -841,18 +841,27 @@ bool vtkJitterCorrectionFilter::Correct()
     else
     {
       // As many pieces as blocks, each taking a block: the calling thread the first, sized
-      // for it, unless another thread came to it first.
+      // for it; if the other threads took every piece of the round, it corrects the first
+      // after it.
       jitter::BlockHandout handout(blockCount, caller);
+      auto correctBlockNumber = [&](std::size_t b)
+      {
+        correctBlock(
+          static_cast<vtkIdType>(bounds[b]), static_cast<vtkIdType>(bounds[b + 1]), &shares[b]);
+      };
       jitter::RunOnSmpThreads(blockCount,
         [&](std::size_t)
         {
           const std::size_t b = handout.Take();
           if (b < blockCount)
           {
-            correctBlock(
-              static_cast<vtkIdType>(bounds[b]), static_cast<vtkIdType>(bounds[b + 1]), &shares[b]);
+            correctBlockNumber(b);
           }
         });
+      if (handout.TakeFirstIfLeft())
+      {
+        correctBlockNumber(0);
+      }
       if (stopping.load())
       {
         throw jitter::Stopped();

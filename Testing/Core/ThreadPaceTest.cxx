@@ -125,13 +125,14 @@ TEST(BlockHandout, TheCallerTakesTheFirstBlockThenTheOthersInOrder)
   std::size_t fromOther = 99;
   std::thread other([&] { fromOther = handout.Take(); });
   other.join();
-  EXPECT_EQ(fromOther, 1u); // another thread never takes the first while others are left
+  EXPECT_EQ(fromOther, 1u);
   EXPECT_EQ(handout.Take(), 0u);
   EXPECT_EQ(handout.Take(), 2u);
   EXPECT_EQ(handout.Take(), 3u); // none left
+  EXPECT_FALSE(handout.TakeFirstIfLeft());
 }
 
-TEST(BlockHandout, AnotherThreadTakesTheFirstWhenNothingElseIsLeft)
+TEST(BlockHandout, TheFirstBlockIsLeftForTheCallerWhenTheOthersTookEveryPiece)
 {
   jitter::BlockHandout handout(2);
   std::vector<std::size_t> taken;
@@ -140,10 +141,15 @@ TEST(BlockHandout, AnotherThreadTakesTheFirstWhenNothingElseIsLeft)
     {
       taken.push_back(handout.Take());
       taken.push_back(handout.Take());
+      taken.push_back(handout.TakeFirstIfLeft() ? 0 : 2); // not the caller's to ask, but once
     });
   other.join();
-  EXPECT_EQ(taken, (std::vector<std::size_t>{ 1, 0 }));
-  EXPECT_EQ(handout.Take(), 2u); // the caller, too late: none left
+  EXPECT_EQ(taken, (std::vector<std::size_t>{ 1, 2, 0 }));
+  EXPECT_FALSE(handout.TakeFirstIfLeft()); // taken once only
+  jitter::BlockHandout untouched(2);
+  EXPECT_TRUE(untouched.TakeFirstIfLeft());
+  EXPECT_EQ(untouched.Take(), 1u); // the caller, then, goes on with the others
+  EXPECT_FALSE(jitter::BlockHandout(0).TakeFirstIfLeft());
 }
 
 TEST(BlockHandout, ManyThreadsTakeEveryBlockOnce)
@@ -157,10 +163,8 @@ TEST(BlockHandout, ManyThreadsTakeEveryBlockOnce)
     threads.emplace_back(
       [&]
       {
-        for (int i = 0; i < 16; ++i)
+        for (std::size_t b = handout.Take(); b < Blocks; b = handout.Take())
         {
-          const std::size_t b = handout.Take();
-          ASSERT_LT(b, Blocks);
           ++times[b];
         }
       });
@@ -169,6 +173,9 @@ TEST(BlockHandout, ManyThreadsTakeEveryBlockOnce)
   {
     thread.join();
   }
+  // The first was for the calling thread, which did not ask: left for it after the round.
+  EXPECT_TRUE(handout.TakeFirstIfLeft());
+  ++times[0];
   for (std::size_t b = 0; b < Blocks; ++b)
   {
     EXPECT_EQ(times[b].load(), 1) << "block " << b;
