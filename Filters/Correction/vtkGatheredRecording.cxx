@@ -124,14 +124,18 @@ bool vtkGatheredRecording::Gather(
   }
   if (points == 0)
   {
-    return true;
+    return this->AllocatePositions();
   }
   // The whole recording may come with the first step: then it is taken at once. A producer
   // that handed its own over to a consumer before has none at the step it still holds,
   // and reads it again for the next.
   if (step <= 1 && this->TakeWhole(info))
   {
-    return true;
+    return this->Problem.empty();
+  }
+  if (!this->AllocatePositions())
+  {
+    return false;
   }
 
   double* target = this->GetPositions() + step * static_cast<std::size_t>(points) * 3;
@@ -161,16 +165,9 @@ bool vtkGatheredRecording::Start(
   }
   this->Poses = times.size();
   this->Joints = points;
-  const auto samples = static_cast<vtkIdType>(this->Poses) * points;
-  this->Positions = vtkSmartPointer<vtkDoubleArray>::New();
-  this->Positions->SetNumberOfComponents(3);
-  this->Positions->SetNumberOfTuples(samples);
-  if (this->Positions->GetNumberOfTuples() != samples)
-  {
-    return this->Fail("not enough memory to keep the recording");
-  }
-  jitter::AdviseHugePages(
-    this->GetPositions(), static_cast<std::size_t>(samples) * 3 * sizeof(double));
+  // The positions' own array is made only when they are copied (AllocatePositions): a
+  // recording handed over whole is corrected where it is.
+  this->Positions = nullptr;
   this->Structure = vtkSmartPointer<vtkPolyData>::New();
   if (!input)
   {
@@ -190,6 +187,26 @@ bool vtkGatheredRecording::Start(
       this->PointArrays.push_back({ array, nullptr });
     }
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkGatheredRecording::AllocatePositions()
+{
+  const auto samples = static_cast<vtkIdType>(this->Poses) * this->Joints;
+  if (this->Positions && this->Positions->GetNumberOfTuples() == samples)
+  {
+    return true;
+  }
+  this->Positions = vtkSmartPointer<vtkDoubleArray>::New();
+  this->Positions->SetNumberOfComponents(3);
+  this->Positions->SetNumberOfTuples(samples);
+  if (this->Positions->GetNumberOfTuples() != samples)
+  {
+    return this->Fail("not enough memory to keep the recording");
+  }
+  jitter::AdviseHugePages(
+    this->GetPositions(), static_cast<std::size_t>(samples) * 3 * sizeof(double));
   return true;
 }
 
@@ -215,6 +232,10 @@ bool vtkGatheredRecording::TakeWhole(vtkInformation* input)
     this->HandedOver = true;
     vtkJointRecordingKeys::Claim(input);
     return true;
+  }
+  if (!this->AllocatePositions())
+  {
+    return true; // taken, and refused (Problem)
   }
   const double* source = all->GetPointer(0);
   double* target = this->GetPositions();

@@ -97,6 +97,9 @@ private:
     vtkInformation* info, const std::vector<double>& times, std::size_t step, bool emptyAllowed);
   bool Start(vtkPolyData* input, const std::vector<double>& times, bool emptyAllowed);
   bool TakeWhole(vtkInformation* input);
+  // The array the positions are copied into, sized for the whole recording; false (and the
+  // recording refused) when memory is short.
+  bool AllocatePositions();
   bool TakeArrays(vtkPolyData* input, const std::vector<double>& times, std::size_t step);
   bool Fail(const std::string& why);
 
