@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cctype>
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -33,8 +34,53 @@
 #include <unistd.h>
 #include <vector>
 
+#if defined(__has_include)
+#if __has_include(<valgrind/valgrind.h>)
+#include <valgrind/valgrind.h>
+#define JITTER_UNDER_VALGRIND() (RUNNING_ON_VALGRIND != 0)
+#endif
+#endif
+#ifndef JITTER_UNDER_VALGRIND
+#define JITTER_UNDER_VALGRIND() false
+#endif
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define JITTER_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) ||                         \
+  __has_feature(memory_sanitizer) || __has_feature(leak_sanitizer)
+#define JITTER_SANITIZED 1
+#endif
+#endif
+#ifndef JITTER_SANITIZED
+#define JITTER_SANITIZED 0
+#endif
+
 namespace
 {
+
+// The end of a run that succeeded, its output in place and its text printed: the process
+// ends without destroying the pipeline, VTK's objects and the kept threads one by one, and
+// the system takes back its memory at once (3-4 ms of the 50 ms the 1-minute recording
+// takes). A build with a sanitizer, and a run under valgrind, tear everything down as
+// usual, so that their leak checks still see every object freed.
+int EndOfSuccessfulRun()
+{
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout)
+  {
+    std::cerr << "error: the standard output could not be written (the output file is "
+                 "complete)\n";
+    return 1;
+  }
+  if (JITTER_SANITIZED || JITTER_UNDER_VALGRIND())
+  {
+    return 0;
+  }
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(0);
+}
 
 // Collects what the pipeline reports instead of letting VTK print it with its own
 // decorations: the user sees "error: <message>" and nothing else.
@@ -325,5 +371,5 @@ int main(int argc, char* argv[])
               << " poses=" << reader->GetNumberOfPoses()
               << " joints=" << reader->GetNumberOfJoints() << "\n";
   }
-  return 0;
+  return EndOfSuccessfulRun();
 }

@@ -340,6 +340,35 @@ class Failures(unittest.TestCase):
         with open(copy, "rb") as handle:
             self.assertEqual(handle.read(), before)
 
+    def test_a_standard_output_that_cannot_be_written_is_an_error(self):
+        # The summary printed into a full device: the run fails and says so, though the
+        # output file was written whole before it (and stays: it is complete).
+        with open("/dev/full", "w") as full:
+            result = subprocess.run([TOOL, self.input, self.output], stdout=full,
+                                    stderr=subprocess.PIPE, text=True, timeout=300)
+        self.assertEqual(result.returncode, 1, result.stderr)
+        self.assertEqual(result.stderr, "error: the standard output could not be written (the "
+                                        "output file is complete)\n")
+        expected = run(self.input, os.path.join(self.folder, "again.tsv"), "--quiet")
+        self.assertEqual(expected.returncode, 0, expected.stderr)
+        with open(self.output, "rb") as first, open(os.path.join(self.folder, "again.tsv"),
+                                                     "rb") as second:
+            self.assertEqual(first.read(), second.read())
+        # Quiet, nothing is printed: nothing can fail to be.
+        with open("/dev/full", "w") as full:
+            quiet = subprocess.run([TOOL, self.input, self.output, "--quiet"], stdout=full,
+                                   stderr=subprocess.PIPE, text=True, timeout=300)
+        self.assertEqual((quiet.returncode, quiet.stderr), (0, ""))
+
+    def test_the_summary_reaches_a_pipe_whole(self):
+        # Printed, then the process ends at once: what was printed is all there.
+        reader = subprocess.Popen([TOOL, self.input, self.output], stdout=subprocess.PIPE,
+                                  stderr=subprocess.PIPE)
+        out, err = reader.communicate(timeout=300)
+        self.assertEqual(reader.returncode, 0, err)
+        self.assertRegex(out.decode(), r"^jumps=\d+ twitches=\d+ corrected_points=\d+ poses=\d+ "
+                                       r"joints=\d+\n$")
+
     def test_command_line_errors_exit_2(self):
         self.assertFailed(run(self.input), 2, "expected INPUT and OUTPUT")
         self.assertFailed(run(self.input, self.output, "--threshold"), 2, "--threshold needs a value")
