@@ -8,6 +8,7 @@
 #include "JointChoices.h"
 #include "JointParametersFile.h"
 #include "ProgressLine.h"
+#include "SmpThreads.h"
 #include "SpeedPercentilesText.h"
 
 #include "vtkCommand.h"
@@ -238,9 +239,11 @@ int main(int argc, char* argv[])
 
   // Joints are corrected in parallel when the SMP backend has threads; the tool owns its
   // process, so it picks the thread backend unless told otherwise.
-  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE") && vtkSMPTools::SetBackend("STDThread"))
   {
-    vtkSMPTools::SetBackend("STDThread");
+    // Told how many, VTK does not ask the system for the number of cores again (a file
+    // read, 6 us) at each of the hundreds of rounds of work a large recording takes.
+    vtkSMPTools::Initialize(jitter::SmpThreadsScope::ThreadsOfThisProcess());
   }
 
   vtkNew<Messages> messages;
