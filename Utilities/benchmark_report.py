@@ -72,6 +72,24 @@ def paraview_first_update(hour, sequential):
     return json.loads(result.stdout.strip().splitlines()[-1])
 
 
+def paraview_property_change(recording, method):
+    """A property change through paraview.simple, one thread and the plugin's threads pair
+    by pair (paraview_property_change.py)."""
+    plugins = glob.glob(os.path.join(BUILD, "lib", "paraview-*", "plugins", "JitterCorrection",
+                                     "JitterCorrection.so"))
+    pvpython = shutil.which("pvpython")
+    if not plugins or not pvpython:
+        return None
+    environment = dict(os.environ)
+    environment.pop("VTK_SMP_BACKEND_IN_USE", None)
+    environment.pop("VTK_SMP_MAX_THREADS", None)
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing",
+                          "Benchmarks", "paraview_property_change.py")
+    result = subprocess.run([pvpython, script, plugins[0], recording, "15", method],
+                            capture_output=True, text=True, check=True, env=environment)
+    return json.loads(result.stdout.strip().splitlines()[-1])
+
+
 def main():
     with open(os.path.join(BUILD, "benchmarks.json")) as handle:
         results = json.load(handle)["benchmarks"]
@@ -213,6 +231,21 @@ def main():
                         "(%.2fx faster) |" % (label, run["one_thread_ms"], run["two_threads_ms"],
                                               run["ratio_median"]))
     folder = tempfile.mkdtemp(prefix="jitter-hour-")
+    # The property change's recording (FilterCorrectsAgain's), through ParaView's pipeline.
+    changed = os.path.join(folder, "property-change.tsv")
+    subprocess.run([os.path.join(BUILD, "bin", "jitter-make-recording"), changed, "100000",
+                    str(JOINTS), str(RATE)], check=True)
+    for method in ("Default", "PCHIP"):
+        run = paraview_property_change(changed, method)
+        if run:
+            rows.append("| ParaView, a property change through `paraview.simple` (the threshold set, "
+                        "`UpdatePipeline()`), %s, 100,000 poses x 64, dirty: one thread "
+                        "(`VTK_SMP_MAX_THREADS=1`), the plugin's threads (%d cores), pair by pair, "
+                        "medians of %d pairs (%d reader executions) | %.0f ms, %.0f ms (%.2fx "
+                        "faster) |" % (method, os.cpu_count(), run["pairs"],
+                                       run["reader_executions"], run["one_thread_ms"],
+                                       run["threads_ms"], run["ratio_median"]))
+    os.remove(changed)
     hour = make_hour(folder)
     # Before pvpython runs: the children's peak is the largest of any child's.
     peak, size, summary = peak_memory(hour)

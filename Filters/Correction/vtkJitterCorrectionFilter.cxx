@@ -49,11 +49,13 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 #include <iterator>
 #include <limits>
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkJitterCorrectionFilter);
@@ -109,19 +111,22 @@ struct EventRun
   std::vector<jitter::Event> Events;
 };
 
-// `array`, named and sized for `rows` rows, as a new column of `table`. Or, when `reused`
-// has a column of that name and type that nothing else holds (no consumer downstream kept
-// it), that column: its memory, and a string column's strings, are written again rather
-// than let go and made anew, which for a dirty recording's million strings is serial work.
+// `array`, named and sized for `rows` rows, as a new column of `table`. Or, when one of
+// the `reusable` tables has a column of that name and type that nothing else holds (no
+// consumer downstream kept it), that column: its memory, and a string column's strings, are
+// written again rather than let go and made anew, which for a dirty recording's million
+// strings is serial work.
 template<typename Array>
 vtkSmartPointer<Array> AddColumn(vtkTable* table, vtkSmartPointer<Array> array, const char* name,
-  vtkIdType rows, vtkTable* reused = nullptr)
+  vtkIdType rows, std::initializer_list<vtkTable*> reusable = {})
 {
-  if (Array* kept = reused ? Array::SafeDownCast(reused->GetColumnByName(name)) : nullptr)
+  for (vtkTable* reused : reusable)
   {
-    if (kept->GetReferenceCount() == 1 && kept->GetNumberOfComponents() == 1)
+    Array* kept = reused ? Array::SafeDownCast(reused->GetColumnByName(name)) : nullptr;
+    if (kept && kept->GetReferenceCount() == 1 && kept->GetNumberOfComponents() == 1)
     {
       array = kept;
+      break;
     }
   }
   array->SetName(name);
@@ -135,6 +140,27 @@ vtkSmartPointer<Array> AddColumn(vtkTable* table, vtkSmartPointer<Array> array, 
   }
   table->AddColumn(array);
   return array;
+}
+
+// Whether `table` has none of `other`'s columns (and is there at all).
+bool SharesNoColumn(vtkTable* table, vtkTable* other)
+{
+  if (!table)
+  {
+    return false;
+  }
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+  {
+    vtkAbstractArray* column = table->GetColumn(c);
+    for (vtkIdType d = 0; other && d < other->GetNumberOfColumns(); ++d)
+    {
+      if (other->GetColumn(d) == column)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 vtkSmartPointer<vtkIdTypeArray> CountArray(const char* name, std::size_t value)
@@ -236,6 +262,9 @@ struct vtkJitterCorrectionFilter::Internals
   std::vector<std::string> InputNames;  // as upstream announces them, if it does
   jitter::Parameters Used;              // the parameters of the last correction
   vtkSmartPointer<vtkTable> EventTable; // what output port 1 shows
+  // The artifact table before it, while something downstream held its columns when the
+  // last one was made: its columns for the next table, once let go (FillEvents).
+  vtkSmartPointer<vtkTable> SpareEvents;
   vtkSmartPointer<vtkTable> SpeedTable; // what output port 2 shows
   vtkIdType JointOffset = 0;            // of this process's first joint in the recording
   jitter::Counts Totals;
@@ -256,6 +285,7 @@ struct vtkJitterCorrectionFilter::Internals
     this->Labels.clear();
     this->Missing.clear();
     this->Candidates.clear();
+    this->SpareEvents = nullptr;
     this->Settled = false;
     this->NoOriginals = false;
   }
@@ -515,12 +545,20 @@ int vtkJitterCorrectionFilter::RequestData(
     internal.SettledMTime = this->GetMTime();
     // The tables do not change with time: made once, then handed out by reference.
     const vtkSmartPointer<vtkTable> lastEvents = internal.EventTable;
+    const vtkSmartPointer<vtkTable> spareEvents = std::move(internal.SpareEvents);
     internal.EventTable = vtkSmartPointer<vtkTable>::New();
     internal.SpeedTable = vtkSmartPointer<vtkTable>::New();
     if (recording.Error().empty() && internal.ResultError.empty())
     {
-      this->FillEvents(internal.EventTable, lastEvents);
+      this->FillEvents(internal.EventTable, lastEvents, spareEvents);
       this->FillSpeeds(internal.SpeedTable);
+      // ParaView's pipeline holds the last table's columns (the output port's post filter)
+      // until it executes again, after this correction: kept, they are free to be written
+      // again by the next one.
+      if (SharesNoColumn(lastEvents, internal.EventTable))
+      {
+        internal.SpareEvents = lastEvents;
+      }
     }
   }
   if (!recording.Error().empty())
@@ -1198,7 +1236,7 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
 }
 
 //------------------------------------------------------------------------------
-void vtkJitterCorrectionFilter::FillEvents(vtkTable* table, vtkTable* last)
+void vtkJitterCorrectionFilter::FillEvents(vtkTable* table, vtkTable* last, vtkTable* spare)
 {
   Internals& internal = *this->Internal;
   if (!table)
@@ -1207,8 +1245,9 @@ void vtkJitterCorrectionFilter::FillEvents(vtkTable* table, vtkTable* last)
   }
   table->Initialize();
   const auto rows = static_cast<vtkIdType>(internal.Events.size());
-  auto column = [&](auto array, const char* name)
-  { return AddColumn(table, array, name, rows, last); };
+  auto column = [&](auto array, const char* name) {
+    return AddColumn(table, array, name, rows, { last, spare });
+  };
   auto joint = column(vtkSmartPointer<vtkIdTypeArray>::New(), "Joint");
   auto jointName = column(vtkSmartPointer<vtkStringArray>::New(), vtkJointArrays::JointName);
   auto type = column(vtkSmartPointer<vtkStringArray>::New(), "Type");

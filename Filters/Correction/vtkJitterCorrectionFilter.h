@@ -308,9 +308,9 @@ private:
   // names of the whole recording are known; else the result is an error naming them.
   void CheckJointNames();
   void FillOutput(std::size_t step, vtkPolyData* output);
-  // The artifact table, in the columns of `last` (the table it replaces) where nothing
-  // else holds them.
-  void FillEvents(vtkTable* table, vtkTable* last = nullptr);
+  // The artifact table, in the columns of `last` (the table it replaces) or of `spare` (the
+  // one before) where nothing else holds them.
+  void FillEvents(vtkTable* table, vtkTable* last = nullptr, vtkTable* spare = nullptr);
   void FillSpeeds(vtkTable* table);
 
   vtkJitterCorrectionFilter(const vtkJitterCorrectionFilter&) = delete;

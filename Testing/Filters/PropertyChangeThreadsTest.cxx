@@ -27,6 +27,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -276,5 +277,84 @@ TEST_P(PropertyChangeOnThreads, TakenStepByStepGivesWhatANewFilterGives)
 
 INSTANTIATE_TEST_SUITE_P(Threads, PropertyChangeOnThreads, testing::Values(1, 2, 3),
   [](const testing::TestParamInfo<int>& threads) { return std::to_string(threads.param); });
+
+// The values of every column of `table`, as text.
+std::vector<std::string> ColumnValues(vtkTable* table)
+{
+  std::vector<std::string> values;
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+  {
+    vtkAbstractArray* column = table->GetColumn(c);
+    for (vtkIdType r = 0; r < column->GetNumberOfValues(); ++r)
+    {
+      values.push_back(column->GetVariantValue(r).ToString());
+    }
+  }
+  return values;
+}
+
+// ParaView's pipeline keeps a shallow copy of each output port's data (its post filter's
+// output) until it executes again, after the filter: the artifact table's columns are held
+// during the next correction. That correction writes new columns and leaves the held ones as
+// they were; the one after it writes into the columns let go by then. So two sets of columns
+// serve in turn, and no new one is made after the second correction; each table is the one a
+// new filter makes.
+TEST(ArtifactTableHeldDownstream, TwoSetsOfColumnsServeInTurn)
+{
+  jitter_testing::TemporaryFolder folder;
+  const std::string file = folder.File("dirty.tsv");
+  const jitter::JointTable table = MakeRecording();
+  jitter::WriteJointTableFile(file, table);
+  vtkNew<vtkJointSequenceReader> reader;
+  reader->SetFileName(file.c_str());
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkTable> downstream;
+  // Thresholds with more and fewer artifacts in turn: the columns written again grow and
+  // shrink.
+  const double thresholds[] = { 1.0, 0.6, 1.0, 0.6, 0.8, 1.0, 0.6 };
+  std::vector<std::vector<vtkAbstractArray*>> columns;
+  for (const double threshold : thresholds)
+  {
+    SCOPED_TRACE(testing::Message() << "change " << columns.size() << ", " << threshold << " m/s");
+    filter->SetVelocityThreshold(threshold);
+    const std::vector<std::string> held = ColumnValues(downstream);
+    const Shown shown = Show(filter, table.Times);
+    EXPECT_EQ(ColumnValues(downstream), held);
+    vtkTable* artifacts = vtkTable::SafeDownCast(filter->GetOutputDataObject(1));
+    ASSERT_NE(artifacts, nullptr);
+    ASSERT_GT(artifacts->GetNumberOfColumns(), 0);
+    columns.emplace_back();
+    for (vtkIdType c = 0; c < artifacts->GetNumberOfColumns(); ++c)
+    {
+      columns.back().push_back(artifacts->GetColumn(c));
+    }
+
+    vtkNew<vtkJointSequenceReader> anewReader;
+    anewReader->SetFileName(file.c_str());
+    vtkNew<vtkJitterCorrectionFilter> anew;
+    anew->SetInputConnection(anewReader->GetOutputPort());
+    anew->SetVelocityThreshold(threshold);
+    const Shown expected = Show(anew, table.Times);
+    EXPECT_EQ(shown.Rows, expected.Rows);
+    EXPECT_EQ(shown.Names, expected.Names);
+    ExpectSameBits(shown.Peaks, expected.Peaks, "artifact value");
+    EXPECT_GT(expected.Rows.size(), 3u * Joints);
+
+    downstream->ShallowCopy(artifacts);
+  }
+  for (std::size_t c = 1; c < columns.size(); ++c)
+  {
+    for (vtkAbstractArray* column : columns[c])
+    {
+      EXPECT_EQ(std::count(columns[c - 1].begin(), columns[c - 1].end(), column), 0)
+        << "change " << c << " wrote into a column held downstream";
+    }
+    if (c >= 2)
+    {
+      EXPECT_EQ(columns[c], columns[c - 2]) << "change " << c << " made new columns";
+    }
+  }
+}
 
 } // namespace
