@@ -231,7 +231,20 @@ def main():
                         "(%.2fx faster) |" % (label, run["one_thread_ms"], run["two_threads_ms"],
                                               run["ratio_median"]))
     folder = tempfile.mkdtemp(prefix="jitter-hour-")
-    # The property change's recording (FilterCorrectsAgain's), through ParaView's pipeline.
+    hour = make_hour(folder)
+    # Before pvpython runs: the children's peak is the largest of any child's.
+    peak, size, summary = peak_memory(hour)
+    threaded = paraview_first_update(hour, False)
+    sequential = paraview_first_update(hour, True)
+    if threaded and sequential:
+        rows.append("| ParaView, first full update of the hour through `paraview.simple` (reader -> "
+                    "Jitter Correction, `UpdatePipeline()`, new proxies, fastest of 3): the plugin's "
+                    "threads (%d cores), one thread (`VTK_SMP_BACKEND_IN_USE=Sequential`) "
+                    "| %.2f s (%d reader execution%s), %.2f s |"
+                    % (os.cpu_count(), threaded["seconds"], threaded["reader_executions"],
+                       "" if threaded["reader_executions"] == 1 else "s", sequential["seconds"]))
+    # The property change's recording (FilterCorrectsAgain's), through ParaView's pipeline:
+    # after the peak memory, which is the largest of any child's so far.
     changed = os.path.join(folder, "property-change.tsv")
     subprocess.run([os.path.join(BUILD, "bin", "jitter-make-recording"), changed, "100000",
                     str(JOINTS), str(RATE)], check=True)
@@ -246,18 +259,6 @@ def main():
                                        run["reader_executions"], run["one_thread_ms"],
                                        run["threads_ms"], run["ratio_median"]))
     os.remove(changed)
-    hour = make_hour(folder)
-    # Before pvpython runs: the children's peak is the largest of any child's.
-    peak, size, summary = peak_memory(hour)
-    threaded = paraview_first_update(hour, False)
-    sequential = paraview_first_update(hour, True)
-    if threaded and sequential:
-        rows.append("| ParaView, first full update of the hour through `paraview.simple` (reader -> "
-                    "Jitter Correction, `UpdatePipeline()`, new proxies, fastest of 3): the plugin's "
-                    "threads (%d cores), one thread (`VTK_SMP_BACKEND_IN_USE=Sequential`) "
-                    "| %.2f s (%d reader execution%s), %.2f s |"
-                    % (os.cpu_count(), threaded["seconds"], threaded["reader_executions"],
-                       "" if threaded["reader_executions"] == 1 else "s", sequential["seconds"]))
     os.remove(hour)
     os.rmdir(folder)
     rows.append("| peak memory, `jitter-correct` on the hour (%.0f MB of text; raw positions %.0f MB) "
