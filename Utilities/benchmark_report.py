@@ -54,40 +54,38 @@ def peak_memory(hour):
     return peak, size, result.stdout.strip()
 
 
-def paraview_first_update(hour, sequential):
-    """The hour's first update through paraview.simple (paraview_first_update.py)."""
+def run_in_pvpython(script, arguments, environment_changes):
+    """One of Testing/Benchmarks' pvpython scripts with the plugin, its line of JSON; None
+    without ParaView. `environment_changes`: a value, or None to unset it."""
     plugins = glob.glob(os.path.join(BUILD, "lib", "paraview-*", "plugins", "JitterCorrection",
                                      "JitterCorrection.so"))
     pvpython = shutil.which("pvpython")
     if not plugins or not pvpython:
         return None
     environment = dict(os.environ)
-    environment.pop("VTK_SMP_BACKEND_IN_USE", None)
-    if sequential:
-        environment["VTK_SMP_BACKEND_IN_USE"] = "Sequential"
-    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing",
-                          "Benchmarks", "paraview_first_update.py")
-    result = subprocess.run([pvpython, script, plugins[0], hour, "3"], capture_output=True,
+    for name, value in environment_changes.items():
+        if value is None:
+            environment.pop(name, None)
+        else:
+            environment[name] = value
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing",
+                        "Benchmarks", script)
+    result = subprocess.run([pvpython, path, plugins[0]] + arguments, capture_output=True,
                             text=True, check=True, env=environment)
     return json.loads(result.stdout.strip().splitlines()[-1])
+
+
+def paraview_first_update(hour, sequential):
+    """The hour's first update through paraview.simple (paraview_first_update.py)."""
+    return run_in_pvpython("paraview_first_update.py", [hour, "3"],
+                           {"VTK_SMP_BACKEND_IN_USE": "Sequential" if sequential else None})
 
 
 def paraview_property_change(recording, method):
     """A property change through paraview.simple, one thread and the plugin's threads pair
     by pair (paraview_property_change.py)."""
-    plugins = glob.glob(os.path.join(BUILD, "lib", "paraview-*", "plugins", "JitterCorrection",
-                                     "JitterCorrection.so"))
-    pvpython = shutil.which("pvpython")
-    if not plugins or not pvpython:
-        return None
-    environment = dict(os.environ)
-    environment.pop("VTK_SMP_BACKEND_IN_USE", None)
-    environment.pop("VTK_SMP_MAX_THREADS", None)
-    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing",
-                          "Benchmarks", "paraview_property_change.py")
-    result = subprocess.run([pvpython, script, plugins[0], recording, "15", method],
-                            capture_output=True, text=True, check=True, env=environment)
-    return json.loads(result.stdout.strip().splitlines()[-1])
+    return run_in_pvpython("paraview_property_change.py", [recording, "15", method],
+                           {"VTK_SMP_BACKEND_IN_USE": None, "VTK_SMP_MAX_THREADS": None})
 
 
 def main():
