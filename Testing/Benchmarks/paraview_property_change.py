@@ -6,8 +6,9 @@ and UpdatePipeline() on the filter, once on one thread and once on the plugin's 
 pair by pair, so that both see the machine of the same moment. One thread is what a
 process with VTK_SMP_MAX_THREADS=1 has: the plugin then leaves ParaView's Sequential
 backend as it is. Prints one line of JSON: the medians of the pairs in milliseconds, the
-median of the pairs' ratios, the reader's executions during the changes (counted on its
-client-side object; 0 when the filter keeps the recording it gathered) and the filter's.
+median of the pairs' ratios, the median page faults of a change on each thread count, the
+reader's executions during the changes (counted on its client-side object; 0 when the
+filter keeps the recording it gathered) and the filter's.
 
     pvpython paraview_property_change.py PLUGIN RECORDING [PAIRS [METHOD]]
 """
