@@ -8,6 +8,7 @@ add_library(JitterCorrectionCore STATIC
   HeapPages.cxx
   HugePages.cxx
   InPlaceCorrection.cxx
+  PositionLayout.cxx
   Interpolants.cxx
   JointChoices.cxx
   Methods.cxx

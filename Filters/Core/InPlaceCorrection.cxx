@@ -177,7 +177,7 @@ public:
 
   JointRangeCorrector(const double* times, std::size_t poses, std::size_t joints,
     const Parameters& parameters, const std::vector<std::size_t>& windows, PerJoint perJoint,
-    double* positions, BlockLabels& labels, std::uint8_t* missing, UndoLog* undo,
+    PositionRows positions, BlockLabels& labels, std::uint8_t* missing, UndoLog* undo,
     std::vector<Event>* events)
     : Times(times)
     , Poses(poses)
@@ -185,7 +185,8 @@ public:
     , Params(parameters)
     , Windows(windows)
     , Joint(perJoint)
-    , Positions(positions)
+    , Positions(positions.Data)
+    , PositionStride(positions.Stride)
     , Block(labels)
     , Labels(labels.Rows())
     , LabelStride(labels.Stride())
@@ -391,7 +392,7 @@ private:
 
   double* At(std::size_t p, std::size_t j) const
   {
-    return this->Positions + (p * this->Joints + j) * 3;
+    return this->Positions + (p * this->PositionStride + j) * 3;
   }
 
   // The input value of a sample, even if the correction has changed it already.
@@ -506,8 +507,9 @@ private:
         corrected.push_back(j);
       }
     }
-    jitter::Reinterpolate(kind, this->Times, this->Poses, this->Joints, this->Positions,
-      this->Block.SharedRows(), this->Missing, corrected);
+    jitter::Reinterpolate(kind, this->Times, this->Poses, this->Joints,
+      PositionRows{ this->Positions, this->PositionStride }, this->Block.SharedRows(),
+      this->Missing, corrected);
   }
 
   const double* Times;
@@ -516,7 +518,8 @@ private:
   const Parameters& Params;
   const std::vector<std::size_t>& Windows;
   PerJoint Joint;
-  double* Positions;
+  double* Positions; // PositionRows: sample (p, j) at (p * PositionStride + j) * 3
+  std::size_t PositionStride;
   BlockLabels& Block;
   std::uint8_t* Labels;
   std::size_t LabelStride;
@@ -538,6 +541,7 @@ InPlaceCorrection::InPlaceCorrection(const double* times, std::size_t poses, std
   , PoseCount(poses)
   , JointCount(joints)
   , Params(parameters)
+  , LayoutInUse(poses, joints)
 {
   std::string why = ValidateParameters(parameters);
   if (why.empty())
@@ -591,47 +595,74 @@ InPlaceCorrection::InPlaceCorrection(const double* times, std::size_t poses, std
   this->WindowOf = std::move(windowIndex);
 }
 
+void InPlaceCorrection::SetLayout(PositionLayout layout)
+{
+  if (layout.Poses() != this->PoseCount || layout.Joints() != this->JointCount)
+  {
+    throw Error("positions laid out for " + std::to_string(layout.Poses()) + " poses x " +
+                std::to_string(layout.Joints()) + " joints, the recording has " +
+                std::to_string(this->PoseCount) + " x " + std::to_string(this->JointCount));
+  }
+  this->LayoutInUse = std::move(layout);
+}
+
 void InPlaceCorrection::Prepare(const double* positions, std::uint8_t* labels,
   std::uint8_t* missing, std::uint8_t* candidates, std::size_t first, std::size_t last) const
 {
   last = std::min(last, this->PoseCount);
+  if (first >= last)
+  {
+    return;
+  }
   const std::size_t joints = this->JointCount;
   const bool zeros = this->Params.TreatZerosAsMissing;
   const double scale = this->Params.MetresPerUnit;
   const double globalThreshold = this->Params.VelocityThreshold;
   const bool perJoint = !this->SquaredThresholds.empty();
-  for (std::size_t p = first; p < last; ++p)
+  const PositionLayout& layout = this->LayoutInUse;
+  std::vector<PositionRows> blocks;
+  for (std::size_t b = 0; b < layout.Blocks(); ++b)
   {
-    const std::size_t row = p * joints;
-    for (std::size_t j = 0; j < joints; ++j)
+    blocks.push_back(layout.Rows(const_cast<double*>(positions), b));
+  }
+  std::fill(labels + first * joints, labels + last * joints, None);
+  std::fill(candidates + first * joints, candidates + last * joints, std::uint8_t{ 0 });
+  // A block after the other: each thread then reads one stream of positions at a time.
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    const std::size_t begin = layout.BlockBegin(b);
+    const std::size_t end = layout.BlockEnd(b);
+    for (std::size_t p = first; p < last; ++p)
     {
-      missing[row + j] = IsMissingSample(positions + (row + j) * 3, zeros);
-    }
-    std::fill_n(labels + row, joints, None);
-    std::fill_n(candidates + row, joints, std::uint8_t{ 0 });
-    // As the scan tests them: poses 1 to the last but one.
-    if (p == 0 || p + 1 >= this->PoseCount)
-    {
-      continue;
-    }
-    const double* previous = positions + (row - joints) * 3;
-    const double* current = positions + row * 3;
-    const double perSquaredThreshold = PerSquaredThreshold(this->Times, p, scale);
-    const double globalLimit = globalThreshold * globalThreshold * perSquaredThreshold;
-    // NextCandidate's test of every sample (no label yet), without a branch: a missing
-    // side's distance is computed too, and masked. The first pose's previous flags are
-    // another range's, perhaps not written yet: computed again.
-    const bool firstRow = p == first;
-    for (std::size_t j = 0; j < joints; ++j)
-    {
-      const double limit =
-        perJoint ? this->SquaredThresholds[j] * perSquaredThreshold : globalLimit;
-      const bool below = SquaredDistance(previous + 3 * j, current + 3 * j) < limit;
-      const bool missingBefore =
-        firstRow ? IsMissingSample(previous + 3 * j, zeros) : missing[row - joints + j] != 0;
-      candidates[row + j] =
-        static_cast<std::uint8_t>(static_cast<unsigned>(!(missing[row + j] != 0 || missingBefore)) &
-                                  static_cast<unsigned>(!below));
+      const std::size_t row = p * joints;
+      const double* current = blocks[b].At(p, 0);
+      for (std::size_t j = begin; j < end; ++j)
+      {
+        missing[row + j] = IsMissingSample(current + 3 * j, zeros);
+      }
+      // As the scan tests them: poses 1 to the last but one.
+      if (p == 0 || p + 1 >= this->PoseCount)
+      {
+        continue;
+      }
+      const double* previous = blocks[b].At(p - 1, 0);
+      const double perSquaredThreshold = PerSquaredThreshold(this->Times, p, scale);
+      const double globalLimit = globalThreshold * globalThreshold * perSquaredThreshold;
+      // NextCandidate's test of every sample (no label yet), without a branch: a missing
+      // side's distance is computed too, and masked. The first pose's previous flags are
+      // another range's, perhaps not written yet: computed again.
+      const bool firstRow = p == first;
+      for (std::size_t j = begin; j < end; ++j)
+      {
+        const double limit =
+          perJoint ? this->SquaredThresholds[j] * perSquaredThreshold : globalLimit;
+        const bool below = SquaredDistance(previous + 3 * j, current + 3 * j) < limit;
+        const bool missingBefore =
+          firstRow ? IsMissingSample(previous + 3 * j, zeros) : missing[row - joints + j] != 0;
+        candidates[row + j] = static_cast<std::uint8_t>(
+          static_cast<unsigned>(!(missing[row + j] != 0 || missingBefore)) &
+          static_cast<unsigned>(!below));
+      }
     }
   }
 }
@@ -651,12 +682,39 @@ Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint
     }
     perJoint = { this->Thresholds.data(), this->SquaredThresholds.data(), windows.data() };
   }
-  BlockLabels blockLabels(labels, this->PoseCount, this->JointCount, begin, std::max(begin, end));
-  JointRangeCorrector corrector(this->Times, this->PoseCount, this->JointCount, this->Params,
-    this->Windows, perJoint, positions, blockLabels, missing, undo, events);
-  corrector.SetProgress(progress);
-  corrector.SetCandidates(candidates);
-  return corrector.Correct(begin, end);
+  auto correct = [&](std::size_t from, std::size_t to, std::vector<Event>* found)
+  {
+    BlockLabels blockLabels(labels, this->PoseCount, this->JointCount, from, std::max(from, to));
+    const PositionLayout& layout = this->LayoutInUse;
+    JointRangeCorrector corrector(this->Times, this->PoseCount, this->JointCount, this->Params,
+      this->Windows, perJoint,
+      layout.Rows(positions, from < this->JointCount ? layout.BlockOf(from) : 0), blockLabels,
+      missing, undo, found);
+    corrector.SetProgress(progress);
+    corrector.SetCandidates(candidates);
+    return corrector.Correct(from, to);
+  };
+  const PositionLayout& layout = this->LayoutInUse;
+  if (begin >= end || layout.BlockOf(begin) == layout.BlockOf(end - 1))
+  {
+    return correct(begin, end, events);
+  }
+  Counts totals;
+  std::vector<std::vector<Event>> pieces;
+  for (std::size_t from = begin; from < end;)
+  {
+    const std::size_t to = std::min(end, layout.BlockEnd(layout.BlockOf(from)));
+    pieces.emplace_back();
+    totals += correct(from, to, events ? &pieces.back() : nullptr);
+    from = to;
+  }
+  if (events)
+  {
+    std::vector<Event> merged;
+    MergeEventRuns(pieces, merged);
+    events->insert(events->end(), merged.begin(), merged.end());
+  }
+  return totals;
 }
 
 } // namespace jitter

@@ -4,6 +4,7 @@
 
 #include "Events.h"
 #include "JitterTypes.h"
+#include "PositionLayout.h"
 #include "Progress.h"
 #include "UndoLog.h"
 
@@ -26,8 +27,12 @@ public:
   InPlaceCorrection(const double* times, std::size_t poses, std::size_t joints,
     const Parameters& parameters, const std::vector<JointSetting>& settings = {});
 
-  // Corrects joints [begin, end) of `positions` (pose-major, 3 per joint); fills their
-  // `labels` and `missing` flags (one per sample, pose-major); adds the original of every
+  // The layout of the positions given to Run and Prepare (pose-major unless told): the
+  // same poses and joints as the correction's.
+  void SetLayout(PositionLayout layout);
+
+  // Corrects joints [begin, end) of `positions` (3 per joint, laid out as SetLayout() said); fills
+  // their `labels` and `missing` flags (one per sample, pose-major); adds the original of every
   // changed sample to `undo`, and every event to `events`, when they are given (events in
   // pose order for each joint). `progress`, when given, is told how far the block is (in
   // joints of the recording: joints before the block, and the part of the block done), and
@@ -38,6 +43,8 @@ public:
   // wrote), only the samples Prepare marked, and those after a changed sample, are tested
   // again: the same result, without reading every sample's position once more. Without,
   // the block is prepared by Run itself.
+  // A range over several blocks of the layout is corrected a block after the other, its
+  // events merged in pose then joint order.
   Counts Run(double* positions, std::uint8_t* labels, std::uint8_t* missing, std::size_t begin,
     std::size_t end, UndoLog* undo, std::vector<Event>* events = nullptr,
     const Progress* progress = nullptr, const std::uint8_t* candidates = nullptr) const;
@@ -59,6 +66,7 @@ private:
   std::size_t PoseCount;
   std::size_t JointCount;
   Parameters Params;
+  PositionLayout LayoutInUse; // of the positions given to Run and Prepare
   std::vector<std::size_t> Windows;
   // With per-joint settings: each joint's threshold (infinite for a joint left out), and
   // which of the distinct windows it has (WindowSets[WindowOf[j]], one per pose). Empty

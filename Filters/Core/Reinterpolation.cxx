@@ -25,14 +25,11 @@ constexpr std::size_t Unbounded = std::numeric_limits<std::size_t>::max();
 struct Recording
 {
   const double* Times;
-  std::size_t Joints;
-  double* Positions;
+  std::size_t Joints; // of the labels' rows
+  PositionRows Positions;
   const std::uint8_t* Labels;
 
-  const double* At(std::size_t pose, std::size_t joint) const
-  {
-    return this->Positions + (pose * this->Joints + joint) * 3;
-  }
+  double* At(std::size_t pose, std::size_t joint) const { return this->Positions.At(pose, joint); }
 };
 
 // The last Size knots of one joint (their poses), and whether the interval that each
@@ -83,7 +80,7 @@ void WriteInterval(const Recording& recording, std::size_t joint, std::size_t le
     }
     const double t = recording.Times[q];
     const double dx = t - x0;
-    double* target = recording.Positions + (q * recording.Joints + joint) * 3;
+    double* target = recording.At(q, joint);
     for (int a = 0; a < 3; ++a)
     {
       const double estimate = value(a, dx, t);
@@ -810,7 +807,7 @@ private:
       const std::size_t j = QuadraticQuerySpan(knot, k, n, v);
       double b[3];
       this->Basis(j, n, v, b);
-      double* target = data.Positions + (q * data.Joints + this->Joint) * 3;
+      double* target = data.At(q, this->Joint);
       for (int a = 0; a < 3; ++a)
       {
         const double value = QuadraticValue(c[j - 2 - lo][a], c[j - 1 - lo][a], c[j - lo][a], b);
@@ -892,7 +889,7 @@ void Run(const Recording& data, std::size_t poses, const std::uint8_t* missing,
 } // namespace
 
 void Reinterpolate(Interpolant kind, const double* times, std::size_t poses, std::size_t joints,
-  double* positions, const std::uint8_t* labels, const std::uint8_t* missing,
+  PositionRows positions, const std::uint8_t* labels, const std::uint8_t* missing,
   const std::vector<std::size_t>& listed)
 {
   if (listed.empty())

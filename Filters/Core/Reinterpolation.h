@@ -3,6 +3,7 @@
 #define Reinterpolation_h
 
 #include "Interpolants.h"
+#include "PositionLayout.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -31,9 +32,10 @@ namespace jitter
 // A sample whose estimate is not finite (knots closer in time than double precision
 // resolves) keeps its value, the straight line of the detection. Samples that no knot
 // follows keep theirs too (detection never leaves such a sample).
-// `positions` and the per-sample `labels` and `missing` flags are pose-major.
+// The per-sample `labels` and `missing` flags are pose-major (`joints` a pose); `positions`
+// are the rows of the listed joints (PositionRows).
 void Reinterpolate(Interpolant kind, const double* times, std::size_t poses, std::size_t joints,
-  double* positions, const std::uint8_t* labels, const std::uint8_t* missing,
+  PositionRows positions, const std::uint8_t* labels, const std::uint8_t* missing,
   const std::vector<std::size_t>& listed);
 
 } // namespace jitter

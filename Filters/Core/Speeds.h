@@ -9,6 +9,8 @@
 namespace jitter
 {
 
+class PositionLayout;
+
 // Euclidean distance in data units, with the operation order that Documentation/Algorithm.md
 // fixes ("Detection and the Default correction"), so that thresholds are met or missed
 // exactly as in the reference.
@@ -36,6 +38,9 @@ inline bool IsMissingSample(const double* xyz, bool zerosAreMissing)
 // Speeds of every joint at one pose, in m/s, along the corrected trajectory: 0 at the
 // first pose and where the previous sample is missing, NaN where the sample is missing.
 void ComputeSpeeds(const double* times, std::size_t joints, const double* positions,
+  const std::uint8_t* missing, double metresPerUnit, std::size_t pose, double* speeds);
+// The same for positions laid out as `layout` says (missing flags pose-major).
+void ComputeSpeeds(const double* times, const PositionLayout& layout, const double* positions,
   const std::uint8_t* missing, double metresPerUnit, std::size_t pose, double* speeds);
 
 } // namespace jitter

@@ -2,6 +2,7 @@
 #include "UndoLog.h"
 
 #include "HugePages.h"
+#include "PositionLayout.h"
 
 #include <algorithm>
 
@@ -42,6 +43,26 @@ void UndoLog::Restore(double* positions)
     for (const UndoEntry& entry : this->Blocks[b])
     {
       std::copy_n(entry.Original, 3, positions + entry.Sample * 3);
+    }
+    this->Blocks[b].clear(); // capacity kept
+  }
+  this->Used = 0;
+}
+
+void UndoLog::Restore(double* positions, const PositionLayout& layout)
+{
+  if (layout.IsPoseMajor())
+  {
+    this->Restore(positions);
+    return;
+  }
+  const std::size_t joints = layout.Joints();
+  for (std::size_t b = 0; b < this->Used; ++b)
+  {
+    for (const UndoEntry& entry : this->Blocks[b])
+    {
+      const std::size_t pose = entry.Sample / joints;
+      std::copy_n(entry.Original, 3, positions + layout.Offset(pose, entry.Sample - pose * joints));
     }
     this->Blocks[b].clear(); // capacity kept
   }

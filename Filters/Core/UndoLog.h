@@ -8,6 +8,8 @@
 namespace jitter
 {
 
+class PositionLayout;
+
 // The original value of a sample the correction changed, so that the input can be had
 // back without keeping a second copy of the recording.
 struct UndoEntry
@@ -30,6 +32,8 @@ public:
   // Puts the originals back: the positions become the input again. Then empties the log,
   // keeping its memory for the next correction (a property change corrects again).
   void Restore(double* positions);
+  // The same into positions laid out as `layout` says (Sample is a pose-major number).
+  void Restore(double* positions, const PositionLayout& layout);
   std::size_t Size() const;
   // How many entries the blocks held could take, in use or not.
   std::size_t Room() const { return this->Blocks.size() * BlockEntries; }

@@ -52,6 +52,7 @@ void vtkGatheredRecording::Forget()
   this->Poses = 0;
   this->Joints = 0;
   this->Positions = nullptr; // a new array next time: a consumer may still hold this one
+  this->Layout = jitter::PositionLayout();
   this->Structure = nullptr;
   this->Unit.clear();
   this->Names.clear();
@@ -138,18 +139,19 @@ bool vtkGatheredRecording::Gather(
     return false;
   }
 
-  double* target = this->GetPositions() + step * static_cast<std::size_t>(points) * 3;
   vtkDataArray* coordinates = input->GetPoints()->GetData();
   if (auto* doubles = vtkDoubleArray::SafeDownCast(coordinates))
   {
-    std::copy_n(doubles->GetPointer(0), points * 3, target);
+    this->Layout.SetPose(this->GetPositions(), step, doubles->GetPointer(0));
   }
   else
   {
+    std::vector<double> pose(static_cast<std::size_t>(points) * 3);
     for (vtkIdType p = 0; p < points; ++p)
     {
-      coordinates->GetTuple(p, target + 3 * p);
+      coordinates->GetTuple(p, pose.data() + 3 * p);
     }
+    this->Layout.SetPose(this->GetPositions(), step, pose.data());
   }
   return step == 0 || this->TakeArrays(input, times, step);
 }
@@ -207,6 +209,9 @@ bool vtkGatheredRecording::AllocatePositions()
   }
   jitter::AdviseHugePages(
     this->GetPositions(), static_cast<std::size_t>(samples) * 3 * sizeof(double));
+  const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  this->Layout = jitter::PositionLayout::InBlocks(
+    this->Poses, static_cast<std::size_t>(this->Joints), static_cast<std::size_t>(threads));
   return true;
 }
 
@@ -229,6 +234,7 @@ bool vtkGatheredRecording::TakeWhole(vtkInformation* input)
     // changes kept, when they are needed, in the undo log, as for a recording taken step by
     // step (IsHandedOver()). No copy of the whole recording is made, nor its pages given.
     this->Positions = all;
+    this->Layout = jitter::PositionLayout(this->Poses, static_cast<std::size_t>(this->Joints));
     this->HandedOver = true;
     vtkJointRecordingKeys::Claim(input);
     return true;
@@ -240,16 +246,15 @@ bool vtkGatheredRecording::TakeWhole(vtkInformation* input)
   const double* source = all->GetPointer(0);
   double* target = this->GetPositions();
   const auto stride = static_cast<std::size_t>(total) * 3;
-  const auto width = static_cast<std::size_t>(this->Joints) * 3;
+  const jitter::PositionLayout& layout = this->Layout;
   // On the SMP threads: the copy's pages are new, and giving them (the kernel clears each
   // one) costs more than the copy itself; each thread is given its own share.
   vtkSMPTools::For(0, static_cast<vtkIdType>(this->Poses), 1 << 12,
-    [=](vtkIdType begin, vtkIdType end)
+    [=, &layout](vtkIdType begin, vtkIdType end)
     {
       for (auto p = static_cast<std::size_t>(begin); p < static_cast<std::size_t>(end); ++p)
       {
-        std::copy_n(
-          source + p * stride + static_cast<std::size_t>(first) * 3, width, target + p * width);
+        layout.SetPose(target, p, source + p * stride + static_cast<std::size_t>(first) * 3);
       }
     });
   this->Source = all;
@@ -336,7 +341,7 @@ void vtkGatheredRecording::Restore(const std::vector<std::uint8_t>& labels)
   }
   if (!this->Source)
   {
-    this->Undo.Restore(this->GetPositions());
+    this->Undo.Restore(this->GetPositions(), this->Layout);
     this->UndoBySample.clear();
     this->UndoSorted = false;
     return;
@@ -367,21 +372,30 @@ void vtkGatheredRecording::RestorePoses(
   // A correction changes only the samples it labels so: they are copied back.
   const auto joints = static_cast<std::size_t>(this->Joints);
   const double* source = this->Source->GetPointer(0);
-  double* target = this->GetPositions();
+  const jitter::PositionLayout& layout = this->Layout;
+  std::vector<jitter::PositionRows> blocks;
+  for (std::size_t b = 0; b < layout.Blocks(); ++b)
+  {
+    blocks.push_back(layout.Rows(this->GetPositions(), b));
+  }
+  // Pose after pose, each pose's upstream row read once, in order.
   for (std::size_t p = first; p < last; ++p)
   {
     const double* from = source + (p * this->SourceTotal + this->SourceFirst) * 3;
-    double* to = target + p * joints * 3;
     const std::uint8_t* row = labels.data() + p * joints;
-    for (std::size_t j = 0; j < joints; ++j)
+    for (std::size_t b = 0; b < blocks.size(); ++b)
     {
-      if (jitter::IsChanged(row[j]))
+      double* to = blocks[b].At(p, 0);
+      for (std::size_t j = layout.BlockBegin(b); j < layout.BlockEnd(b); ++j)
       {
-        // Three stores, not a call to memmove for 24 bytes: a dirty recording has
-        // millions of them.
-        to[3 * j] = from[3 * j];
-        to[3 * j + 1] = from[3 * j + 1];
-        to[3 * j + 2] = from[3 * j + 2];
+        if (jitter::IsChanged(row[j]))
+        {
+          // Three stores, not a call to memmove for 24 bytes: a dirty recording has
+          // millions of them.
+          to[3 * j] = from[3 * j];
+          to[3 * j + 1] = from[3 * j + 1];
+          to[3 * j + 2] = from[3 * j + 2];
+        }
       }
     }
   }
@@ -393,7 +407,7 @@ void vtkGatheredRecording::CopyInputStep(
 {
   const auto joints = static_cast<std::size_t>(this->Joints);
   const std::size_t first = step * joints;
-  std::copy_n(this->GetPositions() + first * 3, joints * 3, positions);
+  this->Layout.CopyPose(this->GetPositions(), step, positions);
   if (labels.size() != this->Poses * joints)
   {
     return; // nothing corrected

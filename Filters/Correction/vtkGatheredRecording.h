@@ -16,6 +16,7 @@
 #ifndef vtkGatheredRecording_h
 #define vtkGatheredRecording_h
 
+#include "PositionLayout.h"
 #include "UndoLog.h"
 #include "vtkSmartPointer.h"
 
@@ -53,11 +54,14 @@ public:
   const std::string& Error() const { return this->Problem; }
 
   ///@{
-  /// The gathered recording: pose-major positions, 3 per joint (corrected in place by the
-  /// filter), as an array that can be handed on whole (vtkJointRecordingKeys).
+  /// The gathered recording: positions, 3 per joint (corrected in place by the filter),
+  /// laid out as GetLayout() says. A recording handed over is the producer's array, pose-major;
+  /// a copy is laid out in as many blocks of joints as the SMP backend has threads when it
+  /// is made, so that the threads correcting the blocks never share a row.
   vtkIdType GetNumberOfJoints() const { return this->Joints; }
   vtkDoubleArray* GetPositionArray() const { return this->Positions; }
   double* GetPositions() const;
+  const jitter::PositionLayout& GetLayout() const { return this->Layout; }
   ///@}
 
   /// The names of the JointName point array, empty where it has none.
@@ -115,6 +119,7 @@ private:
   std::size_t Poses = 0;
   vtkIdType Joints = 0;
   vtkSmartPointer<vtkDoubleArray> Positions;
+  jitter::PositionLayout Layout;
   vtkSmartPointer<vtkPolyData> Structure;
   std::string Unit;
   std::vector<std::string> Names;

@@ -19,6 +19,7 @@
 #include "Units.h"
 #include "vtkGatheredRecording.h"
 #include "vtkJointArrays.h"
+#include "vtkJointRecordingInBlocks.h"
 #include "vtkJointRecordingKeys.h"
 
 #include "vtkCellData.h"
@@ -101,14 +102,6 @@ struct RangeTimer
     this->Pace.Add(this->Poses,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count());
   }
-};
-
-// The events of one block of joints, in pose then joint order, as a correction run lists
-// them.
-struct EventRun
-{
-  vtkIdType FirstJoint = 0;
-  std::vector<jitter::Event> Events;
 };
 
 // `array`, named and sized for `rows` rows, as a new column of `table`. Or, when one of
@@ -215,6 +208,50 @@ jitter::Parameters ParametersOf(vtkJitterCorrectionFilter* filter)
   return parameters;
 }
 
+// The blocks of joints of a correction, a thread each at most: with the positions kept by
+// blocks, theirs (each split evenly when there are more threads than blocks), so that no
+// two threads share a row and a block's events come whole; else as many as threads, the
+// calling thread's as wide as its pace says.
+std::vector<std::size_t> CorrectionBlocks(const jitter::PositionLayout& layout, std::size_t joints,
+  std::size_t threads, const jitter::ThreadPace& pace)
+{
+  if (layout.IsPoseMajor())
+  {
+    const std::size_t blocks = std::min(threads, joints);
+    return jitter::BlockBounds(joints, blocks, pace.CallerShare(blocks));
+  }
+  const std::size_t split =
+    std::max<std::size_t>(1, (threads + layout.Blocks() - 1) / layout.Blocks());
+  std::vector<std::size_t> bounds{ 0 };
+  for (std::size_t b = 0; b < layout.Blocks(); ++b)
+  {
+    const std::size_t begin = layout.BlockBegin(b);
+    const std::size_t width = layout.BlockEnd(b) - begin;
+    const std::size_t pieces = std::max<std::size_t>(1, std::min(split, width));
+    for (std::size_t k = 1; k <= pieces; ++k)
+    {
+      bounds.push_back(begin + width * k / pieces);
+    }
+  }
+  return bounds;
+}
+
+// Calls `visit(rows, from, to)` for each part [from, to) of joints [begin, end) that lies in
+// one block of `layout`, with that block's rows: code that reads pose-major rows reads a
+// block's as they are.
+template<typename Visit>
+void ForRowsOf(const jitter::PositionLayout& layout, double* positions, vtkIdType begin,
+  vtkIdType end, Visit&& visit)
+{
+  for (auto from = static_cast<std::size_t>(begin); from < static_cast<std::size_t>(end);)
+  {
+    const std::size_t block = layout.BlockOf(from);
+    const std::size_t to = std::min(static_cast<std::size_t>(end), layout.BlockEnd(block));
+    visit(layout.Rows(positions, block), from, to);
+    from = to;
+  }
+}
+
 } // namespace
 
 struct vtkJitterCorrectionFilter::Internals
@@ -266,7 +303,13 @@ struct vtkJitterCorrectionFilter::Internals
   // last one was made: its columns for the next table, once let go (FillEvents).
   vtkSmartPointer<vtkTable> SpareEvents;
   vtkSmartPointer<vtkTable> SpeedTable; // what output port 2 shows
-  vtkIdType JointOffset = 0;            // of this process's first joint in the recording
+  // The corrected recording as attached to every output step when it is kept by blocks
+  // of joints: one for each correction, made pose-major only if a consumer asks for it.
+  vtkSmartPointer<vtkJointRecordingInBlocks> Attached;
+  // The events of each block of joints of the last correction, before they are merged
+  // into Events: their memory serves the next correction.
+  std::vector<std::vector<jitter::Event>> BlockEvents;
+  vtkIdType JointOffset = 0; // of this process's first joint in the recording
   jitter::Counts Totals;
   // A handed-over recording corrected without an undo log (nothing asks for the input
   // positions): another correction takes the input again from upstream.
@@ -286,6 +329,8 @@ struct vtkJitterCorrectionFilter::Internals
     this->Missing.clear();
     this->Candidates.clear();
     this->SpareEvents = nullptr;
+    this->Attached = nullptr;
+    this->BlockEvents.clear();
     this->Settled = false;
     this->NoOriginals = false;
   }
@@ -599,6 +644,7 @@ bool vtkJitterCorrectionFilter::Correct()
 {
   Internals& internal = *this->Internal;
   vtkGatheredRecording& recording = internal.Recording;
+  internal.Attached = nullptr; // the positions change: a new record of them is attached
 
   jitter::Parameters parameters = ParametersOf(this);
   internal.ResultError = jitter::ResolveLengthUnit(
@@ -637,8 +683,13 @@ bool vtkJitterCorrectionFilter::Correct()
     const std::vector<jitter::JointSetting> settings =
       internal.Choices.SettingsFor(internal.LocalNames(0), parameters);
     internal.Used = parameters;
-    const jitter::InPlaceCorrection correction(
+    jitter::InPlaceCorrection correction(
       internal.Times.data(), poses, static_cast<std::size_t>(joints), parameters, settings);
+    const jitter::PositionLayout& layout = recording.GetLayout();
+    if (!layout.IsPoseMajor())
+    {
+      correction.SetLayout(layout);
+    }
     const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
     // The samples are first prepared by contiguous ranges of poses on the threads (Prepare:
     // missing flags, labels cleared, the steps that may be too fast marked), then each block
@@ -722,13 +773,12 @@ bool vtkJitterCorrectionFilter::Correct()
     // Joints are independent: blocks of them are corrected on as many threads as the SMP
     // backend offers; the result is the same whatever the number of threads.
     vtkSMPThreadLocal<jitter::Counts> counts;
-    vtkSMPThreadLocal<std::vector<EventRun>> events;
     // One block of joints a thread, as wide as can be: near artifacts, a block reads its
     // part of the poses ahead (InPlaceCorrection.cxx), and a narrower block reads the same
-    // memory again for its part of it. With threads, the calling thread's block is as wide
+    // memory again for its part of it. With the positions kept by blocks of joints, those
+    // blocks (CorrectionBlocks); else, with threads, the calling thread's block is as wide
     // as its pace in Prepare says (the others share the rest), so that a slower core does
     // not keep the others waiting.
-    const vtkIdType grain = std::max<vtkIdType>(1, (joints + threads - 1) / threads);
     // VTK's progress events are the calling thread's to send. With the sequential backend
     // (VTK's default) it runs every block, reports by poses, and a stop leaves the block by
     // an exception. With threads, the calling thread corrects blocks beside the others (no
@@ -740,10 +790,9 @@ bool vtkJitterCorrectionFilter::Correct()
       internal.Execution.Stage("Correcting jitter", recording.StepsTaken() > 1 ? 0.25 : 0.0, 1.0);
     progress.Report(0.0, 1.0);
     const bool sequential = std::string(vtkSMPTools::GetBackend()) == "Sequential";
-    const std::size_t blockCount =
-      std::min(static_cast<std::size_t>(threads), static_cast<std::size_t>(joints));
-    const std::vector<std::size_t> bounds = jitter::BlockBounds(
-      static_cast<std::size_t>(joints), blockCount, pace.CallerShare(blockCount));
+    const std::vector<std::size_t> bounds = CorrectionBlocks(
+      layout, static_cast<std::size_t>(joints), static_cast<std::size_t>(threads), pace);
+    const std::size_t blockCount = bounds.size() - 1;
     const std::unique_ptr<std::atomic<double>[]> shares(
       new std::atomic<double>[sequential ? 0 : blockCount]);
     for (std::size_t b = 0; !sequential && b < blockCount; ++b)
@@ -762,9 +811,18 @@ bool vtkJitterCorrectionFilter::Correct()
       }
       return done / static_cast<double>(joints);
     };
-    // `share`: where the block keeps its fraction done (threads only).
-    auto correctBlock = [&](vtkIdType begin, vtkIdType end, std::atomic<double>* share)
+    // Each block's events in a list of its own, kept from one correction to the next: the
+    // same blocks list about as many events again, into memory already there.
+    internal.BlockEvents.resize(blockCount);
+    for (std::vector<jitter::Event>& found : internal.BlockEvents)
     {
+      found.clear();
+    }
+    // `share`: where the block keeps its fraction done (threads only).
+    auto correctBlock = [&](std::size_t block, std::atomic<double>* share)
+    {
+      const auto begin = static_cast<vtkIdType>(bounds[block]);
+      const auto end = static_cast<vtkIdType>(bounds[block + 1]);
       if (stopping.load())
       {
         return; // a block not begun when the stop came
@@ -797,10 +855,13 @@ bool vtkJitterCorrectionFilter::Correct()
       // The speeds of the input, while the block is as it came.
       if (!speedsKept && summarize)
       {
-        jitter::SummarizeSpeeds(internal.Times.data(), poses, static_cast<std::size_t>(joints),
-          positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-          parameters.MetresPerUnit, parameters.TreatZerosAsMissing,
-          internal.SpeedCache.data() + begin);
+        ForRowsOf(layout, positions, begin, end,
+          [&](const jitter::PositionRows& rows, std::size_t from, std::size_t to)
+          {
+            jitter::SummarizeSpeeds(internal.Times.data(), poses, rows.Stride, rows.Data, from, to,
+              parameters.MetresPerUnit, parameters.TreatZerosAsMissing,
+              internal.SpeedCache.data() + from);
+          });
       }
       // Each joint's steps above its threshold: from the fastest speeds kept, or, for a
       // threshold below them, counted through the block in one pass.
@@ -830,10 +891,14 @@ bool vtkJitterCorrectionFilter::Correct()
       if (anyThrough)
       {
         std::vector<std::size_t> above(throughBlock.size());
-        jitter::CountStepsAbove(internal.Times.data(), poses, static_cast<std::size_t>(joints),
-          positions, static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-          parameters.MetresPerUnit, parameters.TreatZerosAsMissing, throughBlock.data(),
-          above.data());
+        ForRowsOf(layout, positions, begin, end,
+          [&](const jitter::PositionRows& rows, std::size_t from, std::size_t to)
+          {
+            const std::size_t k = from - static_cast<std::size_t>(begin);
+            jitter::CountStepsAbove(internal.Times.data(), poses, rows.Stride, rows.Data, from, to,
+              parameters.MetresPerUnit, parameters.TreatZerosAsMissing, throughBlock.data() + k,
+              above.data() + k);
+          });
         for (std::size_t k = 0; k < above.size(); ++k)
         {
           if (!std::isnan(throughBlock[k]))
@@ -842,13 +907,16 @@ bool vtkJitterCorrectionFilter::Correct()
           }
         }
       }
-      EventRun& run = events.Local().emplace_back();
-      run.FirstJoint = begin;
+      // Filled through a vector of this thread's own, not the one in BlockEvents: beside
+      // the other blocks' there, its end would share a cache line with theirs, written at
+      // every event by the other threads.
+      std::vector<jitter::Event> found;
+      found.swap(internal.BlockEvents[block]);
       // Room for as many events as the last correction had in as many joints (a property
       // change rarely moves that far): a dirty hour's millions are not copied as they grow.
       if (this->ListArtifacts && eventsBefore > 0)
       {
-        run.Events.reserve(std::min(poses * static_cast<std::size_t>(end - begin),
+        found.reserve(std::min(poses * static_cast<std::size_t>(end - begin),
           eventsBefore / static_cast<std::size_t>(joints) * static_cast<std::size_t>(end - begin) *
               9 / 8 +
             16));
@@ -857,7 +925,7 @@ bool vtkJitterCorrectionFilter::Correct()
       {
         counts.Local() += correction.Run(positions, internal.Labels.data(), internal.Missing.data(),
           static_cast<std::size_t>(begin), static_cast<std::size_t>(end),
-          logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &run.Events : nullptr,
+          logUndo ? &undo.Local() : nullptr, this->ListArtifacts ? &found : nullptr,
           sequential ? &progress : &own, internal.Candidates.data());
       }
       catch (const jitter::Stopped&)
@@ -870,11 +938,14 @@ bool vtkJitterCorrectionFilter::Correct()
         // backend's threads return, and the caller stops below.
         stopping.store(true);
       }
+      internal.BlockEvents[block].swap(found);
     };
     if (sequential)
     {
-      vtkSMPTools::For(0, joints, grain,
-        [&](vtkIdType begin, vtkIdType end) { correctBlock(begin, end, nullptr); });
+      for (std::size_t b = 0; b < blockCount; ++b)
+      {
+        correctBlock(b, nullptr);
+      }
     }
     else
     {
@@ -882,11 +953,7 @@ bool vtkJitterCorrectionFilter::Correct()
       // for it; if the other threads took every piece of the round, it corrects the first
       // after it.
       jitter::BlockHandout handout(blockCount, caller);
-      auto correctBlockNumber = [&](std::size_t b)
-      {
-        correctBlock(
-          static_cast<vtkIdType>(bounds[b]), static_cast<vtkIdType>(bounds[b + 1]), &shares[b]);
-      };
+      auto correctBlockNumber = [&](std::size_t b) { correctBlock(b, &shares[b]); };
       jitter::RunOnSmpThreads(blockCount,
         [&](std::size_t)
         {
@@ -915,22 +982,8 @@ bool vtkJitterCorrectionFilter::Correct()
     {
       recording.KeepUndo(entries);
     }
-    std::vector<EventRun> runs;
-    for (std::vector<EventRun>& local : events)
-    {
-      std::move(local.begin(), local.end(), std::back_inserter(runs));
-      local.clear();
-    }
-    std::sort(runs.begin(), runs.end(),
-      [](const EventRun& a, const EventRun& b) { return a.FirstJoint < b.FirstJoint; });
-    std::vector<std::vector<jitter::Event>> blocks;
-    blocks.reserve(runs.size());
-    for (EventRun& run : runs)
-    {
-      blocks.push_back(std::move(run.Events));
-    }
     const jitter::PieceRunner onThreads = &jitter::RunOnSmpThreads;
-    jitter::MergeEventRuns(blocks, internal.Events, &onThreads);
+    jitter::MergeEventRuns(internal.BlockEvents, internal.Events, &onThreads);
     // Kept from before, or measured now; else not there.
     internal.SpeedCacheValid = speedsKept || summarize;
     internal.SpeedCacheScale = parameters.MetresPerUnit;
@@ -958,7 +1011,7 @@ bool vtkJitterCorrectionFilter::Correct()
     // Whatever was changed is put back: the kept input stays whole, for the next run.
     for (jitter::UndoLog& entries : undo)
     {
-      entries.Restore(positions);
+      entries.Restore(positions, recording.GetLayout());
     }
     recording.Restore(internal.Labels);
     internal.Labels.clear();
@@ -971,7 +1024,7 @@ bool vtkJitterCorrectionFilter::Correct()
     // Whatever was changed before memory ran out is put back: the kept input stays whole.
     for (jitter::UndoLog& entries : undo)
     {
-      entries.Restore(positions);
+      entries.Restore(positions, recording.GetLayout());
     }
     recording.Restore(internal.Labels);
     internal.ResultError = "not enough memory to correct the recording";
@@ -1164,7 +1217,7 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(joints);
-  std::copy_n(recording.GetPositions() + first * 3, joints * 3, coordinates->GetPointer(0));
+  recording.GetLayout().CopyPose(recording.GetPositions(), step, coordinates->GetPointer(0));
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coordinates);
   output->SetPoints(points);
@@ -1183,9 +1236,8 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
   speeds->SetNumberOfTuples(joints);
   // Speeds are derived per step on request: keeping them for every sample would cost as
   // much memory as the coordinates.
-  jitter::ComputeSpeeds(internal.Times.data(), static_cast<std::size_t>(joints),
-    recording.GetPositions(), internal.Missing.data(), internal.MetresPerUnit, step,
-    speeds->GetPointer(0));
+  jitter::ComputeSpeeds(internal.Times.data(), recording.GetLayout(), recording.GetPositions(),
+    internal.Missing.data(), internal.MetresPerUnit, step, speeds->GetPointer(0));
   pd->AddArray(speeds);
   auto missing = vtkSmartPointer<vtkUnsignedCharArray>::New();
   missing->SetName(vtkJointArrays::Missing);
@@ -1228,10 +1280,23 @@ void vtkJitterCorrectionFilter::FillOutput(std::size_t step, vtkPolyData* output
     fd->AddArray(array); // in place of the input's array of that name, if any
   }
   // Every corrected step, for a consumer that needs them all (the writer).
-  if (vtkDoubleArray* all = recording.GetPositionArray())
+  vtkDoubleArray* all = recording.GetPositionArray();
+  const auto firstJoint = static_cast<int>(internal.JointOffset);
+  const auto endJoint = static_cast<int>(internal.JointOffset + joints);
+  const auto totalJoints = static_cast<int>(internal.Names.size());
+  if (all && recording.GetLayout().IsPoseMajor())
   {
-    vtkJointRecordingKeys::Attach(output, all, static_cast<int>(internal.JointOffset),
-      static_cast<int>(internal.JointOffset + joints), static_cast<int>(internal.Names.size()));
+    vtkJointRecordingKeys::Attach(output, all, firstJoint, endJoint, totalJoints);
+  }
+  else if (all)
+  {
+    if (!internal.Attached)
+    {
+      internal.Attached = vtkSmartPointer<vtkJointRecordingInBlocks>::New();
+      internal.Attached->SetRecording(
+        all, recording.GetLayout().Poses(), recording.GetLayout().BlockBounds());
+    }
+    vtkJointRecordingKeys::Attach(output, internal.Attached, firstJoint, endJoint, totalJoints);
   }
 }
 

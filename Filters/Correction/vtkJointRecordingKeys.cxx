@@ -15,6 +15,7 @@
 #include "vtkInformationIntegerVectorKey.h"
 #include "vtkInformationObjectBaseKey.h"
 #include "vtkInformationStringVectorKey.h"
+#include "vtkJointRecordingInBlocks.h"
 #include "vtkPointSet.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -112,9 +113,21 @@ void vtkJointRecordingKeys::Attach(
   }
 }
 
+//------------------------------------------------------------------------------
+void vtkJointRecordingKeys::Attach(
+  vtkDataObject* data, vtkJointRecordingInBlocks* recording, int first, int end, int total)
+{
+  vtkInformation* info = data->GetInformation();
+  info->Set(POSITIONS(), recording);
+  info->Set(JOINTS(), first, end, total);
+  info->Remove(GIVEN());
+}
+
 namespace
 {
-vtkDoubleArray* AttachedTo(
+// The recording attached to `data`, if it is one of `steps` poses of `points` joints: a
+// vtkDoubleArray, or a vtkJointRecordingInBlocks.
+vtkObjectBase* AttachedTo(
   vtkDataObject* data, long long steps, long long points, int& first, int& total)
 {
   vtkInformation* info = data ? data->GetInformation() : nullptr;
@@ -123,17 +136,26 @@ vtkDoubleArray* AttachedTo(
   {
     return nullptr;
   }
-  auto* positions = vtkDoubleArray::SafeDownCast(info->Get(vtkJointRecordingKeys::POSITIONS()));
+  vtkObjectBase* attached = info->Get(vtkJointRecordingKeys::POSITIONS());
+  auto* positions = vtkDoubleArray::SafeDownCast(attached);
+  auto* inBlocks = vtkJointRecordingInBlocks::SafeDownCast(attached);
   const int* joints = info->Get(vtkJointRecordingKeys::JOINTS());
-  if (!positions || positions->GetNumberOfComponents() != 3 || joints[0] < 0 ||
+  const vtkIdType tuples = positions  ? positions->GetNumberOfTuples()
+                           : inBlocks ? inBlocks->GetNumberOfTuples()
+                                      : -1;
+  if ((positions && positions->GetNumberOfComponents() != 3) || joints[0] < 0 ||
       joints[1] < joints[0] || joints[2] < joints[1] || joints[1] - joints[0] != points ||
-      positions->GetNumberOfTuples() != steps * joints[2])
+      tuples != steps * joints[2])
+  {
+    return nullptr;
+  }
+  if (!positions && !inBlocks)
   {
     return nullptr;
   }
   first = joints[0];
   total = joints[2];
-  return positions;
+  return attached;
 }
 
 // The same time steps announced, and the same one requested: a filter in between that
@@ -181,7 +203,10 @@ vtkInformation* PassedThrough(vtkInformation* info)
 }
 } // namespace
 
-vtkDoubleArray* vtkJointRecordingKeys::Find(
+namespace
+{
+// The recording behind the data of `input`, looking through filters in between.
+vtkObjectBase* FindAttached(
   vtkInformation* input, long long steps, long long points, int& first, int& total, bool* given)
 {
   if (given)
@@ -193,17 +218,36 @@ vtkDoubleArray* vtkJointRecordingKeys::Find(
   for (int depth = 0; input && depth <= MostFiltersLookedThrough; ++depth)
   {
     vtkDataObject* data = input->Get(vtkDataObject::DATA_OBJECT());
-    if (vtkDoubleArray* positions = AttachedTo(data, steps, points, first, total))
+    if (vtkObjectBase* attached = AttachedTo(data, steps, points, first, total))
     {
       if (given)
       {
-        *given = depth == 0 && data->GetInformation()->Get(GIVEN()) != 0;
+        *given = depth == 0 && data->GetInformation()->Get(vtkJointRecordingKeys::GIVEN()) != 0;
       }
-      return positions;
+      return attached;
     }
     input = PassedThrough(input);
   }
   return nullptr;
+}
+} // namespace
+
+vtkDoubleArray* vtkJointRecordingKeys::Find(
+  vtkInformation* input, long long steps, long long points, int& first, int& total, bool* given)
+{
+  vtkObjectBase* attached = FindAttached(input, steps, points, first, total, given);
+  if (auto* inBlocks = vtkJointRecordingInBlocks::SafeDownCast(attached))
+  {
+    return inBlocks->GetPoseMajor(); // made now, the first time
+  }
+  return vtkDoubleArray::SafeDownCast(attached);
+}
+
+vtkJointRecordingInBlocks* vtkJointRecordingKeys::FindInBlocks(
+  vtkInformation* input, long long steps, long long points, int& first, int& total)
+{
+  return vtkJointRecordingInBlocks::SafeDownCast(
+    FindAttached(input, steps, points, first, total, nullptr));
 }
 
 void vtkJointRecordingKeys::Claim(vtkInformation* input)

@@ -10,7 +10,9 @@
  * the point coordinates, its output is the same at every time step.
  *
  * - POSITIONS(): a vtkDoubleArray of 3 components, T x J tuples, pose-major: tuple
- *   p * J + j is joint j at time step p (the T steps announced as TIME_STEPS).
+ *   p * J + j is joint j at time step p (the T steps announced as TIME_STEPS); or the
+ *   module's own record of a recording kept by blocks of joints, which Find() turns into
+ *   that array.
  * - JOINTS(): three integers: the first joint of the output and the one after its last
  *   (the output's points are those joints, in order), and J.
  *
@@ -48,6 +50,7 @@ class vtkInformationIntegerKey;
 class vtkInformationIntegerVectorKey;
 class vtkInformationObjectBaseKey;
 class vtkInformationStringVectorKey;
+class vtkJointRecordingInBlocks;
 
 class JITTERCORRECTIONFILTERS_EXPORT vtkJointRecordingKeys
 {
@@ -69,6 +72,10 @@ public:
   // producer gives the array up (GIVEN()).
   static void Attach(vtkDataObject* data, vtkDoubleArray* positions, int first, int end, int total,
     bool given = false);
+  // The same for a recording kept by blocks of joints, which Find() hands on pose-major
+  // (made when first asked for).
+  static void Attach(
+    vtkDataObject* data, vtkJointRecordingInBlocks* recording, int first, int end, int total);
 
   // The whole recording behind the data of `input` (the pipeline information of an input
   // connection), if it holds `steps` time steps of the data's `points` points; null
@@ -76,6 +83,12 @@ public:
   // whether the consumer of `input` may keep the array and change it (GIVEN()).
   static vtkDoubleArray* Find(vtkInformation* input, long long steps, long long points, int& first,
     int& total, bool* given = nullptr);
+  // As Find(), when the recording is kept by blocks of joints (never given): the record of
+  // it, which gives its poses a range at a time (vtkJointRecordingInBlocks::CopyPoses), so
+  // that a consumer reading it in order needs no pose-major copy of the whole. Null
+  // otherwise.
+  static vtkJointRecordingInBlocks* FindInBlocks(
+    vtkInformation* input, long long steps, long long points, int& first, int& total);
   // Takes a given recording (GIVEN()) away from the data of `input`: consumers after this
   // one find none, and take the time steps one by one.
   static void Claim(vtkInformation* input);

@@ -10,6 +10,7 @@
 #include "SmpThreads.h"
 #include "Units.h"
 #include "vtkJointArrays.h"
+#include "vtkJointRecordingInBlocks.h"
 #include "vtkJointRecordingKeys.h"
 
 #include "vtkDataArray.h"
@@ -319,13 +320,19 @@ int vtkJointSequenceWriter::RequestData(
   int first = 0;
   int total = 0;
   // The whole recording at once holds positions only: with tracking states, step by step.
-  vtkDoubleArray* whole = !group && step == 0 && problem.empty() && internal.States.empty()
-                            ? vtkJointRecordingKeys::Find(inputVector[0]->GetInformationObject(0),
-                                static_cast<long long>(steps), points, first, total)
+  // Kept by blocks of joints (a filter's own copy on threads), it is written a part at a
+  // time from the blocks, without a pose-major copy of the whole.
+  const bool atOnce = !group && step == 0 && problem.empty() && internal.States.empty();
+  vtkInformation* connection = inputVector[0]->GetInformationObject(0);
+  const auto poses = static_cast<long long>(steps);
+  const vtkJointRecordingInBlocks* blocks =
+    atOnce ? vtkJointRecordingKeys::FindInBlocks(connection, poses, points, first, total) : nullptr;
+  vtkDoubleArray* whole = atOnce && !blocks
+                            ? vtkJointRecordingKeys::Find(connection, poses, points, first, total)
                             : nullptr;
-  if (whole)
+  if (whole || blocks)
   {
-    if (this->WriteWhole(whole, first, total) != DONE &&
+    if ((blocks ? this->WriteWhole(blocks) : this->WriteWhole(whole, first, total)) != DONE &&
         this->GetErrorCode() == vtkErrorCode::NoError)
     {
       this->SetErrorCode(vtkErrorCode::UnknownError);
@@ -383,6 +390,15 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteWhole(
 }
 
 //------------------------------------------------------------------------------
+vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteWhole(
+  const vtkJointRecordingInBlocks* blocks)
+{
+  const std::size_t steps = std::max<std::size_t>(this->Internal->Times.size(), 1);
+  const std::size_t count = blocks->GetNumberOfJoints() * 3;
+  return this->WriteRows(0, steps, steps, nullptr, count, count, blocks);
+}
+
+//------------------------------------------------------------------------------
 vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteStep(
   std::size_t step, std::size_t steps)
 {
@@ -411,7 +427,8 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteStep(
 
 //------------------------------------------------------------------------------
 vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteRows(std::size_t step,
-  std::size_t rows, std::size_t steps, const double* row, std::size_t stride, std::size_t count)
+  std::size_t rows, std::size_t steps, const double* row, std::size_t stride, std::size_t count,
+  const vtkJointRecordingInBlocks* blocks)
 {
   Internals& internal = *this->Internal;
   const std::string file = this->FileName ? this->FileName : "";
@@ -431,9 +448,21 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteRows(std::size_
     {
       internal.File->AddTrackingStates(internal.States.data(), internal.States.size());
     }
+    // Rows [from, from + n) of the recording: where they are, or copied out of the blocks.
+    std::vector<double> copied;
+    auto rowsAt = [&](std::size_t from, std::size_t n)
+    {
+      if (!blocks)
+      {
+        return row + (from - step) * stride;
+      }
+      copied.resize(n * count);
+      blocks->CopyPoses(from, from + n, copied.data());
+      return static_cast<const double*>(copied.data());
+    };
     if (internal.Times.empty())
     {
-      internal.File->WriteRow(0.0, row, count);
+      internal.File->WriteRow(0.0, rowsAt(step, 1), count);
     }
     else
     {
@@ -443,8 +472,9 @@ vtkJointSequenceWriter::StepOutcome vtkJointSequenceWriter::WriteRows(std::size_
       for (std::size_t done = 0; done < rows; done += part)
       {
         internal.Writing.Report(static_cast<double>(step + done), static_cast<double>(steps));
-        internal.File->WriteRows(internal.Times.data() + step + done, row + done * stride,
-          std::min(part, rows - done), stride, count);
+        const std::size_t n = std::min(part, rows - done);
+        internal.File->WriteRows(
+          internal.Times.data() + step + done, rowsAt(step + done, n), n, stride, count);
       }
     }
     if (step + rows < steps)

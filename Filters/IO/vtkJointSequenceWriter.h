@@ -36,6 +36,7 @@
 #include <memory>
 
 class vtkDoubleArray;
+class vtkJointRecordingInBlocks;
 class vtkMultiProcessController;
 
 class JITTERCORRECTIONIO_EXPORT vtkJointSequenceWriter : public vtkWriter
@@ -101,12 +102,14 @@ private:
   // Writes the gathered step (on the first process).
   StepOutcome WriteStep(std::size_t step, std::size_t steps);
   // Writes `rows` rows from `step` on, row i's `count` coordinates at row + i * stride (the
-  // header before the first step, the file made whole after the last).
+  // header before the first step, the file made whole after the last); or, with `blocks`,
+  // the rows of that recording, copied out a part at a time.
   StepOutcome WriteRows(std::size_t step, std::size_t rows, std::size_t steps, const double* row,
-    std::size_t stride, std::size_t count);
+    std::size_t stride, std::size_t count, const vtkJointRecordingInBlocks* blocks = nullptr);
   // Writes every step of a recording that came whole (vtkJointRecordingKeys): DONE or
   // FAILED.
   StepOutcome WriteWhole(vtkDoubleArray* positions, int first, int total);
+  StepOutcome WriteWhole(const vtkJointRecordingInBlocks* blocks);
 
   vtkJointSequenceWriter(const vtkJointSequenceWriter&) = delete;
   void operator=(const vtkJointSequenceWriter&) = delete;

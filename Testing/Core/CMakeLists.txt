@@ -6,6 +6,7 @@ add_executable(JitterCoreTests
   HeapPagesTest.cxx
   InterpolantsTest.cxx
   JointSettingsTest.cxx
+  PositionLayoutTest.cxx
   PreparedCorrectionTest.cxx
   Interp1dKindsTest.cxx
   MissingDataTest.cxx

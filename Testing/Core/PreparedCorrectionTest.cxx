@@ -3,7 +3,9 @@
 // the reference correction gives: the same positions, labels, missing flags, counts, events
 // and originals, to the bit, however the poses are split between Prepare's calls.
 #include "InPlaceCorrection.h"
+#include "JitterError.h"
 #include "Labels.h"
+#include "PositionLayout.h"
 #include "Progress.h"
 #include "ReferenceCorrection.h"
 #include "UndoLog.h"
@@ -327,4 +329,107 @@ TEST(PreparedCorrection, ABlockStoppedPartWayLeavesItsLabelsWhereTheCallerReadsT
   {
     ASSERT_EQ(std::memcmp(&positions[i], &recording.Positions[i], sizeof(double)), 0) << i;
   }
+}
+
+namespace
+{
+
+// As RunInBlocks, with the positions laid out as `layout` says and a Run for each range
+// [runs[i], runs[i + 1]) of joints; the outcome's positions are given back pose-major.
+Outcome RunLaidOut(const Dirty& recording, jitter::InPlaceCorrection& correction,
+  const jitter::PositionLayout& layout, const std::vector<std::size_t>& runs, std::size_t ranges)
+{
+  const std::size_t samples = recording.Poses * recording.Joints;
+  const jitter::PositionLayout poseMajor(recording.Poses, recording.Joints);
+  correction.SetLayout(layout);
+  std::vector<double> laidOut(recording.Positions.size());
+  layout.CopyPoses(poseMajor, recording.Positions.data(), laidOut.data(), 0, recording.Poses);
+  Outcome out;
+  out.Labels.assign(samples, 3);
+  out.Missing.assign(samples, 1);
+  std::vector<std::uint8_t> candidates(samples, 1);
+  for (std::size_t r = ranges; r > 0; --r)
+  {
+    correction.Prepare(laidOut.data(), out.Labels.data(), out.Missing.data(), candidates.data(),
+      recording.Poses * (r - 1) / ranges, recording.Poses * r / ranges);
+  }
+  for (std::size_t i = 0; i + 1 < runs.size(); ++i)
+  {
+    std::vector<jitter::Event>& events = out.Events.emplace_back();
+    out.Totals += correction.Run(laidOut.data(), out.Labels.data(), out.Missing.data(), runs[i],
+      runs[i + 1], &out.Undo, &events, nullptr, ranges > 0 ? candidates.data() : nullptr);
+  }
+  out.Positions.resize(laidOut.size());
+  poseMajor.CopyPoses(layout, laidOut.data(), out.Positions.data(), 0, recording.Poses);
+  // The log puts the input back where the layout keeps it, too.
+  jitter::UndoLog undo = out.Undo;
+  undo.Restore(laidOut.data(), layout);
+  std::vector<double> restored(laidOut.size());
+  poseMajor.CopyPoses(layout, laidOut.data(), restored.data(), 0, recording.Poses);
+  EXPECT_EQ(std::memcmp(restored.data(), recording.Positions.data(), restored.size() * 8), 0)
+    << "the undo log did not put the input back into the blocks";
+  return out;
+}
+
+} // namespace
+
+TEST(PreparedCorrection, PositionsKeptByBlocksOfJointsGiveTheSameCorrection)
+{
+  const Dirty recording(3000, 13, 20261222u);
+  // Uneven blocks, one of a single joint.
+  const jitter::PositionLayout blocks(recording.Poses, std::vector<std::size_t>{ 0, 4, 5, 13 });
+  const jitter::PositionLayout poseMajor(recording.Poses, recording.Joints);
+  std::vector<jitter::JointSetting> settings(recording.Joints);
+  settings[2].VelocityThreshold = 0.5;
+  settings[4].Corrected = false;
+  settings[9].Window = 1.0;
+  for (const jitter::Method method : { jitter::Method::Default, jitter::Method::Pchip,
+         jitter::Method::Cubic, jitter::Method::Akima, jitter::Method::Quadratic })
+  {
+    for (const bool perJoint : { false, true })
+    {
+      SCOPED_TRACE(
+        testing::Message() << "method " << static_cast<int>(method) << ", per joint " << perJoint);
+      jitter::Parameters parameters;
+      parameters.VelocityThreshold = 2.0;
+      parameters.Window = 0.1;
+      parameters.Unit = jitter::WindowUnit::Seconds;
+      parameters.InterpolationMethod = method;
+      jitter::InPlaceCorrection correction(recording.Times.data(), recording.Poses,
+        recording.Joints, parameters, perJoint ? settings : std::vector<jitter::JointSetting>{});
+      for (const std::size_t ranges : { std::size_t(0), std::size_t(5) })
+      {
+        // A run for each block, as the filter's threads do.
+        const std::vector<std::size_t> byBlock{ 0, 4, 5, 13 };
+        const Outcome expected = RunLaidOut(recording, correction, poseMajor, byBlock, ranges);
+        ASSERT_GT(expected.Totals.Twitches, 50u);
+        ExpectSame(RunLaidOut(recording, correction, blocks, byBlock, ranges), expected, recording);
+        // One run over every block, as one thread does: its events in pose then joint
+        // order, as one run over pose-major positions lists them.
+        const std::vector<std::size_t> whole{ 0, 13 };
+        ExpectSame(RunLaidOut(recording, correction, blocks, whole, ranges),
+          RunLaidOut(recording, correction, poseMajor, whole, ranges), recording);
+        // A run across two blocks, from part way into the first.
+        const std::vector<std::size_t> across{ 0, 2, 9, 13 };
+        ExpectSame(RunLaidOut(recording, correction, blocks, across, ranges),
+          RunLaidOut(recording, correction, poseMajor, across, ranges), recording);
+      }
+    }
+  }
+}
+
+TEST(PreparedCorrection, ALayoutOfOtherPosesOrJointsIsRefused)
+{
+  const Dirty recording(50, 6, 3u);
+  jitter::Parameters parameters;
+  jitter::InPlaceCorrection correction(
+    recording.Times.data(), recording.Poses, recording.Joints, parameters);
+  EXPECT_THROW(
+    correction.SetLayout(jitter::PositionLayout(49, std::vector<std::size_t>{ 0, 3, 6 })),
+    jitter::Error);
+  EXPECT_THROW(
+    correction.SetLayout(jitter::PositionLayout(50, std::vector<std::size_t>{ 0, 3, 7 })),
+    jitter::Error);
+  EXPECT_NO_THROW(
+    correction.SetLayout(jitter::PositionLayout(50, std::vector<std::size_t>{ 0, 3, 6 })));
 }

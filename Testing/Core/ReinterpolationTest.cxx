@@ -158,8 +158,8 @@ std::vector<double> Streamed(const Case& c, Interpolant kind)
   {
     all.push_back(j);
   }
-  jitter::Reinterpolate(
-    kind, c.Times.data(), c.Poses, c.Joints, out.data(), c.Labels.data(), c.Missing.data(), all);
+  jitter::Reinterpolate(kind, c.Times.data(), c.Poses, c.Joints, { out.data(), c.Joints },
+    c.Labels.data(), c.Missing.data(), all);
   return out;
 }
 
@@ -275,7 +275,7 @@ TEST(Reinterpolation, OnlyTheListedJointsChange)
   for (const Kind& kind : Kinds)
   {
     std::vector<double> out = c.Positions;
-    jitter::Reinterpolate(kind.Value, c.Times.data(), c.Poses, c.Joints, out.data(),
+    jitter::Reinterpolate(kind.Value, c.Times.data(), c.Poses, c.Joints, { out.data(), c.Joints },
       c.Labels.data(), c.Missing.data(), { 1, 3 });
     const std::vector<double> expected = Expected(c, kind.Value);
     std::size_t changed = 0;

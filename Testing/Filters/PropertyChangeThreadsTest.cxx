@@ -4,18 +4,23 @@
 // properties shows, to the bit: every pose's points, the totals, the artifact list and the
 // input positions kept beside. With originals upstream (a file's reader) and in the undo
 // log (a recording taken step by step).
+#include "FileContents.h"
 #include "FormatRegistry.h"
 #include "JointTable.h"
 #include "PipelineTestUtilities.h"
 #include "TemporaryFolder.h"
 #include "vtkJitterCorrectionFilter.h"
 #include "vtkJointArrays.h"
+#include "vtkJointRecordingInBlocks.h"
+#include "vtkJointRecordingKeys.h"
 #include "vtkJointSequenceReader.h"
+#include "vtkJointSequenceWriter.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -354,6 +359,182 @@ TEST(ArtifactTableHeldDownstream, TwoSetsOfColumnsServeInTurn)
     {
       EXPECT_EQ(columns[c], columns[c - 2]) << "change " << c << " made new columns";
     }
+  }
+}
+
+// The filter keeps its own copy of a recording by blocks of joints, one a thread, so that
+// the threads correcting them never share a row; a consumer of the whole recording (the
+// writer, another filter) is handed it pose-major. On threads, against one thread (where
+// the copy is pose-major).
+class BlocksOfJoints : public testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    this->Backend = vtkSMPTools::GetBackend();
+    ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+    this->File = this->Folder.File("dirty.tsv");
+    this->Table = MakeRecording();
+    jitter::WriteJointTableFile(this->File, this->Table);
+  }
+  void TearDown() override
+  {
+    vtkSMPTools::Initialize(0);
+    vtkSMPTools::SetBackend(this->Backend.c_str());
+  }
+
+  vtkSmartPointer<vtkJointSequenceReader> Reader() const
+  {
+    auto reader = vtkSmartPointer<vtkJointSequenceReader>::New();
+    reader->SetFileName(this->File.c_str());
+    return reader;
+  }
+
+  std::string Backend;
+  jitter_testing::TemporaryFolder Folder;
+  std::string File;
+  jitter::JointTable Table;
+};
+
+// What the filter's output hands on as the whole recording, and how.
+vtkDoubleArray* HandedOn(vtkJitterCorrectionFilter* filter, std::string& kind)
+{
+  vtkObjectBase* attached =
+    filter->GetOutput()->GetInformation()->Get(vtkJointRecordingKeys::POSITIONS());
+  kind = attached ? attached->GetClassName() : "nothing";
+  int first = -1;
+  int total = -1;
+  return vtkJointRecordingKeys::Find(filter->GetOutputInformation(0), static_cast<long long>(Poses),
+    static_cast<long long>(Joints), first, total);
+}
+
+TEST_F(BlocksOfJoints, TheWholeRecordingIsHandedOnPoseMajor)
+{
+  for (const int threads : { 1, 2, 3 })
+  {
+    SCOPED_TRACE(testing::Message() << threads << " threads");
+    vtkSMPTools::Initialize(threads);
+    const auto reader = this->Reader();
+    vtkNew<vtkJitterCorrectionFilter> filter;
+    filter->SetInputConnection(reader->GetOutputPort());
+    filter->SetKeepInputPositions(1);
+    filter->UpdateTimeStep(this->Table.Times[0]);
+    std::string kind;
+    vtkDoubleArray* all = HandedOn(filter, kind);
+    ASSERT_NE(all, nullptr);
+    // Kept by blocks on threads: the pose-major array is made when first asked for, once.
+    EXPECT_EQ(kind, threads == 1 ? "vtkDoubleArray" : "vtkJointRecordingInBlocks");
+    EXPECT_EQ(HandedOn(filter, kind), all);
+    ASSERT_EQ(all->GetNumberOfTuples(), static_cast<vtkIdType>(Poses * Joints));
+    // Every pose as the filter shows it, and as a filter on one thread shows it.
+    const Shown shown = Show(filter, this->Table.Times);
+    std::vector<double> everyFifth;
+    for (std::size_t p = 0; p < Poses; p += 5)
+    {
+      everyFifth.insert(everyFifth.end(), all->GetPointer(0) + p * Joints * 3,
+        all->GetPointer(0) + (p + 1) * Joints * 3);
+    }
+    ExpectSameBits(everyFifth, shown.Points, "handed-on point");
+    std::size_t corrected = 0;
+    for (std::size_t i = 0; i < shown.Points.size(); ++i)
+    {
+      corrected += std::memcmp(&shown.Points[i], &shown.Inputs[i], sizeof(double)) != 0 ? 1 : 0;
+    }
+    EXPECT_GT(corrected, 100u);
+
+    // A property change: the recording handed on is the new correction.
+    filter->SetVelocityThreshold(0.6);
+    filter->UpdateTimeStep(this->Table.Times[0]);
+    vtkDoubleArray* again = HandedOn(filter, kind);
+    ASSERT_NE(again, nullptr);
+    const Shown changed = Show(filter, this->Table.Times);
+    everyFifth.clear();
+    for (std::size_t p = 0; p < Poses; p += 5)
+    {
+      everyFifth.insert(everyFifth.end(), again->GetPointer(0) + p * Joints * 3,
+        again->GetPointer(0) + (p + 1) * Joints * 3);
+    }
+    ExpectSameBits(everyFifth, changed.Points, "handed-on point after the change");
+    EXPECT_NE(changed.Points, shown.Points);
+  }
+}
+
+TEST_F(BlocksOfJoints, WrittenFilesAreTheSameOnThreads)
+{
+  std::vector<std::string> written;
+  for (const int threads : { 1, 2, 3 })
+  {
+    vtkSMPTools::Initialize(threads);
+    const auto reader = this->Reader();
+    vtkNew<vtkJitterCorrectionFilter> filter;
+    filter->SetInputConnection(reader->GetOutputPort());
+    filter->SetVelocityThreshold(0.8);
+    // A filter after it takes the corrected recording whole and corrects it again.
+    vtkNew<vtkJitterCorrectionFilter> second;
+    second->SetInputConnection(filter->GetOutputPort());
+    second->SetInterpolationMethod(vtkJitterCorrectionFilter::PCHIP);
+    second->SetVelocityThreshold(0.5);
+    for (vtkAlgorithm* last :
+      { static_cast<vtkAlgorithm*>(filter), static_cast<vtkAlgorithm*>(second) })
+    {
+      const std::string out = this->Folder.File(
+        "out" + std::to_string(threads) + "_" + std::to_string(written.size()) + ".tsv");
+      vtkNew<vtkJointSequenceWriter> writer;
+      writer->SetInputConnection(last->GetOutputPort());
+      writer->SetFileName(out.c_str());
+      ASSERT_EQ(writer->Write(), 1) << out;
+      written.push_back(jitter_testing::ReadFileBytes(out));
+      // Kept by blocks, the recording is written from them: no pose-major copy is made.
+      auto* inBlocks = vtkJointRecordingInBlocks::SafeDownCast(
+        vtkAlgorithm::SafeDownCast(last)->GetOutputDataObject(0)->GetInformation()->Get(
+          vtkJointRecordingKeys::POSITIONS()));
+      EXPECT_EQ(inBlocks != nullptr, threads > 1) << out;
+      if (inBlocks && last == filter.GetPointer())
+      {
+        EXPECT_FALSE(inBlocks->IsPoseMajorMade()) << out;
+      }
+    }
+  }
+  ASSERT_EQ(written.size(), 6u);
+  EXPECT_NE(written[0], written[1]); // corrected again, differently
+  for (std::size_t k = 2; k < written.size(); ++k)
+  {
+    EXPECT_TRUE(written[k] == written[k % 2]) << "file " << k << " differs from one thread's";
+  }
+  // And the correction is there: not the input written back.
+  EXPECT_FALSE(written[0] == jitter_testing::ReadFileBytes(this->File));
+}
+
+TEST_F(BlocksOfJoints, FewerOrMoreThreadsThanBlocksLaterGiveTheSameCorrection)
+{
+  // Kept in two blocks, corrected on one thread (both blocks in turn), then three and
+  // four (the blocks split between them), then two again.
+  vtkSMPTools::Initialize(2);
+  const auto reader = this->Reader();
+  vtkNew<vtkJitterCorrectionFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  filter->UpdateTimeStep(this->Table.Times[0]);
+  std::string kind;
+  ASSERT_NE(HandedOn(filter, kind), nullptr);
+  ASSERT_EQ(kind, "vtkJointRecordingInBlocks");
+  const double thresholds[] = { 0.6, 1.2, 0.7, 0.9 };
+  const int threads[] = { 1, 3, 4, 2 };
+  for (int k = 0; k < 4; ++k)
+  {
+    SCOPED_TRACE(testing::Message() << threads[k] << " threads, " << thresholds[k] << " m/s");
+    vtkSMPTools::Initialize(threads[k]);
+    filter->SetVelocityThreshold(thresholds[k]);
+    const Shown shown = Show(filter, this->Table.Times);
+    vtkSMPTools::Initialize(1);
+    const auto anewReader = this->Reader();
+    vtkNew<vtkJitterCorrectionFilter> anew;
+    anew->SetInputConnection(anewReader->GetOutputPort());
+    anew->SetVelocityThreshold(thresholds[k]);
+    const Shown expected = Show(anew, this->Table.Times);
+    ExpectSameBits(shown.Points, expected.Points, "point");
+    EXPECT_EQ(shown.Totals, expected.Totals);
+    EXPECT_EQ(shown.Rows, expected.Rows);
+    EXPECT_GT(expected.Rows.size(), 3u * Joints);
   }
 }
 

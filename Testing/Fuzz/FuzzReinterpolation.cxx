@@ -101,8 +101,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     listed.push_back(j);
   }
   std::vector<double> streamed = positions;
-  jitter::Reinterpolate(
-    kind, times.data(), poses, joints, streamed.data(), labels.data(), missing.data(), listed);
+  jitter::Reinterpolate(kind, times.data(), poses, joints, { streamed.data(), joints },
+    labels.data(), missing.data(), listed);
 
   const bool exact =
     kind != jitter::Interpolant::CubicNotAKnot && kind != jitter::Interpolant::Quadratic;
