@@ -241,6 +241,13 @@ def main():
                     "| %.2f s (%d reader execution%s), %.2f s |"
                     % (os.cpu_count(), threaded["seconds"], threaded["reader_executions"],
                        "" if threaded["reader_executions"] == 1 else "s", sequential["seconds"]))
+        rows.append("| ... from the reader's creation on (File > Open to the corrected recording), "
+                    "the plugin's threads, fastest of 3: the whole; the reader's proxy made "
+                    "(ParaView asks for its information: the file parsed, then its time steps "
+                    "added to ParaView's time keeper), the filter's proxy made (its time steps "
+                    "added), the update | %.2f s; %.2f s, %.2f s, %.2f s |"
+                    % (threaded["from_open_s"], threaded["reader_made_s"],
+                       threaded["filter_made_s"], threaded["update_s"]))
     # The property change's recording (FilterCorrectsAgain's), through ParaView's pipeline:
     # after the peak memory, which is the largest of any child's so far.
     changed = os.path.join(folder, "property-change.tsv")
@@ -271,8 +278,9 @@ def main():
                            key=lambda k: int(k[4:-6]))
             machine_rows.append("| the machine %s: each core's speed at integer work (fastest "
                                 "= 1); two such loops at once / one (2 = two full cores); memory "
-                                "new to the process made present in huge pages, fresh and just "
-                                "given back | %s; %.2fx; %.1f GB/s, %.1f GB/s |"
+                                "new to the process made present in huge pages, 768 MB at a time "
+                                "(about what the hour's positions and labels take), fresh and "
+                                "just given back | %s; %.2fx; %.1f GB/s, %.1f GB/s |"
                                 % (when, ", ".join("%.2f" % probe[k] for k in cores),
                                    probe["two_at_once"], probe["fresh_memory_GBps"],
                                    probe["reused_memory_GBps"]))

@@ -173,7 +173,9 @@ void MachineState(benchmark::State& state)
   std::vector<std::vector<double>> speeds(cpus.size());
   std::vector<double> together, fresh, reused;
   std::vector<std::pair<void*, std::size_t>> held;
-  constexpr std::size_t Bytes = std::size_t(128) << 20;
+  // About what the hour's positions and labels take: the host may have a few hundred MB at
+  // hand, which a smaller probe would measure alone.
+  constexpr std::size_t Bytes = std::size_t(768) << 20;
   for (auto _ : state)
   {
     std::vector<double> times;

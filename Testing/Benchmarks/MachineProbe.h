@@ -17,8 +17,8 @@ namespace jitter_benchmarks
 
 // Counters: each core's speed at a loop of integer work relative to the fastest
 // (core0_speed, ...), what two such loops at once do against one alone (two_at_once, 2
-// for two full cores), and how fast memory new to the process is made present in huge
-// pages, fresh and just given back by the process (fresh_memory_GBps,
+// for two full cores), and how fast 768 MB of memory new to the process is made present
+// in huge pages, fresh and just given back by the process (fresh_memory_GBps,
 // reused_memory_GBps). Registered with an argument that only tells the rounds apart.
 void MachineState(benchmark::State& state);
 
