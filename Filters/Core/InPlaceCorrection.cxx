@@ -620,11 +620,7 @@ void InPlaceCorrection::Prepare(const double* positions, std::uint8_t* labels,
   const double globalThreshold = this->Params.VelocityThreshold;
   const bool perJoint = !this->SquaredThresholds.empty();
   const PositionLayout& layout = this->LayoutInUse;
-  std::vector<PositionRows> blocks;
-  for (std::size_t b = 0; b < layout.Blocks(); ++b)
-  {
-    blocks.push_back(layout.Rows(const_cast<double*>(positions), b));
-  }
+  const std::vector<PositionRows> blocks = layout.EveryBlockRows(const_cast<double*>(positions));
   std::fill(labels + first * joints, labels + last * joints, None);
   std::fill(candidates + first * joints, candidates + last * joints, std::uint8_t{ 0 });
   // A block after the other: each thread then reads one stream of positions at a time.
@@ -682,10 +678,10 @@ Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint
     }
     perJoint = { this->Thresholds.data(), this->SquaredThresholds.data(), windows.data() };
   }
+  const PositionLayout& layout = this->LayoutInUse;
   auto correct = [&](std::size_t from, std::size_t to, std::vector<Event>* found)
   {
     BlockLabels blockLabels(labels, this->PoseCount, this->JointCount, from, std::max(from, to));
-    const PositionLayout& layout = this->LayoutInUse;
     JointRangeCorrector corrector(this->Times, this->PoseCount, this->JointCount, this->Params,
       this->Windows, perJoint,
       layout.Rows(positions, from < this->JointCount ? layout.BlockOf(from) : 0), blockLabels,
@@ -694,7 +690,6 @@ Counts InPlaceCorrection::Run(double* positions, std::uint8_t* labels, std::uint
     corrector.SetCandidates(candidates);
     return corrector.Correct(from, to);
   };
-  const PositionLayout& layout = this->LayoutInUse;
   if (begin >= end || layout.BlockOf(begin) == layout.BlockOf(end - 1))
   {
     return correct(begin, end, events);

@@ -69,6 +69,17 @@ PositionRows PositionLayout::Rows(double* array, std::size_t b) const
   return { array + this->Starts[b] - this->Bounds[b] * 3, width };
 }
 
+std::vector<PositionRows> PositionLayout::EveryBlockRows(double* array) const
+{
+  std::vector<PositionRows> rows;
+  rows.reserve(this->Blocks());
+  for (std::size_t b = 0; b < this->Blocks(); ++b)
+  {
+    rows.push_back(this->Rows(array, b));
+  }
+  return rows;
+}
+
 void PositionLayout::CopyPose(const double* array, std::size_t p, double* pose) const
 {
   for (std::size_t b = 0; b + 1 < this->Bounds.size(); ++b)

@@ -50,6 +50,8 @@ public:
 
   // The rows of block b in `array` (PositionRows: indexed by the recording's joints).
   PositionRows Rows(double* array, std::size_t b) const;
+  // The rows of every block, in block order.
+  std::vector<PositionRows> EveryBlockRows(double* array) const;
   // The offset in doubles of sample (p, j).
   std::size_t Offset(std::size_t p, std::size_t j) const
   {

@@ -373,11 +373,7 @@ void vtkGatheredRecording::RestorePoses(
   const auto joints = static_cast<std::size_t>(this->Joints);
   const double* source = this->Source->GetPointer(0);
   const jitter::PositionLayout& layout = this->Layout;
-  std::vector<jitter::PositionRows> blocks;
-  for (std::size_t b = 0; b < layout.Blocks(); ++b)
-  {
-    blocks.push_back(layout.Rows(this->GetPositions(), b));
-  }
+  const std::vector<jitter::PositionRows> blocks = layout.EveryBlockRows(this->GetPositions());
   // Pose after pose, each pose's upstream row read once, in order.
   for (std::size_t p = first; p < last; ++p)
   {

@@ -87,6 +87,15 @@ TEST(PositionLayout, EachBlockKeepsItsJointsTogetherAcrossThePoses)
   {
     EXPECT_EQ(count, 1);
   }
+  // Every block's rows at once, in block order: each leads to its block's joints.
+  std::vector<double> array(poses * 7 * 3);
+  const std::vector<jitter::PositionRows> rows = layout.EveryBlockRows(array.data());
+  ASSERT_EQ(rows.size(), 3u);
+  for (std::size_t j = 0; j < 7; ++j)
+  {
+    const jitter::PositionRows& block = rows[layout.BlockOf(j)];
+    EXPECT_EQ(block.At(5, j), array.data() + layout.Offset(5, j));
+  }
 }
 
 TEST(PositionLayout, BlocksAreAsEvenAsTheJointsAllow)
