@@ -9,12 +9,20 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${JITTER_BUILD_DIR:-$root/build}"
-bash "$root/Utilities/install-dependencies.sh"
+started=$SECONDS
+# Says how long each part took, so that a slow run says where its time went.
+timed() {
+  local what="$1" from=$SECONDS
+  shift
+  "$@"
+  echo "== $what: $((SECONDS - from)) s (total $((SECONDS - started)) s)"
+}
+timed "dependencies" bash "$root/Utilities/install-dependencies.sh"
 if [ "${JITTER_QUICK:-0}" != 1 ]; then
-  bash "$root/Utilities/run-fuzzers.sh" "${JITTER_FUZZ_SECONDS:-60}"
-  bash "$root/Utilities/run-sanitized-tests.sh"
-  bash "$root/Utilities/run-stock-vtk-tests.sh"
+  timed "fuzzers" bash "$root/Utilities/run-fuzzers.sh" "${JITTER_FUZZ_SECONDS:-60}"
+  timed "sanitized suite" bash "$root/Utilities/run-sanitized-tests.sh"
+  timed "stock VTK suite" bash "$root/Utilities/run-stock-vtk-tests.sh"
 fi
-bash "$root/Utilities/build.sh"
+timed "main build" bash "$root/Utilities/build.sh"
 cd "$build"
-ctest --output-on-failure --parallel "$(nproc)" --timeout 1800
+timed "main suite" ctest --output-on-failure --parallel "$(nproc)" --timeout 1800
