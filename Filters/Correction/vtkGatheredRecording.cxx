@@ -10,6 +10,7 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -146,12 +147,21 @@ bool vtkGatheredRecording::Gather(
   }
   else
   {
-    std::vector<double> pose(static_cast<std::size_t>(points) * 3);
-    for (vtkIdType p = 0; p < points; ++p)
+    this->PoseAsDoubles.resize(static_cast<std::size_t>(points) * 3);
+    double* pose = this->PoseAsDoubles.data();
+    if (auto* floats = vtkFloatArray::SafeDownCast(coordinates))
     {
-      coordinates->GetTuple(p, pose.data() + 3 * p);
+      const float* values = floats->GetPointer(0);
+      std::copy(values, values + 3 * points, pose);
     }
-    this->Layout.SetPose(this->GetPositions(), step, pose.data());
+    else
+    {
+      for (vtkIdType p = 0; p < points; ++p)
+      {
+        coordinates->GetTuple(p, pose + 3 * p);
+      }
+    }
+    this->Layout.SetPose(this->GetPositions(), step, pose);
   }
   return step == 0 || this->TakeArrays(input, times, step);
 }

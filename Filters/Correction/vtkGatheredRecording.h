@@ -120,6 +120,8 @@ private:
   vtkIdType Joints = 0;
   vtkSmartPointer<vtkDoubleArray> Positions;
   jitter::PositionLayout Layout;
+  // A pose whose points are not doubles, as doubles: kept from step to step.
+  std::vector<double> PoseAsDoubles;
   vtkSmartPointer<vtkPolyData> Structure;
   std::string Unit;
   std::vector<std::string> Names;

@@ -201,6 +201,26 @@ TEST(FilterPipeline, FloatPointsAreAccepted)
   Pipeline pipeline;
   pipeline.Source->FloatPoints = true;
   EXPECT_EQ(Count(pipeline.At(5), "NumberOfTwitches"), 1);
+  // Every corrected pose must be the one a source of doubles gives from the same values.
+  Pipeline doubles;
+  for (double& value : doubles.Source->Positions)
+  {
+    value = static_cast<float>(value);
+  }
+  for (std::size_t step = 0; step < pipeline.Source->Times.size(); ++step)
+  {
+    vtkPolyData* fromFloats = pipeline.At(step);
+    vtkPolyData* fromDoubles = doubles.At(step);
+    ASSERT_EQ(fromFloats->GetNumberOfPoints(), fromDoubles->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < fromFloats->GetNumberOfPoints(); ++p)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        EXPECT_EQ(fromFloats->GetPoint(p)[axis], fromDoubles->GetPoint(p)[axis])
+          << "step " << step << ", joint " << p << ", axis " << axis;
+      }
+    }
+  }
 }
 
 TEST(FilterPipeline, LengthUnitAutoFollowsTheInputFieldData)
