@@ -37,7 +37,7 @@ elseif (NOT JITTER_SANITIZE)
     --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
     --quiet --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/memcheck.supp)
   # A GoogleTest suite under memcheck in SHARDS parts (GoogleTest's own sharding), so that
-  # the cores share it; GTEST_FILTER, if given, chooses its tests.
+  # the cores share it. A fourth argument, a GoogleTest filter, chooses its tests.
   function (jitter_add_memcheck_suite name target shards)
     set(arguments)
     if (ARGC GREATER 3)
