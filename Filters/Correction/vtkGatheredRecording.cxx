@@ -10,7 +10,6 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -149,18 +148,7 @@ bool vtkGatheredRecording::Gather(
   {
     this->PoseAsDoubles.resize(static_cast<std::size_t>(points) * 3);
     double* pose = this->PoseAsDoubles.data();
-    if (auto* floats = vtkFloatArray::SafeDownCast(coordinates))
-    {
-      const float* values = floats->GetPointer(0);
-      std::copy(values, values + 3 * points, pose);
-    }
-    else
-    {
-      for (vtkIdType p = 0; p < points; ++p)
-      {
-        coordinates->GetTuple(p, pose + 3 * p);
-      }
-    }
+    vtkJointArrays::PointsAsDoubles(input, pose);
     this->Layout.SetPose(this->GetPositions(), step, pose);
   }
   return step == 0 || this->TakeArrays(input, times, step);

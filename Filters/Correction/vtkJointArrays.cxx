@@ -4,12 +4,17 @@
 #include "Units.h"
 
 #include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <cctype>
 
 std::vector<double> vtkJointArrays::TimeSteps(vtkInformation* info)
@@ -128,4 +133,32 @@ vtkSmartPointer<vtkStringArray> vtkJointArrays::TextArray(
   array->SetName(name.c_str());
   array->InsertNextValue(value);
   return array;
+}
+
+//------------------------------------------------------------------------------
+void vtkJointArrays::PointsAsDoubles(vtkPointSet* data, double* xyz)
+{
+  vtkPoints* points = data->GetPoints();
+  const vtkIdType count = points ? points->GetNumberOfPoints() : 0;
+  if (count == 0)
+  {
+    return;
+  }
+  // Doubles and floats, the points' usual kinds, without a virtual call per point.
+  vtkDataArray* coordinates = points->GetData();
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(coordinates))
+  {
+    std::copy_n(doubles->GetPointer(0), 3 * count, xyz);
+  }
+  else if (auto* floats = vtkFloatArray::SafeDownCast(coordinates))
+  {
+    std::copy_n(floats->GetPointer(0), 3 * count, xyz);
+  }
+  else
+  {
+    for (vtkIdType p = 0; p < count; ++p)
+    {
+      coordinates->GetTuple(p, xyz + 3 * p);
+    }
+  }
 }

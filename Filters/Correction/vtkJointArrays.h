@@ -22,6 +22,7 @@
 class vtkDataObject;
 class vtkDataSet;
 class vtkInformation;
+class vtkPointSet;
 
 class JITTERCORRECTIONFILTERS_EXPORT vtkJointArrays
 {
@@ -97,6 +98,9 @@ public:
 
   /// The value of the string field array `name`; empty when there is none.
   static std::string FieldText(vtkDataObject* data, const char* name);
+
+  // The points of `data` as doubles, x y z per point, into `xyz` (3 per point).
+  static void PointsAsDoubles(vtkPointSet* data, double* xyz);
 };
 
 #endif

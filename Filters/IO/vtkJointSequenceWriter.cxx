@@ -238,11 +238,7 @@ int vtkJointSequenceWriter::RequestData(
   internal.Sent[0] = problem.empty() ? 1.0 : 0.0;
   if (problem.empty() && points > 0)
   {
-    vtkDataArray* coordinates = input->GetPoints()->GetData();
-    for (vtkIdType p = 0; p < points; ++p)
-    {
-      coordinates->GetTuple(p, internal.Sent.data() + 1 + 3 * p);
-    }
+    vtkJointArrays::PointsAsDoubles(input, internal.Sent.data() + 1);
   }
   // Tracking states are kept in one process: a distributed recording is written without.
   internal.States.clear();
